@@ -1,0 +1,31 @@
+"""bitangent: tangent-based path planning among polygons and moving obstacles.
+
+>>> import bitangent
+>>> s = bitangent.Scenario.from_dict({"workspace": {"min": [0, 0], "max": [10, 10]},
+...     "robot": {"start": [1, 5], "goal": [9, 5]},
+...     "obstacles": [{"polygon": [[4, 4], [6, 4], [6, 6], [4, 6]]}]})
+>>> r = bitangent.plan(s, planner="visibility")
+>>> r.status.value, round(r.length, 6)
+('solved', 8.324555)
+"""
+
+from __future__ import annotations
+
+from .errors import BitangentError, PlannerError, ScenarioError
+from .loading import load, loads
+from .planners import PLANNERS, PlanResult, Status, get_planner
+from .scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
+
+__all__ = [
+    "load", "loads", "plan",
+    "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
+    "PlanResult", "Status", "PLANNERS", "get_planner",
+    "BitangentError", "ScenarioError", "PlannerError",
+]
+
+__version__ = "0.1.0"
+
+
+def plan(scenario: Scenario, planner: str = "pst", **options) -> PlanResult:
+    """Plan from the scenario's start to its goal around its static obstacles."""
+    return get_planner(planner, **options).plan(scenario)

@@ -1,0 +1,78 @@
+"""Obstacle preprocessing (spec §3): hull, inflation by the robot radius, enclosing circles.
+
+>>> from bitangent.scenario import Obstacle
+>>> rec = prepare_obstacle(Obstacle("sq", ((0, 0), (2, 0), (2, 2), (0, 2))), clearance=1.0)
+>>> rec.inflated
+((-1.0, -1.0), (3.0, -1.0), (3.0, 3.0), (-1.0, 3.0))
+>>> round(rec.vct_circle.r, 6)
+2.414214
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .circle import Circle, min_enclosing_circle
+from .hull import chan_hull
+from .scenario import Obstacle
+
+__all__ = ["ObstacleRecord", "prepare_obstacle", "inflate_convex", "regular_ngon"]
+
+MITRE_LIMIT = 2.0
+
+Polygon = tuple[tuple[float, float], ...]
+
+
+@dataclass(frozen=True)
+class ObstacleRecord:
+    id: str
+    raw: Polygon
+    hull: Polygon
+    inflated: Polygon          # the convex polygon PST plans on
+    mec_raw: Circle
+    mec_inflated: Circle       # PST's broad-phase circle
+    vct_circle: Circle         # (c, rho + clearance), the circle VCT plans around
+
+    def vct_ngon(self, sides: int = 64) -> Polygon:
+        return regular_ngon(self.vct_circle, sides)
+
+
+def _as_tuple(points) -> Polygon:
+    return tuple((float(x), float(y)) for x, y in points)
+
+
+def inflate_convex(hull: Polygon, distance: float) -> Polygon:
+    """Mitre offset of a CCW convex polygon (shapely), CCW from the lexicographic minimum."""
+    if distance <= 0:
+        return hull
+    from shapely.geometry import Polygon as ShapelyPolygon
+
+    grown = ShapelyPolygon(hull).buffer(distance, join_style="mitre", mitre_limit=MITRE_LIMIT)
+    return _as_tuple(chan_hull(np.asarray(grown.exterior.coords)[:-1]))
+
+
+def regular_ngon(circle: Circle, sides: int) -> Polygon:
+    """The regular n-gon whose inscribed circle is `circle`; first vertex at angle 0."""
+    big = circle.r / math.cos(math.pi / sides)
+    return tuple((circle.x + big * math.cos(2 * math.pi * k / sides),
+                  circle.y + big * math.sin(2 * math.pi * k / sides)) for k in range(sides))
+
+
+def prepare_obstacle(obstacle: Obstacle, clearance: float,
+                     rng: np.random.Generator | None = None) -> ObstacleRecord:
+    """Everything the tangent planners need of one obstacle; `clearance` = radius + margin."""
+    hull = _as_tuple(chan_hull(obstacle.polygon))
+    inflated = inflate_convex(hull, clearance)
+    mec_raw = min_enclosing_circle(hull, rng)
+    return ObstacleRecord(
+        id=obstacle.id,
+        raw=obstacle.polygon,
+        hull=hull,
+        inflated=inflated,
+        mec_raw=mec_raw,
+        mec_inflated=min_enclosing_circle(inflated, rng),
+        vct_circle=Circle(mec_raw.x, mec_raw.y, mec_raw.r + clearance),
+    )

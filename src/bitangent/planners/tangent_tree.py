@@ -1,0 +1,138 @@
+"""The binary tangent tree shared by PST and VCT (spec §4.3–§4.9, errata §12 E1–E5).
+
+The tree is built over convex polygons, each with a broad-phase circle. From a point P it
+asks which polygon first blocks P->G, takes that polygon's two tangent points, and resolves
+each one (a tangent segment may itself be blocked) into children.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..geometry import (angular_tangents, perpendicular_tangents, segment_enters_convex,
+                        swing_angle)
+
+__all__ = ["TangentMap"]
+
+Point = tuple[float, float]
+_VECTOR_THRESHOLD = 24  # below this many polygons plain Python beats numpy's call overhead
+
+
+class TangentMap:
+    """Convex polygons with their broad-phase circles, ready for tangent queries."""
+
+    def __init__(self, polygons, circles, box, options: dict, eps: float):
+        self.polygons = [tuple(p) for p in polygons]
+        self.circles = list(circles)
+        self.box = box  # (xmin, ymin, xmax, ymax) the robot centre must stay in
+        self.opt = options
+        self.eps = eps
+        self._cx = np.array([c.x for c in circles], dtype=float)
+        self._cy = np.array([c.y for c in circles], dtype=float)
+        self._cr = np.array([c.r for c in circles], dtype=float)
+        self.repairs = 0  # paper-rule tangents that had to be repaired (§4.5)
+
+    # -- blocking (§4.3, §4.4) -------------------------------------------------------------
+    def _broad(self, p: Point, q: Point):
+        """Indices whose circle comes closer than its radius to segment p-q."""
+        dx, dy = q[0] - p[0], q[1] - p[1]
+        ll = dx * dx + dy * dy
+        if len(self.circles) < _VECTOR_THRESHOLD:
+            out = []
+            for i, c in enumerate(self.circles):
+                t = 0.0 if ll == 0 else min(1.0, max(0.0, ((c.x - p[0]) * dx + (c.y - p[1]) * dy) / ll))
+                if math.hypot(p[0] + t * dx - c.x, p[1] + t * dy - c.y) < c.r:
+                    out.append(i)
+            return out
+        t = np.clip(((self._cx - p[0]) * dx + (self._cy - p[1]) * dy) / (ll or 1.0), 0.0, 1.0)
+        d = np.hypot(p[0] + t * dx - self._cx, p[1] + t * dy - self._cy)
+        return np.flatnonzero(d < self._cr).tolist()
+
+    def blockers(self, p: Point, q: Point):
+        """(t_in, index) for every polygon whose interior the segment p->q enters."""
+        hits = []
+        for i in self._broad(p, q):
+            t = segment_enters_convex(p, q, self.polygons[i], self.eps)
+            if t is not None:
+                hits.append((t, i))
+        return hits
+
+    def first_blocking(self, p: Point, q: Point):
+        hits = self.blockers(p, q)
+        if not hits:
+            return None
+        if self.opt["order"] == "paper_center":  # eq. 5: nearest reference point
+            return min(hits, key=lambda h: (math.hypot(self._cx[h[1]] - p[0],
+                                                       self._cy[h[1]] - p[1]), h[0]))[1]
+        return min(hits, key=lambda h: (h[0], math.hypot(self._cx[h[1]] - p[0],
+                                                         self._cy[h[1]] - p[1])))[1]
+
+    def is_free(self, p: Point, q: Point) -> bool:
+        return not self.blockers(p, q)
+
+    def in_box(self, v: Point) -> bool:
+        e = self.eps
+        return (self.box[0] - e <= v[0] <= self.box[2] + e
+                and self.box[1] - e <= v[1] <= self.box[3] + e)
+
+    # -- tangents and children (§4.5, §4.6) ------------------------------------------------
+    def tangent_points(self, p: Point, g: Point, index: int):
+        poly = self.polygons[index]
+        if self.opt["tangent_rule"] == "paper_perpendicular":
+            sides = perpendicular_tangents(p, g, poly, self.eps)
+        else:
+            sides = angular_tangents(p, (g[0] - p[0], g[1] - p[1]), poly)
+        return [(poly[k], s) for k, s in zip(sides, (1, -1)) if k is not None]
+
+    def children(self, p: Point, g: Point) -> list[Point]:
+        """Successors of p: [g] if p->g is free, else the resolved tangent points."""
+        blocking = self.first_blocking(p, g)
+        if blocking is None:
+            return [g]
+        paper = self.opt["tangent_rule"] == "paper_perpendicular"
+        # angular tangents of a polygon from p are the same whatever ray they are measured
+        # from, so each occluder needs expanding once per call
+        expanded = set() if paper else {blocking}
+        out: list[Point] = []
+        for t, side in self.tangent_points(p, g, blocking):
+            for c in self._resolve(p, g, t, side, expanded, count_repair=paper):
+                if c not in out and c != p:
+                    out.append(c)
+        return out
+
+    def _resolve(self, p, g, t, side, expanded, count_repair=False, depth=0, swung=None):
+        """Valid children reached from the candidate tangent point t (§4.6, errata E3)."""
+        hit = self.first_blocking(p, t)
+        if hit is None:
+            return [t] if self.in_box(t) else []
+        self.repairs += count_repair
+        policy = self.opt["blocked"]
+        if policy == "drop" or depth > len(self.polygons):
+            return []
+        if policy == "wrap_cluster":
+            return self._wrap(p, g, t, side, hit, expanded, depth, swung)
+        if hit in expanded:
+            return []
+        expanded.add(hit)
+        out = []
+        for nt, nside in self._occluder_tangents(p, t, hit):
+            out += self._resolve(p, g, nt, nside, expanded, depth=depth + 1)
+        return out
+
+    def _occluder_tangents(self, p, t, index):
+        poly = self.polygons[index]
+        left, right = angular_tangents(p, (t[0] - p[0], t[1] - p[1]), poly)
+        return [(poly[k], s) for k, s in ((left, 1), (right, -1)) if k is not None]
+
+    def _wrap(self, p, g, t, side, hit, expanded, depth, swung):
+        """`wrap_cluster`: swing further out on the same side, angle unwrapped (errata E2)."""
+        swung = swing_angle(p, (g[0] - p[0], g[1] - p[1]), t) if swung is None else swung
+        poly = self.polygons[hit]
+        angles = [side * swing_angle(p, (t[0] - p[0], t[1] - p[1]), v) for v in poly]
+        k = int(np.argmax(angles))
+        swung += side * angles[k]
+        if angles[k] <= 0 or abs(swung) >= math.pi - 1e-12:
+            return []
+        return self._resolve(p, g, poly[k], side, expanded, depth=depth + 1, swung=swung)

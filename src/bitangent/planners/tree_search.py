@@ -1,0 +1,138 @@
+"""Searching the tangent tree for its shortest root-to-goal path (spec §4.7–§4.8, errata E1, E5).
+
+`best_first` with a closed set over points is the default: a node's children depend only on
+its point, so each point is expanded once and the first goal popped is the tree optimum.
+`closed_set=False` is the literal tree (no revisits along a branch); `exhaustive` is the
+depth-first reference.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+from dataclasses import dataclass, field
+
+__all__ = ["SearchOutcome", "search_tree", "shortcut"]
+
+Point = tuple[float, float]
+
+
+@dataclass
+class SearchOutcome:
+    path: list[Point] = field(default_factory=list)
+    exhausted: bool = False           # a budget stopped the search early
+    nodes_expanded: int = 0
+    edges: list[tuple[Point, Point]] = field(default_factory=list)  # the explored tree
+
+
+class _Budget:
+    def __init__(self, max_nodes: int, time_limit: float):
+        self.max_nodes, self.deadline = max_nodes, time.perf_counter() + time_limit
+        self.nodes = 0
+
+    def spent(self) -> bool:
+        self.nodes += 1
+        return self.nodes > self.max_nodes or (self.nodes % 64 == 0
+                                               and time.perf_counter() > self.deadline)
+
+
+def search_tree(tmap, start: Point, goal: Point, opt: dict) -> SearchOutcome:
+    budget = _Budget(opt["max_nodes"], opt["time_limit_s"])
+    max_depth = opt["max_depth"] or sum(len(p) for p in tmap.polygons) + 2
+    if opt["search"] == "exhaustive":
+        return _exhaustive(tmap, start, goal, budget, max_depth)
+    return _best_first(tmap, start, goal, budget, max_depth, opt["closed_set"])
+
+
+def _path(parents: list, k: int) -> list[Point]:
+    out = []
+    while k >= 0:
+        point, k = parents[k]
+        out.append(point)
+    return out[::-1]
+
+
+def _best_first(tmap, start, goal, budget, max_depth, closed_set) -> SearchOutcome:
+    out = SearchOutcome()
+    nodes = [(start, -1)]                       # (point, parent index)
+    depth = [0]
+    heap = [(math.dist(start, goal), 0.0, 0, 0)]  # (f, g, tie counter, node index)
+    closed: set[Point] = set()
+    best_goal, counter = None, 1
+    while heap:
+        f, g, _, k = heapq.heappop(heap)
+        point = nodes[k][0]
+        if point == goal:
+            out.path = _path(nodes, k)
+            return out
+        if closed_set and point in closed:
+            continue
+        if budget.spent():
+            out.exhausted = True
+            break
+        closed.add(point)
+        out.nodes_expanded += 1
+        if depth[k] >= max_depth:
+            continue
+        on_branch = None if closed_set else set(_path(nodes, k))
+        for child in tmap.children(point, goal):
+            if (closed_set and child in closed) or (on_branch and child in on_branch):
+                continue
+            out.edges.append((point, child))
+            cg = g + math.dist(point, child)
+            nodes.append((child, k))
+            depth.append(depth[k] + 1)
+            if child == goal and (best_goal is None or cg < best_goal[0]):
+                best_goal = (cg, len(nodes) - 1)
+            heapq.heappush(heap, (cg + math.dist(child, goal), cg, counter, len(nodes) - 1))
+            counter += 1
+    if best_goal is not None:  # budget ran out: the best complete path generated so far
+        out.path = _path(nodes, best_goal[1])
+    return out
+
+
+def _exhaustive(tmap, start, goal, budget, max_depth) -> SearchOutcome:
+    out = SearchOutcome()
+    best = [math.inf, None]
+    children_of: dict[Point, list[Point]] = {}  # children depend only on the point
+
+    def visit(branch: list[Point], g: float) -> None:
+        point = branch[-1]
+        if point == goal:
+            if g < best[0]:
+                best[:] = [g, list(branch)]
+            return
+        if len(branch) > max_depth or out.exhausted:
+            return
+        if budget.spent():
+            out.exhausted = True
+            return
+        out.nodes_expanded += 1
+        if point not in children_of:
+            children_of[point] = tmap.children(point, goal)
+        for child in children_of[point]:
+            if child in branch:
+                continue
+            out.edges.append((point, child))
+            branch.append(child)
+            visit(branch, g + math.dist(point, child))
+            branch.pop()
+
+    visit([start], 0.0)
+    out.path = best[1] or []
+    return out
+
+
+def shortcut(tmap, path: list[Point]) -> list[Point]:
+    """String-pulling (errata E5): jump to the farthest waypoint in sight, until none drops."""
+    if len(path) <= 2:
+        return list(path)
+    out, i = [path[0]], 0
+    while i < len(path) - 1:
+        j = len(path) - 1
+        while j > i + 1 and not tmap.is_free(path[i], path[j]):
+            j -= 1
+        out.append(path[j])
+        i = j
+    return out if len(out) == len(path) else shortcut(tmap, out)

@@ -1,0 +1,161 @@
+"""The exact Euclidean shortest path among inflated polygons: the optimality reference.
+
+A shortest path bends only at free-space vertices that are reflex (obstacle corners), and
+each of its edges is tangent at both ends (a bitangent). The search is a lazy A*: expanding a
+vertex filters every candidate edge in one vectorised pass (tangent at the far end, taut at
+the near end), pushes them unvalidated, and validates an edge exactly only when it is popped.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numpy as np
+
+from ..freespace import free_space, rings_of
+from ..scenario import Scenario
+from ..segments import EdgeSet
+from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
+
+__all__ = ["VisibilityPlanner"]
+
+
+class _Component:
+    """One connected piece of free space: its edges and its reflex vertices."""
+
+    def __init__(self, polygon, eps: float):
+        rings = rings_of(polygon)
+        self.edges = EdgeSet(rings, eps)
+        pts, prev, nxt = [], [], []
+        for r in rings:
+            before, after = np.roll(r, 1, axis=0), np.roll(r, -1, axis=0)
+            turn = ((r[:, 0] - before[:, 0]) * (after[:, 1] - r[:, 1])
+                    - (r[:, 1] - before[:, 1]) * (after[:, 0] - r[:, 0]))
+            reflex = turn < -eps * eps  # free space on the left: a right turn is an obstacle corner
+            pts.append(r[reflex]), prev.append(before[reflex]), nxt.append(after[reflex])
+        self.xy = np.concatenate(pts) if pts else np.zeros((0, 2))
+        self.prev = np.concatenate(prev) if prev else np.zeros((0, 2))
+        self.next = np.concatenate(nxt) if nxt else np.zeros((0, 2))
+        self.polygon = polygon
+
+
+def _side(o, tol):
+    return np.where(o > tol, 1, np.where(o < -tol, -1, 0))
+
+
+class VisibilityMap(PreparedMap):
+    def __init__(self, space, components, eps):
+        self.space, self.components, self.eps = space, components, eps
+
+    def _component(self, p):
+        from shapely.geometry import Point
+        pt = Point(p)
+        for comp in self.components:
+            if comp.polygon.distance(pt) <= self.eps:
+                return comp
+        return None
+
+    def _query(self, start, goal) -> PlanResult:
+        name = self.planner_name
+        box = self.space.box
+        for p, bad in ((start, Status.INVALID_START), (goal, Status.INVALID_GOAL)):
+            inside = box[0] - self.eps <= p[0] <= box[2] + self.eps and \
+                box[1] - self.eps <= p[1] <= box[3] + self.eps
+            if not inside or self._component(p) is None:
+                return PlanResult(bad, name)
+        comp = self._component(start)
+        if self._component(goal) is not comp:
+            return PlanResult(Status.NO_PATH, name, info={"reason": "goal in another component"})
+        path, expanded, validated = _lazy_astar(comp, start, goal, self.eps)
+        status = Status.SOLVED if path else Status.NO_PATH
+        return PlanResult(status, name, tuple(path), nodes_expanded=expanded,
+                          info={"edges_validated": validated})
+
+
+def _candidates(comp, u, parent, u_index, eps):
+    """Indices of reflex vertices v such that u->v could be an edge of a shortest path."""
+    xy = comp.xy
+    dx, dy = xy[:, 0] - u[0], xy[:, 1] - u[1]
+    tol = eps * (np.abs(dx) + np.abs(dy) + 1.0)
+
+    def orient(px, py):  # side of point(s) relative to the directed line u->v
+        return _side(dx * (py - u[1]) - dy * (px - u[0]), tol)
+
+    # tangent at v: v's two boundary neighbours do not lie on opposite sides of line u-v
+    sp, sn = orient(comp.prev[:, 0], comp.prev[:, 1]), orient(comp.next[:, 0], comp.next[:, 1])
+    ok = (sp * sn >= 0) & ((dx != 0) | (dy != 0))
+    if u_index is not None:
+        ok[u_index] = False
+        pu, nu = comp.prev[u_index], comp.next[u_index]
+        # tangent at u, and taut: u's obstacle corner lies inside the turn parent->u->v
+        a, b = orient(pu[0], pu[1]), orient(nu[0], nu[1])
+        ok &= a * b >= 0
+        if parent is not None:
+            ix, iy = u[0] - parent[0], u[1] - parent[1]
+            turn = _side(ix * dy - iy * dx, tol)
+            ok &= (turn != 0) & (a * turn >= 0) & (b * turn >= 0)
+            tol_in = eps * (abs(ix) + abs(iy) + 1.0)
+            for w in (pu, nu):
+                ok &= _side(ix * (w[1] - parent[1]) - iy * (w[0] - parent[0]), tol_in) * turn >= 0
+    return np.flatnonzero(ok)
+
+
+def _lazy_astar(comp, start, goal, eps):
+    """Lazy A* over bitangent edges; returns (path, vertices expanded, edges validated)."""
+    xy = comp.xy
+    goal_id = -2
+    heap = [(math.dist(start, goal), 0.0, 0, -1, None)]  # (f, g, tie, node id, parent key)
+    closed: dict = {}                                   # node id -> (point, parent id, g)
+    counter, expanded, validated = 1, 0, 0
+    h = np.hypot(xy[:, 0] - goal[0], xy[:, 1] - goal[1])
+    while heap:
+        f, g, _, node, parent = heapq.heappop(heap)
+        if node in closed:
+            continue
+        point = start if node == -1 else (goal if node == goal_id else tuple(xy[node]))
+        if parent is not None:
+            validated += 1
+            if not comp.edges.segment_inside(closed[parent][0], point):
+                continue
+        closed[node] = (point, parent, g)
+        if node == goal_id:
+            return _unwind(closed, node), expanded, validated
+        expanded += 1
+        parent_point = None if parent is None else closed[parent][0]
+        u_index = None if node == -1 else node
+        if goal_id not in closed:
+            counter += 1
+            gg = g + math.dist(point, goal)
+            heapq.heappush(heap, (gg, gg, counter, goal_id, node))
+        cand = _candidates(comp, point, parent_point, u_index, eps)
+        if cand.size:
+            step = np.hypot(xy[cand, 0] - point[0], xy[cand, 1] - point[1])
+            for v, gv, fv in zip(cand.tolist(), (g + step).tolist(), (g + step + h[cand]).tolist()):
+                if v not in closed:
+                    counter += 1
+                    heapq.heappush(heap, (fv, gv, counter, v, node))
+    return [], expanded, validated
+
+
+def _unwind(closed, node):
+    out = []
+    while node is not None:
+        point, node, _ = closed[node]
+        out.append((float(point[0]), float(point[1])))
+    return out[::-1]
+
+
+class VisibilityPlanner(Planner):
+    """Exact shortest paths on the inflated obstacles (non-convex, touching, with holes)."""
+
+    name = "visibility"
+    capabilities = Capabilities(exact=True, obstacle_model="polygons")
+    defaults = {"inflate": True}
+
+    def _prepare(self, scenario: Scenario) -> VisibilityMap:
+        r = scenario.robot
+        clearance = r.radius + r.margin if self.options["inflate"] else 0.0
+        space = free_space(scenario, clearance)
+        comps = [_Component(c, space.eps) for c in space.components() if not c.is_empty]
+        return VisibilityMap(space, comps, space.eps)

@@ -1,0 +1,172 @@
+"""Turning a parsed scenario document into checked, immutable values (and back)."""
+
+from __future__ import annotations
+
+import math
+
+from .errors import ScenarioError
+from .scenario import (MAX_VERTICES, MovingObstacle, Obstacle, Robot, Scenario, Workspace,
+                       check_structure)
+
+__all__ = ["scenario_from_dict", "scenario_to_dict"]
+
+
+def _point(value, where: str) -> tuple[float, float]:
+    x, y = (float(v) for v in value)
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise ScenarioError(f"{where}: coordinates must be finite, got [{x}, {y}]")
+    return (x, y)
+
+
+def _ring(value, where: str) -> tuple[tuple[float, float], ...]:
+    from shapely.geometry import LinearRing
+
+    pts = [_point(p, f"{where}[{i}]") for i, p in enumerate(value)]
+    while len(pts) > 1 and pts[0] == pts[-1]:
+        pts.pop()  # a closing repeat of the first point is common and harmless
+    if len(set(pts)) < 3:
+        raise ScenarioError(f"{where}: needs at least 3 distinct points, got {len(set(pts))}")
+    ring = LinearRing(pts)
+    if not ring.is_simple:
+        raise ScenarioError(f"{where}: the polygon's edges cross each other (self-intersection)")
+    area2 = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(pts, pts[1:] + pts[:1]))
+    if abs(area2) <= 1e-12 * max(1.0, max(abs(v) for p in pts for v in p)) ** 2:
+        raise ScenarioError(f"{where}: the polygon has zero area")
+    return tuple(pts if area2 > 0 else pts[::-1])  # stored counter-clockwise
+
+
+def _positive(value, where: str, allow_zero: bool) -> float:
+    v = float(value)
+    if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
+        need = "non-negative" if allow_zero else "positive"
+        raise ScenarioError(f"{where}: must be a finite {need} number, got {value!r}")
+    return v
+
+
+def _workspace(d) -> Workspace:
+    lo, hi = _point(d["min"], "workspace.min"), _point(d["max"], "workspace.max")
+    if not (hi[0] > lo[0] and hi[1] > lo[1]):
+        raise ScenarioError(f"workspace: max {list(hi)} must exceed min {list(lo)} in x and y")
+    return Workspace(lo, hi)
+
+
+def _robot(d) -> Robot:
+    return Robot(
+        start=_point(d["start"], "robot.start"),
+        goal=_point(d["goal"], "robot.goal"),
+        radius=_positive(d.get("radius", 0.0), "robot.radius", allow_zero=True),
+        speed=_positive(d.get("speed", 1.0), "robot.speed", allow_zero=False),
+        dt=_positive(d.get("dt", 0.1), "robot.dt", allow_zero=False),
+        margin=_positive(d.get("margin", 0.0), "robot.margin", allow_zero=True),
+    )
+
+
+def _ids(items, prefix: str) -> list[str]:
+    ids = [str(o.get("id", f"{prefix}-{i}")) for i, o in enumerate(items)]
+    seen: set[str] = set()
+    for i, name in enumerate(ids):
+        if name in seen:
+            raise ScenarioError(f"{prefix}s[{i}]: duplicate id {name!r}")
+        seen.add(name)
+    return ids
+
+
+def _obstacle(d, oid: str, i: int) -> Obstacle:
+    where = f"obstacles[{i}] (id {oid!r}).polygon"
+    holes = tuple(_ring(h, f"obstacles[{i}] (id {oid!r}).holes[{k}]")
+                  for k, h in enumerate(d.get("holes", ())))
+    return Obstacle(oid, _ring(d["polygon"], where), holes)
+
+
+def _moving(d, oid: str, i: int, dt: float) -> MovingObstacle:
+    from .circle import min_enclosing_circle
+
+    where = f"moving[{i}] (id {oid!r})"
+    footprint, offset = None, (0.0, 0.0)
+    if ("radius" in d) == ("polygon" in d):
+        raise ScenarioError(f"{where}: give exactly one of 'radius' or 'polygon'")
+    if "polygon" in d:
+        footprint = _ring(d["polygon"], f"{where}.polygon")
+        c = min_enclosing_circle(footprint)
+        radius, offset = c.r, (c.x, c.y)
+    else:
+        radius = _positive(d["radius"], f"{where}.radius", allow_zero=True)
+    if "observed" in d:
+        a, b = (_point(p, f"{where}.observed[{k}]") for k, p in enumerate(d["observed"]))
+        times, positions, extrapolate, form = (-dt, 0.0), (a, b), True, "observed"
+    elif "start" in d:
+        p = _point(d["start"], f"{where}.start")
+        v = _point(d["velocity"], f"{where}.velocity")
+        times, positions, extrapolate = (0.0, dt), (p, (p[0] + v[0], p[1] + v[1])), True
+        form = "velocity"
+    else:
+        rows = [(float(r[0]), _point(r[1:], f"{where}.track[{k}]"))
+                for k, r in enumerate(d["track"])]
+        ts = [t for t, _ in rows]
+        if not all(math.isfinite(t) for t in ts) or any(b <= a for a, b in zip(ts, ts[1:])):
+            raise ScenarioError(f"{where}.track: times must be finite and strictly increasing")
+        times, positions, extrapolate = tuple(ts), tuple(p for _, p in rows), False
+        form = "track"
+    return MovingObstacle(oid, radius, tuple(times), tuple(positions), extrapolate,
+                          footprint, offset, form)
+
+
+def _count_vertices(data) -> int:
+    count = 0
+    for o in data.get("obstacles", ()):
+        count += len(o["polygon"]) + sum(len(h) for h in o.get("holes", ()))
+    for m in data.get("moving", ()):
+        count += len(m.get("polygon", ())) + len(m.get("track", ()))
+    return count
+
+
+def scenario_from_dict(data, source: str = "") -> Scenario:
+    check_structure(data, source)
+    n = _count_vertices(data)
+    if n > MAX_VERTICES:
+        raise ScenarioError(f"{source or 'scenario'}: {n} vertices and samples exceed the "
+                            f"limit of {MAX_VERTICES}; simplify the map first")
+    try:
+        robot = _robot(data["robot"])
+        statics = data.get("obstacles", [])
+        moving = data.get("moving", [])
+        return Scenario(
+            workspace=_workspace(data["workspace"]),
+            robot=robot,
+            obstacles=tuple(_obstacle(o, oid, i)
+                            for i, (o, oid) in enumerate(zip(statics, _ids(statics, "obstacle")))),
+            moving=tuple(_moving(m, oid, i, robot.dt)
+                         for i, (m, oid) in enumerate(zip(moving, _ids(moving, "moving")))),
+            name=str(data.get("name", "scenario")),
+            source=source,
+        )
+    except ScenarioError as e:
+        raise ScenarioError(f"{source}: {e}" if source else str(e)) from None
+
+
+def scenario_to_dict(s: Scenario) -> dict:
+    def pts(seq):
+        return [list(p) for p in seq]
+
+    out = {
+        "name": s.name,
+        "workspace": {"min": list(s.workspace.min), "max": list(s.workspace.max)},
+        "robot": {"start": list(s.robot.start), "goal": list(s.robot.goal),
+                  "radius": s.robot.radius, "speed": s.robot.speed, "dt": s.robot.dt,
+                  "margin": s.robot.margin},
+        "obstacles": [{"id": o.id, "polygon": pts(o.polygon),
+                       **({"holes": [pts(h) for h in o.holes]} if o.holes else {})}
+                      for o in s.obstacles],
+        "moving": [],
+    }
+    for m in s.moving:
+        shape = ({"polygon": pts(m.footprint)} if m.footprint else {"radius": m.radius})
+        if m.form == "track":
+            motion = {"track": [[t, *p] for t, p in zip(m.times, m.positions)]}
+        elif m.form == "observed":
+            motion = {"observed": pts(m.positions)}
+        else:
+            (x0, y0), (x1, y1) = m.positions
+            motion = {"start": [x0, y0], "velocity": [x1 - x0, y1 - y0]}
+        out["moving"].append({"id": m.id, **shape, **motion})
+    return out
