@@ -34,7 +34,7 @@ from shapely.geometry import Point, Polygon
 R_MIN, R_MAX = 0.6, 1.0  # outer radius of an obstacle: same size for every N
 GAP = 0.05  # minimum distance between two obstacles, and to start/goal
 CORRIDOR_FRACTION = 0.8  # share of obstacles placed around the start-goal line
-CELL_AREA = 9.0  # corridor area reserved per corridor obstacle (sets its width)
+CELL_AREA = 6.0  # corridor area reserved per corridor obstacle (sets its width)
 BOX_MARGIN = R_MAX + 1.0  # obstacle centres keep this far from the box edges
 ENDPOINT_INSET = 1.5  # start/goal distance from the left/right box edges
 MAX_TRIES_PER_POLYGON = 400

@@ -97,5 +97,5 @@ class Scenario:
 def check_structure(data, source: str) -> None:
     errors = structure_errors(data)
     if errors:
-        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
-        raise ScenarioError(f"{source or 'scenario'}: {errors[0]}{more}")
+        more = f" (and {len(errors) - 3} more)" if len(errors) > 3 else ""
+        raise ScenarioError(f"{source or 'scenario'}: {'; '.join(errors[:3])}{more}")

@@ -1,0 +1,107 @@
+"""The command line, thin over the API.
+
+Exit codes: 0 a path was found, 1 planning failed (no path, invalid start or goal),
+2 the input was malformed (the message names what and where), 3 an internal error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from .errors import BitangentError
+
+__all__ = ["main"]
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+def _planner_options(pairs: list[str]) -> dict:
+    """`--option key=value` pairs; values are read as JSON where they parse, else strings."""
+    out = {}
+    for pair in pairs or []:
+        key, sep, value = pair.partition("=")
+        if not sep or not key:
+            raise BitangentError(f"--option expects key=value, got {pair!r}")
+        try:
+            out[key] = json.loads(value)
+        except json.JSONDecodeError:
+            out[key] = value
+    return out
+
+
+def _summary(result) -> str:
+    if not result.path:
+        return f"{result.planner}: {result.status.value} ({result.cpu_seconds * 1e3:.2f} ms)"
+    return (f"{result.planner}: {result.status.value}, length {result.length:.4f}, "
+            f"{len(result.path)} waypoints, {result.nodes_expanded} nodes, "
+            f"{result.cpu_seconds * 1e3:.2f} ms")
+
+
+def cmd_plan(args) -> int:
+    from . import load, plan
+    from .plotting import compare_figure
+
+    scenario = load(args.scenario)
+    result = plan(scenario, planner=args.planner, **_planner_options(args.option))
+    if args.json:
+        print(json.dumps(result.to_json()))
+    else:
+        print(_summary(result))
+        if result.path:
+            print("path:", " -> ".join(f"({x:.3f}, {y:.3f})" for x, y in result.path))
+    if args.plot:
+        compare_figure(scenario, [result], args.plot, tree=args.tree)
+        if not args.json:
+            print(f"picture: {args.plot}")
+    return EXIT_OK if result.path else EXIT_FAILED
+
+
+def cmd_demo(args) -> int:
+    from .demo import run_demo
+
+    return run_demo(args.out, quiet=args.json)
+
+
+def _parser() -> argparse.ArgumentParser:
+    from .planners import PLANNERS
+
+    parser = argparse.ArgumentParser(
+        prog="bitangent", description="Tangent-based path planning among polygon obstacles.")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("plan", help="plan a path around a scenario's static obstacles")
+    p.add_argument("scenario", help="scenario file (.json, .yaml)")
+    p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    p.add_argument("--plot", metavar="PNG", help="draw the workspace and the path")
+    p.add_argument("--tree", action="store_true", help="with --plot, draw the explored tree")
+    p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
+                   help="planner option, e.g. -o tangent_rule=paper_perpendicular")
+    p.set_defaults(func=cmd_plan)
+
+    d = sub.add_parser("demo", help="plan a built-in scenario with every planner and draw it")
+    d.add_argument("--out", default="bitangent_demo", help="folder for the pictures")
+    d.add_argument("--json", action="store_true", help="print the results as JSON")
+    d.set_defaults(func=cmd_demo)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except BitangentError as e:
+        print(f"bitangent: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        return 130
+    except Exception as e:  # a bug: say so plainly rather than dump a traceback on users
+        print(f"bitangent: internal error ({type(e).__name__}: {e}); "
+              "please report it with the input file", file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+if __name__ == "__main__":
+    sys.exit(main())
