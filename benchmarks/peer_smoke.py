@@ -29,6 +29,7 @@ def parse_args(argv=None):
     parser.add_argument("--peers", nargs="+", default=list(PEER_MODULES))
     parser.add_argument("--ompl-time", type=float, default=0.5, help="RRT*/PRM* budget in seconds")
     parser.add_argument("--rtol", type=float, default=1e-9)
+    parser.add_argument("--repeats", type=int, default=1, help="keep the fastest of R runs (exact peers)")
     return parser.parse_args(argv)
 
 
@@ -40,9 +41,19 @@ def report_unavailable(names):
     return [n for n in names if n in usable]
 
 
-def run_scene(n, seed, names, ompl_time, rtol):
+def fastest_of(repeats, name, *scene, **kw):
+    """Min over repeats of prepare and query separately: the least-disturbed run
+    on a shared 2-core machine.  OMPL runs a fixed budget, so once is enough."""
+    runs = [run_peer(name, *scene, **kw) for _ in range(1 if name.startswith("ompl") else repeats)]
+    best = runs[0]
+    best.prepare_s = min(r.prepare_s for r in runs)
+    best.query_s = min(r.query_s for r in runs)
+    return best
+
+
+def run_scene(n, seed, names, ompl_time, rtol, repeats):
     box, holes, start, goal = random_scene(n, seed)
-    results = [run_peer(name, box, holes, start, goal, time_limit=ompl_time, seed=seed) for name in names]
+    results = [fastest_of(repeats, name, box, holes, start, goal, time_limit=ompl_time, seed=seed) for name in names]
     exact = [r.length for r in results if r.name in EXACT_PEERS and r.error is None]
     best = min(exact, default=math.inf)
     failures = []
@@ -65,7 +76,7 @@ def main(argv=None) -> int:
     failures = []
     for n in args.sizes:
         for seed in args.seeds:
-            failures += run_scene(n, seed, names, args.ompl_time, args.rtol)
+            failures += run_scene(n, seed, names, args.ompl_time, args.rtol, args.repeats)
     for line in failures:
         print("FAIL", line)
     return 1 if failures else 0

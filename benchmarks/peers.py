@@ -260,7 +260,9 @@ def _ompl_planner(box, holes, start, goal, planner_name, time_limit, seed):
 
     ou.setLogLevel(ou.LogLevel.LOG_WARN)  # RRT*/PRM* log progress at INFO
     if seed is not None and "ompl_seeded" not in _warmed_up:
-        ou.RNG.setSeed(int(seed))  # only honoured before OMPL creates its first RNG
+        # Only honoured before OMPL creates its first RNG, i.e. once per process;
+        # OMPL rejects 0 (and would warn and use 1), so map 0 to 1 ourselves.
+        ou.RNG.setSeed(int(seed) or 1)
         _warmed_up.add("ompl_seeded")
     xmin, ymin, xmax, ymax = map(float, box)
     obstacles = eroded_obstacle_union(holes, 1e-9 * math.hypot(xmax - xmin, ymax - ymin))

@@ -131,10 +131,16 @@ class Mover:
 
 
 def _as_path(path) -> np.ndarray:
+    """The polyline without legs shorter than EPS, which add no motion but break timing."""
     pts = _frozen(path, (2,), "path")
-    keep = np.ones(len(pts), dtype=bool)
-    keep[1:] = np.any(np.diff(pts, axis=0) != 0, axis=1)  # repeated waypoints add no motion
-    return pts[keep]
+    eps = REL_EPS * float(np.linalg.norm(np.ptp(pts, axis=0)))
+    kept = [pts[0]]
+    for p in pts[1:]:
+        if np.linalg.norm(p - kept[-1]) > eps:
+            kept.append(p)
+    if len(kept) > 1:
+        kept[-1] = pts[-1]  # keep the goal exact
+    return np.array(kept)
 
 
 def arc_lengths(path: np.ndarray) -> np.ndarray:
@@ -170,6 +176,8 @@ class Trajectory:
             raise ValueError(f"delay must be finite and >= 0, got {delay}")
         pts = _as_path(path)
         times = delay + arc_lengths(pts) / speed
+        keep = np.append(np.diff(times) > 0, True)  # a leg too short to change a float time
+        times, pts = times[keep], pts[keep]
         if delay > 0:
             times, pts = np.concatenate([[0.0], times]), np.vstack([pts[:1], pts])
         return cls(times, pts)

@@ -22,10 +22,11 @@ MITRE_LIMIT = 2.0
 def inflated_obstacle(obstacle, clearance: float):
     """The obstacle grown by `clearance`: the tightest of the conservative models.
 
-    Every model here contains the exact grown shape (obstacle plus disc): the mitre offset of
+    Each model here contains the exact grown shape (obstacle plus disc): the mitre offset of
     the polygon, the mitre offset of its hull (what PST plans on) and the 64-gon around its
-    grown enclosing circle (what VCT plans on). Their intersection contains it too, and lies
-    inside each heuristic's model, so no heuristic path can be shorter than the exact one.
+    grown enclosing circle (what VCT plans on by default). Their intersection contains it too
+    and lies inside each heuristic's model, so no heuristic path can be shorter than the
+    exact one; where the circle cuts a mitre spike, the exact path is shorter than PST's.
     """
     from shapely.geometry import Polygon
 
@@ -83,11 +84,24 @@ def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
     return FreeSpace(region, blocked, bounds, eps)
 
 
-def rings_of(polygon) -> list[np.ndarray]:
+def _drop_repeats(ring: np.ndarray, eps: float) -> np.ndarray:
+    """Remove vertices within eps of their predecessor: GEOS can leave near-duplicates, and a
+    duplicate would hide the corner's true neighbours from the tangent tests."""
+    keep = [ring[0]]
+    for v in ring[1:]:
+        if np.hypot(*(v - keep[-1])) > eps:
+            keep.append(v)
+    while len(keep) > 1 and np.hypot(*(keep[0] - keep[-1])) <= eps:
+        keep.pop()
+    return np.array(keep)
+
+
+def rings_of(polygon, eps: float = 0.0) -> list[np.ndarray]:
     """A polygon's rings as (n, 2) arrays, oriented so that the polygon lies on their left."""
     from shapely.geometry.polygon import orient
 
     p = orient(polygon, sign=1.0)  # exterior CCW, interiors CW
     rings = [np.asarray(p.exterior.coords)[:-1]]
     rings += [np.asarray(r.coords)[:-1] for r in p.interiors]
+    rings = [_drop_repeats(r, eps) for r in rings if len(r)]
     return [r for r in rings if len(r) >= 3]

@@ -222,7 +222,8 @@ def _timed_path(nodes: np.ndarray, grid: _Grid, pts: np.ndarray, speed: float) -
     v = np.diff(nodes)
     keep = np.ones(len(nodes), dtype=bool)
     keep[1:-1] = v[1:] != v[:-1]  # only where the speed changes
-    t, s = t[keep], np.minimum(nodes[keep] * grid.h, cum[-1])
+    t, s = t[keep], nodes[keep] * grid.h
+    s[-1] = cum[-1]  # the goal exactly, whatever the rounding of cells * h
     corners = cum[1:-1]
     i = np.searchsorted(s, corners, side="left")
     cut = s[i] > corners

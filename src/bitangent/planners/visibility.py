@@ -25,7 +25,7 @@ class _Component:
     """One connected piece of free space: its edges and its reflex vertices."""
 
     def __init__(self, polygon, eps: float):
-        rings = rings_of(polygon)
+        rings = rings_of(polygon, eps)
         self.edges = EdgeSet(rings, eps)
         pts, prev, nxt = [], [], []
         for r in rings:

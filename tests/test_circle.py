@@ -1,0 +1,102 @@
+"""Spec §10.2: Welzl's circle = brute force = shapely's radius; seed-independent; encloses all."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given
+from hypothesis import strategies as st
+from shapely.geometry import MultiPoint
+
+from bitangent.circle import Circle, brute_force_circle, min_enclosing_circle
+from bitangent.hull import chan_hull
+
+REL = 1e-9
+
+
+def _close(a: float, b: float, scale: float) -> bool:
+    return abs(a - b) <= REL * max(scale, 1.0)
+
+
+def _assert_encloses(circle: Circle, pts, scale: float) -> None:
+    for p in pts:
+        assert math.hypot(p[0] - circle.x, p[1] - circle.y) <= circle.r + REL * scale, p
+
+
+def _sets(count: int, n_max: int):
+    rng = np.random.default_rng(7)
+    for k in range(count):
+        n = int(rng.integers(1, n_max + 1))
+        if k % 3 == 0:
+            pts = rng.integers(-5, 6, (n, 2)).astype(float)  # duplicates, collinear
+        else:
+            pts = rng.uniform(-50, 50, (n, 2))
+        yield pts
+
+
+def test_welzl_equals_brute_force_and_shapely_for_small_sets():
+    for pts in _sets(400, 10):
+        scale = float(np.abs(pts).max()) or 1.0
+        welzl, brute = min_enclosing_circle(pts), brute_force_circle(pts)
+        assert _close(welzl.r, brute.r, scale), (pts.tolist(), welzl, brute)
+        assert _close(welzl.x, brute.x, scale) and _close(welzl.y, brute.y, scale)
+        assert _close(welzl.r, shapely.minimum_bounding_radius(MultiPoint(pts)), scale)
+        _assert_encloses(welzl, pts, scale)
+
+
+def test_welzl_matches_shapely_for_larger_sets_and_encloses_every_point():
+    for pts in _sets(100, 300):
+        scale = float(np.abs(pts).max()) or 1.0
+        c = min_enclosing_circle(pts)
+        assert _close(c.r, shapely.minimum_bounding_radius(MultiPoint(pts)), scale), pts.tolist()
+        _assert_encloses(c, pts, scale)
+
+
+def test_result_does_not_depend_on_the_permutation_seed():
+    rng = np.random.default_rng(3)
+    for _ in range(30):
+        pts = rng.uniform(-10, 10, (int(rng.integers(2, 40)), 2))
+        ref = min_enclosing_circle(pts, np.random.default_rng(0))
+        for seed in (1, 2, 99, 12345):
+            c = min_enclosing_circle(pts, np.random.default_rng(seed))
+            assert all(_close(u, v, 10.0) for u, v in zip(c, ref)), (seed, c, ref)
+
+
+def test_mec_of_the_hull_equals_mec_of_all_points():
+    rng = np.random.default_rng(11)
+    for _ in range(50):
+        pts = rng.uniform(-10, 10, (int(rng.integers(3, 60)), 2))
+        a, b = min_enclosing_circle(pts), min_enclosing_circle(chan_hull(pts))
+        assert all(_close(u, v, 10.0) for u, v in zip(a, b))
+
+
+@pytest.mark.parametrize("pts, expected", [
+    ([(2, 3)], (2, 3, 0)),
+    ([(0, 0), (4, 0)], (2, 0, 2)),
+    ([(0, 0), (4, 0), (0, 3)], (2, 1.5, 2.5)),                   # right triangle: hypotenuse
+    ([(0, 0), (1, 1), (2, 2), (3, 3)], (1.5, 1.5, 1.5 * math.sqrt(2))),  # collinear
+    ([(0, 0), (0, 0), (2, 0), (2, 0)], (1, 0, 1)),                # duplicates
+    ([(-1, 0), (1, 0), (0, 0.1)], (0, 0, 1)),                     # obtuse: diameter circle
+    ([(1, 0), (-0.5, math.sqrt(3) / 2), (-0.5, -math.sqrt(3) / 2)], (0, 0, 1)),  # equilateral
+])
+def test_known_circles(pts, expected):
+    c = min_enclosing_circle(pts)
+    assert c == pytest.approx(expected, abs=1e-12)
+    assert brute_force_circle(pts) == pytest.approx(expected, abs=1e-12)
+
+
+def test_empty_input_is_refused():
+    with pytest.raises(ValueError):
+        min_enclosing_circle([])
+
+
+@given(st.lists(st.tuples(st.floats(-1e3, 1e3), st.floats(-1e3, 1e3)), min_size=1, max_size=40))
+def test_property_encloses_and_matches_shapely(points):
+    c = min_enclosing_circle(points)
+    scale = max(max(abs(v) for p in points for v in p), 1.0)
+    _assert_encloses(c, points, scale)
+    ref = shapely.minimum_bounding_radius(MultiPoint(points))
+    assert abs(c.r - ref) <= 1e-9 * scale
