@@ -118,7 +118,8 @@ def point_free_space(scenario):
 
 # -- random scenes -------------------------------------------------------------------------
 
-def random_convex(rng, centre, radius, n=None):
+def random_star(rng, centre, radius, n=None):
+    """A star-shaped (often non-convex) polygon around `centre`."""
     n = n or int(rng.integers(3, 8))
     angles = np.sort(rng.uniform(0, 2 * math.pi, n))
     rad = radius * rng.uniform(0.5, 1.0, n)
@@ -127,18 +128,22 @@ def random_convex(rng, centre, radius, n=None):
 
 def random_disjoint_scene(rng, n_obstacles, radius=0.0, start=(0.0, 0.0), goal=(20.0, 0.0),
                           gap=0.05):
-    """Up to n disjoint random convex obstacles around the start-goal line, S and G free."""
+    """Up to n disjoint random star-shaped obstacles near the start-goal line.
+
+    S and G keep `radius` + `gap` from every obstacle's convex hull, so that they are valid
+    for every planner's model.
+    """
     placed = []
     clear = radius + gap
     for _ in range(200 * max(n_obstacles, 1)):
         if len(placed) >= n_obstacles:
             break
         c = (rng.uniform(2, 18), rng.uniform(-4, 4))
-        poly = random_convex(rng, c, rng.uniform(1.0, 3.5))
+        poly = random_star(rng, c, rng.uniform(1.0, 3.5))
         shape = Polygon(poly)
         if not shape.is_valid or shape.area < 0.2:
             continue
-        if any(shape.distance(Point(p)) <= clear for p in (start, goal)):
+        if any(shape.convex_hull.distance(Point(p)) <= clear for p in (start, goal)):
             continue
         if any(shape.distance(q) <= gap for q in placed):
             continue

@@ -19,6 +19,8 @@ __all__ = [
     "cross",
     "signed_distance",
     "segment_enters_convex",
+    "convex_halfplanes",
+    "segment_enters_halfplanes",
     "point_in_convex",
     "swing_angle",
     "angular_tangents",
@@ -37,25 +39,39 @@ def signed_distance(p, g, v) -> float:
     return cross(dx, dy, v[0] - p[0], v[1] - p[1]) / math.hypot(dx, dy)
 
 
+def convex_halfplanes(polygon) -> tuple[tuple[float, float, float], ...]:
+    """Each edge of a CCW convex polygon as (a, b, c): a*x + b*y + c is the signed distance
+    inside that edge (unit normal), so the interior is where all are positive."""
+    n = len(polygon)
+    out = []
+    for i in range(n):
+        ax, ay = polygon[i]
+        bx, by = polygon[(i + 1) % n]
+        length = math.hypot(bx - ax, by - ay)
+        a, b = -(by - ay) / length, (bx - ax) / length
+        out.append((a, b, -(a * ax + b * ay)))
+    return tuple(out)
+
+
 def segment_enters_convex(p, q, polygon, eps: float = 1e-9) -> float | None:
     """First-hit parameter t_in if the open segment p->q meets the polygon's interior, else None.
 
     Cyrus–Beck clipping against the CCW half-planes; grazing a vertex or running along an edge
     is not entering.
     """
+    return segment_enters_halfplanes(p, q, convex_halfplanes(polygon), eps)
+
+
+def segment_enters_halfplanes(p, q, halfplanes, eps: float = 1e-9) -> float | None:
+    """`segment_enters_convex` on precomputed `convex_halfplanes`."""
     dx, dy = q[0] - p[0], q[1] - p[1]
     length = math.hypot(dx, dy)
     if length == 0.0:
         return None
     t_in, t_out = 0.0, 1.0
-    n = len(polygon)
-    for i in range(n):
-        ax, ay = polygon[i]
-        bx, by = polygon[(i + 1) % n]
-        ex, ey = bx - ax, by - ay
-        elen = math.hypot(ex, ey)
-        num = cross(ex, ey, p[0] - ax, p[1] - ay) / elen   # signed distance of p inside edge i
-        den = cross(ex, ey, dx, dy) / elen                 # its rate along the segment
+    for a, b, c in halfplanes:
+        num = a * p[0] + b * p[1] + c   # signed distance of p inside this edge
+        den = a * dx + b * dy           # its rate along the segment
         if den == 0.0:  # parallel to this edge: inside it throughout, or never
             if num <= eps:
                 return None
@@ -67,8 +83,9 @@ def segment_enters_convex(p, q, polygon, eps: float = 1e-9) -> float | None:
             t_out = min(t_out, t0)
         if t_out - t_in <= eps / length:
             return None
-    mx, my = p[0] + dx * (t_in + t_out) / 2, p[1] + dy * (t_in + t_out) / 2
-    if not point_in_convex((mx, my), polygon, eps):
+    tm = (t_in + t_out) / 2
+    mx, my = p[0] + dx * tm, p[1] + dy * tm
+    if any(a * mx + b * my + c <= eps for a, b, c in halfplanes):
         return None
     return t_in
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .circle import Circle, min_enclosing_circle
-from .hull import chan_hull
+from .hull import chan_hull, monotone_chain
 from .scenario import Obstacle
 
 __all__ = ["ObstacleRecord", "prepare_obstacle", "inflate_convex", "regular_ngon"]
@@ -51,7 +51,7 @@ def inflate_convex(hull: Polygon, distance: float) -> Polygon:
     from shapely.geometry import Polygon as ShapelyPolygon
 
     grown = ShapelyPolygon(hull).buffer(distance, join_style="mitre", mitre_limit=MITRE_LIMIT)
-    return _as_tuple(chan_hull(np.asarray(grown.exterior.coords)[:-1]))
+    return _as_tuple(monotone_chain(np.asarray(grown.exterior.coords)[:-1]))
 
 
 def regular_ngon(circle: Circle, sides: int) -> Polygon:

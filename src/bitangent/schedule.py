@@ -111,17 +111,21 @@ def plan_delay(path, speed: float, robot_radius: float, movers: Sequence[Mover],
     """
     pts = check_inputs(path, speed, robot_radius, d_max, "d_max")
     tol = scene_tolerance(pts, movers)
-    best_gap, best_d = -math.inf, 0
+    seen = []
     for delays in _delay_chunks(int(d_max)):
-        gaps = delay_gaps(pts, speed, robot_radius, movers, delays)
-        for d in delays[gaps >= margin - tol * (1 + TIE_SLACK)]:
+        seen.append(delay_gaps(pts, speed, robot_radius, movers, delays))
+        for d in delays[seen[-1] >= margin - tol * (1 + TIE_SLACK)]:
             traj = Trajectory.along(pts, speed, int(d))
             if not conflicts(traj, movers, robot_radius, margin):
                 return verified("arrived", "delay", int(d), traj, movers, robot_radius)
-        if gaps.max() > best_gap:
-            best_gap, best_d = gaps.max(), int(delays[np.argmax(gaps)])
+    best_d = _least_bad(np.concatenate(seen), tol)
     traj = Trajectory.along(pts, speed, best_d)
     return verified("no_safe_schedule", "delay", best_d, traj, movers, robot_radius)
+
+
+def _least_bad(gaps: np.ndarray, tol: float) -> int:
+    """The delay with the largest clearance; among near-ties (rounding), the earliest."""
+    return int(np.flatnonzero(gaps >= gaps.max() - tol)[0])
 
 
 def _plan_delay_bruteforce(path, speed: float, robot_radius: float, movers: Sequence[Mover],
@@ -135,7 +139,7 @@ def _plan_delay_bruteforce(path, speed: float, robot_radius: float, movers: Sequ
         gaps.append(clearance(traj, movers, robot_radius).min_gap)
         if not gaps[-1] < margin - tol:
             return verified("arrived", "delay", d, traj, movers, robot_radius)
-    best_d = int(np.argmax(gaps))
+    best_d = _least_bad(np.array(gaps), tol)
     return verified("no_safe_schedule", "delay", best_d, Trajectory.along(pts, speed, best_d),
                     movers, robot_radius)
 

@@ -11,8 +11,8 @@ import math
 
 import numpy as np
 
-from ..geometry import (angular_tangents, perpendicular_tangents, segment_enters_convex,
-                        swing_angle)
+from ..geometry import (angular_tangents, convex_halfplanes, perpendicular_tangents,
+                        point_in_convex, segment_enters_halfplanes, swing_angle)
 
 __all__ = ["TangentMap"]
 
@@ -25,13 +25,14 @@ class TangentMap:
 
     def __init__(self, polygons, circles, box, options: dict, eps: float):
         self.polygons = [tuple(p) for p in polygons]
+        self.halfplanes = [convex_halfplanes(p) for p in self.polygons]
         self.circles = list(circles)
         self.box = box  # (xmin, ymin, xmax, ymax) the robot centre must stay in
         self.opt = options
         self.eps = eps
         self._cx = np.array([c.x for c in circles], dtype=float)
         self._cy = np.array([c.y for c in circles], dtype=float)
-        self._cr = np.array([c.r for c in circles], dtype=float)
+        self._cr = np.array([c.r for c in circles], dtype=float) + eps
         self.repairs = 0  # paper-rule tangents that had to be repaired (§4.5)
 
     # -- blocking (§4.3, §4.4) -------------------------------------------------------------
@@ -43,7 +44,7 @@ class TangentMap:
             out = []
             for i, c in enumerate(self.circles):
                 t = 0.0 if ll == 0 else min(1.0, max(0.0, ((c.x - p[0]) * dx + (c.y - p[1]) * dy) / ll))
-                if math.hypot(p[0] + t * dx - c.x, p[1] + t * dy - c.y) < c.r:
+                if math.hypot(p[0] + t * dx - c.x, p[1] + t * dy - c.y) < c.r + self.eps:
                     out.append(i)
             return out
         t = np.clip(((self._cx - p[0]) * dx + (self._cy - p[1]) * dy) / (ll or 1.0), 0.0, 1.0)
@@ -54,7 +55,7 @@ class TangentMap:
         """(t_in, index) for every polygon whose interior the segment p->q enters."""
         hits = []
         for i in self._broad(p, q):
-            t = segment_enters_convex(p, q, self.polygons[i], self.eps)
+            t = segment_enters_halfplanes(p, q, self.halfplanes[i], self.eps)
             if t is not None:
                 hits.append((t, i))
         return hits
@@ -71,6 +72,10 @@ class TangentMap:
 
     def is_free(self, p: Point, q: Point) -> bool:
         return not self.blockers(p, q)
+
+    def inside_any(self, v: Point) -> bool:
+        """v strictly inside some polygon (touching a boundary is allowed)."""
+        return any(point_in_convex(v, self.polygons[i], self.eps) for i in self._broad(v, v))
 
     def in_box(self, v: Point) -> bool:
         e = self.eps

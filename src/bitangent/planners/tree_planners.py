@@ -10,7 +10,6 @@ from __future__ import annotations
 import numpy as np
 
 from ..circle import Circle, min_enclosing_circle
-from ..geometry import point_in_convex
 from ..obstacles import prepare_obstacle
 from ..scenario import Scenario
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
@@ -44,9 +43,7 @@ class TreeMap(PreparedMap):
         self.tmap, self.opt, self.records, self.scenario = tmap, options, records, scenario
 
     def _invalid(self, p) -> bool:
-        if not self.tmap.in_box(p):
-            return True
-        return any(point_in_convex(p, poly, self.tmap.eps) for poly in self.tmap.polygons)
+        return not self.tmap.in_box(p) or self.tmap.inside_any(p)
 
     def _query(self, start, goal) -> PlanResult:
         name = self.planner_name

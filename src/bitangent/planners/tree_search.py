@@ -125,14 +125,16 @@ def _exhaustive(tmap, start, goal, budget, max_depth) -> SearchOutcome:
 
 
 def shortcut(tmap, path: list[Point]) -> list[Point]:
-    """String-pulling (errata E5): jump to the farthest waypoint in sight, until none drops."""
-    if len(path) <= 2:
-        return list(path)
-    out, i = [path[0]], 0
-    while i < len(path) - 1:
-        j = len(path) - 1
-        while j > i + 1 and not tmap.is_free(path[i], path[j]):
-            j -= 1
-        out.append(path[j])
-        i = j
-    return out if len(out) == len(path) else shortcut(tmap, out)
+    """String-pulling (errata E5): drop a waypoint whose neighbours see each other; repeat
+    until none can go."""
+    out = list(path)
+    dropped = True
+    while dropped and len(out) > 2:
+        dropped, i = False, 1
+        while i < len(out) - 1:
+            if tmap.is_free(out[i - 1], out[i + 1]):
+                del out[i]
+                dropped = True
+            else:
+                i += 1
+    return out
