@@ -121,7 +121,8 @@ def point_free_space(scenario):
 def random_star(rng, centre, radius, n=None):
     """A star-shaped (often non-convex) polygon around `centre`."""
     n = n or int(rng.integers(3, 8))
-    angles = np.sort(rng.uniform(0, 2 * math.pi, n))
+    # evenly spread angles with jitter: consecutive gaps stay below pi, so the ring is simple
+    angles = (np.arange(n) + rng.uniform(-0.2, 0.2, n)) * 2 * math.pi / n
     rad = radius * rng.uniform(0.5, 1.0, n)
     return [(centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)) for a, r in zip(angles, rad)]
 

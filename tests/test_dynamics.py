@@ -90,7 +90,7 @@ def test_vertical_path_crossed_by_a_horizontal_walker():
     walker = Mover.linear("w", 1.0, p0=(-5.0, 10.0), velocity=(1.0, 0.0))  # both at (5, 10) at t=10
     c = clearance(traj, [walker], robot_radius=1.0)
     assert (c.min_gap, c.time, c.mover_id) == (pytest.approx(-2.0), pytest.approx(10.0), "w")
-    late = Mover.linear("w", 1.0, p0=(-30.0, 10.0), velocity=(1.0, 0.0))  # at x=5 at t=35, robot gone
+    late = Mover.linear("w", 1.0, p0=(-30.0, 10.0), velocity=(1.0, 0.0))  # x=5 at t=35: too late
     assert clearance(traj, [late], 1.0).min_gap == pytest.approx(math.hypot(15.0, 10.0) - 2.0)
 
 
@@ -145,11 +145,13 @@ def movers(draw):
 
 
 # no 'explain' phase: it imports libcst, whose DeprecationWarning filterwarnings=error turns fatal
-@settings(max_examples=150, deadline=None, phases=[Phase.explicit, Phase.reuse, Phase.generate, Phase.shrink])
+@settings(max_examples=150, deadline=None,
+          phases=[Phase.explicit, Phase.reuse, Phase.generate, Phase.shrink])
 @given(path=st.lists(point, min_size=2, max_size=5), speed=st.floats(0.5, 4.0),
        delay=st.integers(0, 10), people=st.lists(movers(), min_size=1, max_size=3))
 def test_exact_clearance_is_below_and_close_to_fine_sampling(path, speed, delay, people):
-    people = [Mover(f"m{i}", m.radius, m.times, m.positions, m.extrapolate) for i, m in enumerate(people)]
+    people = [Mover(f"m{i}", m.radius, m.times, m.positions, m.extrapolate)
+              for i, m in enumerate(people)]
     traj = Trajectory.along(path, speed, delay)
     t1 = max(traj.arrival, 1.0)
     exact = clearance(traj, people, 1.0, 0.0, t1)

@@ -5,7 +5,7 @@ import time
 import numpy as np
 import pytest
 
-from bitangent.dynamics import Mover, Trajectory, clearance, conflicts
+from bitangent.dynamics import Mover, Trajectory, clearance, conflicts, scene_tolerance
 from bitangent.paper_delay import plan_paper
 from bitangent.schedule import _plan_delay_bruteforce, plan_delay, plan_wait
 
@@ -21,7 +21,8 @@ def small_case(rng):
         target = path[rng.integers(len(path))] + rng.normal(0, 5, 2)
         v = rng.normal(0, 1.5, 2)
         if rng.random() < 0.6:
-            movers.append(Mover.linear(f"m{j}", rng.uniform(0.5, 3), target - v * rng.uniform(0, 40), v))
+            p0 = target - v * rng.uniform(0, 40)
+            movers.append(Mover.linear(f"m{j}", rng.uniform(0.5, 3), p0, v))
         else:
             times = np.cumsum(rng.uniform(1, 8, rng.integers(2, 6)))
             positions = target + np.cumsum(rng.normal(0, 6, (len(times), 2)), axis=0)
@@ -39,7 +40,8 @@ def paper_scene(rng, n_people=6):
         crossing = s + (g - s) * rng.uniform(0.1, 0.9)
         heading = rng.uniform(0, 2 * np.pi)
         v = rng.uniform(2, 6) * np.array([np.cos(heading), np.sin(heading)])
-        movers.append(Mover.linear(f"p{j}", 10.0, crossing - v * rng.uniform(0.2, 1.2) * free_time, v))
+        p0 = crossing - v * rng.uniform(0.2, 1.2) * free_time
+        movers.append(Mover.linear(f"p{j}", 10.0, p0, v))
     return path, movers
 
 
@@ -184,7 +186,8 @@ def test_paper_results_are_verified_exactly():
         for check in ("paper", "paper_fixed"):
             r = plan_paper(path, 4.0, 10.0, movers, dyn_check=check)
             exact = clearance(r.trajectory, movers, 10.0)
-            assert r.min_clearance == exact.min_gap and r.collided == (exact.min_gap < -1e-6)
+            tol = scene_tolerance(path, movers)
+            assert r.min_clearance == exact.min_gap and r.collided == (exact.min_gap < -tol)
             assert r.trajectory.times[0] == 0.0 and r.arrival_time >= r.delay_steps
 
 

@@ -61,9 +61,11 @@ class Mover:
         _check_times(times, f"Mover {self.id!r}: times")
         positions = _frozen(self.positions, (2,), f"Mover {self.id!r}: positions")
         if len(positions) != len(times):
-            raise ValueError(f"Mover {self.id!r}: {len(times)} times but {len(positions)} positions")
+            raise ValueError(f"Mover {self.id!r}: {len(times)} times "
+                             f"but {len(positions)} positions")
         if not (math.isfinite(self.radius) and self.radius >= 0):
-            raise ValueError(f"Mover {self.id!r}: radius must be finite and >= 0, got {self.radius}")
+            raise ValueError(f"Mover {self.id!r}: radius must be finite and >= 0, "
+                             f"got {self.radius}")
         object.__setattr__(self, "times", times)
         object.__setattr__(self, "positions", positions)
 
@@ -125,7 +127,8 @@ class Mover:
         if len(self.times) < 2:
             v = np.zeros(t.shape + (2,))
         else:
-            piece = np.clip(np.searchsorted(self.times, t, side="right") - 1, 0, len(self.times) - 2)
+            piece = np.searchsorted(self.times, t, side="right") - 1
+            piece = np.clip(piece, 0, len(self.times) - 2)
             v = self._piece_velocities()[piece]
         return np.where(self.present(t)[..., None], v, np.nan)
 
@@ -214,7 +217,8 @@ class Clearance:
 
 def scene_tolerance(points, movers: Sequence[Mover]) -> float:
     """EPS of spec §0: 1e-9 times the diagonal of everything the scene's positions span."""
-    pts = np.vstack([np.asarray(points, dtype=float).reshape(-1, 2)] + [m.positions for m in movers])
+    own = np.asarray(points, dtype=float).reshape(-1, 2)
+    pts = np.vstack([own] + [m.positions for m in movers])
     return REL_EPS * float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
 
 

@@ -39,7 +39,22 @@ def _crossing(p1, p2, o, v) -> np.ndarray | None:
                      a * (o[1] - q[1]) - (p1[1] - p2[1]) * b]) / den
 
 
-def _tests(pts, movers, robot_radius, margin, fixed):
+def _literal(x, o, v, p1, p2, robot_radius, mover, margin):
+    """Eqs. 10-11 and 15: unsigned step count, rounded half up, robot diameter, X anywhere."""
+    return [(x, math.floor(np.linalg.norm(x - o) / np.linalg.norm(v) + 0.5), 2 * robot_radius)]
+
+
+def _fixed(x, o, v, p1, p2, robot_radius, mover, margin):
+    """D2-D5: signed count (walking away is ignored), X on the segment, floor and ceil."""
+    n = float(np.dot(x - o, v) / np.dot(v, v))
+    u = float(np.dot(x - p1, p2 - p1) / np.dot(p2 - p1, p2 - p1))
+    if n < 0 or not 0 <= u <= 1:
+        return []
+    threshold = robot_radius + mover.radius + margin
+    return [(x, k, threshold) for k in sorted({math.floor(n), math.ceil(n)})]
+
+
+def _tests(pts, movers, robot_radius, margin, rule):
     """One (X, step index, threshold) per checked instant, from each mover's motion at t = 0."""
     found = []
     for m in movers:
@@ -48,16 +63,8 @@ def _tests(pts, movers, robot_radius, margin, fixed):
             continue
         for p1, p2 in zip(pts[:-1], pts[1:]):
             x = _crossing(p1, p2, o, v)
-            if x is None:
-                continue
-            if not fixed:  # eqs. 10-11 and 15: unsigned count, rounded, robot diameter
-                found.append((x, math.floor(np.linalg.norm(x - o) / np.linalg.norm(v) + 0.5),
-                              2 * robot_radius))
-                continue
-            n = float(np.dot(x - o, v) / np.dot(v, v))  # D4: signed, so walking away is ignored
-            u = float(np.dot(x - p1, p2 - p1) / np.dot(p2 - p1, p2 - p1))
-            if n >= 0 and 0 <= u <= 1:  # D4: X on this segment; D5: both neighbouring steps
-                found += [(x, k, robot_radius + m.radius + margin) for k in {math.floor(n), math.ceil(n)}]
+            if x is not None:
+                found += rule(x, o, v, p1, p2, robot_radius, m, margin)
     return found
 
 
@@ -79,7 +86,8 @@ def plan_paper(path, speed: float, robot_radius: float, movers: Sequence[Mover],
     cum = arc_lengths(pts)
     arcs = np.minimum(np.arange(math.ceil(round(cum[-1] / speed, 9)) + 1) * speed, cum[-1])
     steps = np.stack([np.interp(arcs, cum, pts[:, k]) for k in (0, 1)], axis=-1)  # eqs. 12-14
-    tests = _tests(pts, movers, robot_radius, margin, dyn_check == "paper_fixed")
+    rule = _fixed if dyn_check == "paper_fixed" else _literal
+    tests = _tests(pts, movers, robot_radius, margin, rule)
     delays = np.arange(int(d_max) + 1)
     worst = _margins(steps, tests, delays).min(axis=1, initial=np.inf)
     tol = scene_tolerance(pts, movers)

@@ -26,7 +26,7 @@ from .dynamics import (Mover, Trajectory, _as_path, arc_lengths, clearance, clos
 
 __all__ = ["ScheduleResult", "plan_delay", "plan_wait"]
 
-TIE_SLACK = 1e-3  # fraction of the tolerance inside which the fast delay test defers to the exact one
+TIE_SLACK = 1e-3  # within this fraction of the tolerance, the fast delay test asks the exact one
 
 
 @dataclass(frozen=True, eq=False)
@@ -59,7 +59,8 @@ def verified(status: str, policy: str, delay: float, traj: Trajectory,
     """Package a schedule with its exact clearance, so no policy can report its own belief."""
     c = clearance(traj, movers, robot_radius)
     tol = scene_tolerance(traj.positions, movers)
-    return ScheduleResult(status, policy, delay, traj, traj.arrival, math.ceil(round(traj.arrival, 9)),
+    arrival_step = math.ceil(round(traj.arrival, 9))  # 25.000000000004 is step 25
+    return ScheduleResult(status, policy, delay, traj, traj.arrival, arrival_step,
                           c.min_gap, c.time, c.mover_id, bool(c.min_gap < -tol))
 
 
@@ -219,29 +220,50 @@ def _backtrack(steps: list[np.ndarray], goal: int) -> np.ndarray:
 
 
 def _timed_path(nodes: np.ndarray, grid: _Grid, pts: np.ndarray, speed: float) -> Trajectory:
-    """Turn grid nodes into a trajectory; path vertices crossed mid-layer become breakpoints."""
-    cum = arc_lengths(pts)
+    """Turn grid nodes into a trajectory, breaking only where the speed changes."""
     t = np.arange(len(nodes)) * grid.tau
     t[-1] = t[-2] + (nodes[-1] - nodes[-2]) * grid.h / speed  # the last leg at full speed
     v = np.diff(nodes)
     keep = np.ones(len(nodes), dtype=bool)
-    keep[1:-1] = v[1:] != v[:-1]  # only where the speed changes
+    keep[1:-1] = v[1:] != v[:-1]
     t, s = t[keep], nodes[keep] * grid.h
+    cum = arc_lengths(pts)
     s[-1] = cum[-1]  # the goal exactly, whatever the rounding of cells * h
+    t, s = _with_corners(t, s, cum)
+    return Trajectory(t, np.stack([np.interp(s, cum, pts[:, k]) for k in (0, 1)], axis=-1))
+
+
+def _with_corners(t: np.ndarray, s: np.ndarray, cum: np.ndarray):
+    """Add the times the robot passes path vertices, so legs between rows stay on the path."""
     corners = cum[1:-1]
-    i = np.searchsorted(s, corners, side="left")
+    i = np.searchsorted(s, corners, side="left")  # s[i-1] < corner <= s[i]
     cut = s[i] > corners
     i, corners = i[cut], corners[cut]
     tc = t[i - 1] + (corners - s[i - 1]) / (s[i] - s[i - 1]) * (t[i] - t[i - 1])
     order = np.argsort(np.concatenate([t, tc]), kind="stable")
     t, s = np.concatenate([t, tc])[order], np.concatenate([s, corners])[order]
     ok = np.concatenate([[True], np.diff(t) > 0])  # a corner rounding onto a node adds nothing
-    xy = np.stack([np.interp(s[ok], cum, pts[:, k]) for k in (0, 1)], axis=-1)
-    return Trajectory(t[ok], xy)
+    return t[ok], s[ok]
+
+
+def _make_grid(pts: np.ndarray, speed: float, substeps: int, cells_per_substep: int):
+    """Layers of 1/substeps step; cells so that cells_per_substep of them take one layer."""
+    if not (isinstance(substeps, int) and isinstance(cells_per_substep, int)
+            and substeps >= 1 and cells_per_substep >= 1):
+        raise ValueError(f"substeps and cells_per_substep must be integers >= 1, "
+                         f"got {substeps!r} and {cells_per_substep!r}")
+    cum = arc_lengths(pts)
+    tau = 1.0 / substeps
+    cells = max(1, math.ceil(cum[-1] / (speed * tau / cells_per_substep)))
+    grid = _Grid(tau, cum[-1] / cells, cells_per_substep, cells)
+    centres = np.stack([np.interp((np.arange(cells) + 0.5) * grid.h, cum, pts[:, k])
+                        for k in (0, 1)], axis=-1)
+    return grid, centres
 
 
 def plan_wait(path, speed: float, robot_radius: float, movers: Sequence[Mover], t_max: float,
-              margin: float = 0.0, *, substeps: int = 2, cells_per_substep: int = 2) -> ScheduleResult:
+              margin: float = 0.0, *, substeps: int = 2,
+              cells_per_substep: int = 2) -> ScheduleResult:
     """Earliest safe schedule that may stop or slow down anywhere on the path (never backwards).
 
     A breadth-first search over (time layer, arc-length node) avoids conservatively forbidden
@@ -250,27 +272,23 @@ def plan_wait(path, speed: float, robot_radius: float, movers: Sequence[Mover], 
     `cells_per_substep` cells covered per layer at full speed.
     """
     pts = check_inputs(path, speed, robot_radius, t_max, "t_max")
-    length = arc_lengths(pts)[-1]
-    by_delay = replace(plan_delay(pts, speed, robot_radius, movers,
-                                  max(0, math.floor(t_max - length / speed)), margin), policy="wait")
-    if length == 0 or (by_delay.status == "arrived" and by_delay.delay_steps == 0):
-        return by_delay
+    grid, centres = _make_grid(pts, speed, substeps, cells_per_substep)
+    free_time = arc_lengths(pts)[-1] / speed
+    d_max = max(0, math.floor(t_max - free_time))
+    by_delay = replace(plan_delay(pts, speed, robot_radius, movers, d_max, margin), policy="wait")
+    if free_time == 0 or (by_delay.status == "arrived" and by_delay.delay_steps == 0):
+        return by_delay  # nothing arrives earlier than leaving at once
     horizon = by_delay.arrival_time if by_delay.status == "arrived" else t_max
-    tau = 1.0 / substeps
-    cells = max(1, math.ceil(length / (speed * tau / cells_per_substep)))
-    grid = _Grid(tau, length / cells, cells_per_substep, cells)
-    cum = arc_lengths(pts)
-    centres = np.stack([np.interp((np.arange(cells) + 0.5) * grid.h, cum, pts[:, k])
-                        for k in (0, 1)], axis=-1)
     need = margin + 2 * scene_tolerance(pts, movers)
     for inflation in (1.0, 2.0, 4.0):  # the bound is already conservative; retries are a backstop
-        nodes = _search(grid, math.ceil(horizon / tau), centres, movers, robot_radius, need, inflation)
+        nodes = _search(grid, math.ceil(horizon / grid.tau), centres, movers, robot_radius, need,
+                        inflation)
         if nodes is None:
             break
         traj = _timed_path(nodes, grid, pts, speed)
         if not conflicts(traj, movers, robot_radius, margin):
             if by_delay.status != "arrived" or traj.arrival < by_delay.arrival_time:
-                return verified("arrived", "wait", traj.arrival - length / speed, traj, movers,
+                return verified("arrived", "wait", traj.arrival - free_time, traj, movers,
                                 robot_radius)
             break
     return by_delay

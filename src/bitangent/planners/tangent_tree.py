@@ -21,30 +21,46 @@ _VECTOR_THRESHOLD = 24  # below this many polygons plain Python beats numpy's ca
 
 
 class TangentMap:
-    """Convex polygons with their broad-phase circles, ready for tangent queries."""
+    """Convex polygons behind broad-phase circles, made lazily: only the obstacles a search
+    actually meets are hulled and inflated (`shape_of(i)` -> (polygon, tight circle))."""
 
-    def __init__(self, polygons, circles, box, options: dict, eps: float):
-        self.polygons = [tuple(p) for p in polygons]
-        self.halfplanes = [convex_halfplanes(p) for p in self.polygons]
-        self.circles = list(circles)
+    def __init__(self, circles, shape_of, box, options: dict, eps: float, n_vertices: int):
+        self.n = len(circles)
+        self._shape_of = shape_of
+        self._shapes: dict[int, tuple] = {}
         self.box = box  # (xmin, ymin, xmax, ymax) the robot centre must stay in
         self.opt = options
         self.eps = eps
-        self._cx = np.array([c.x for c in circles], dtype=float)
-        self._cy = np.array([c.y for c in circles], dtype=float)
-        self._cr = np.array([c.r for c in circles], dtype=float) + eps
+        self.n_vertices = n_vertices
+        self._cx = np.array([c[0] for c in circles], dtype=float)
+        self._cy = np.array([c[1] for c in circles], dtype=float)
+        self._cr = np.array([c[2] for c in circles], dtype=float) + eps
         self.repairs = 0  # paper-rule tangents that had to be repaired (§4.5)
+
+    def _shape(self, i: int):
+        if i not in self._shapes:
+            polygon, circle = self._shape_of(i)
+            self._shapes[i] = (tuple(polygon), convex_halfplanes(polygon))
+            self._cx[i], self._cy[i], self._cr[i] = circle.x, circle.y, circle.r + self.eps
+        return self._shapes[i]
+
+    def polygon(self, i: int):
+        return self._shape(i)[0]
+
+    def center(self, i: int) -> Point:
+        self._shape(i)
+        return (self._cx[i], self._cy[i])
 
     # -- blocking (§4.3, §4.4) -------------------------------------------------------------
     def _broad(self, p: Point, q: Point):
         """Indices whose circle comes closer than its radius to segment p-q."""
         dx, dy = q[0] - p[0], q[1] - p[1]
         ll = dx * dx + dy * dy
-        if len(self.circles) < _VECTOR_THRESHOLD:
+        if self.n < _VECTOR_THRESHOLD:
             out = []
-            for i, c in enumerate(self.circles):
-                t = 0.0 if ll == 0 else min(1.0, max(0.0, ((c.x - p[0]) * dx + (c.y - p[1]) * dy) / ll))
-                if math.hypot(p[0] + t * dx - c.x, p[1] + t * dy - c.y) < c.r + self.eps:
+            for i, (cx, cy, cr) in enumerate(zip(self._cx, self._cy, self._cr)):
+                t = 0.0 if ll == 0 else min(1.0, max(0.0, ((cx - p[0]) * dx + (cy - p[1]) * dy) / ll))
+                if math.hypot(p[0] + t * dx - cx, p[1] + t * dy - cy) < cr:
                     out.append(i)
             return out
         t = np.clip(((self._cx - p[0]) * dx + (self._cy - p[1]) * dy) / (ll or 1.0), 0.0, 1.0)
@@ -55,7 +71,7 @@ class TangentMap:
         """(t_in, index) for every polygon whose interior the segment p->q enters."""
         hits = []
         for i in self._broad(p, q):
-            t = segment_enters_halfplanes(p, q, self.halfplanes[i], self.eps)
+            t = segment_enters_halfplanes(p, q, self._shape(i)[1], self.eps)
             if t is not None:
                 hits.append((t, i))
         return hits
@@ -64,18 +80,19 @@ class TangentMap:
         hits = self.blockers(p, q)
         if not hits:
             return None
+        def centre_distance(i):
+            return math.dist(self.center(i), p)
+
         if self.opt["order"] == "paper_center":  # eq. 5: nearest reference point
-            return min(hits, key=lambda h: (math.hypot(self._cx[h[1]] - p[0],
-                                                       self._cy[h[1]] - p[1]), h[0]))[1]
-        return min(hits, key=lambda h: (h[0], math.hypot(self._cx[h[1]] - p[0],
-                                                         self._cy[h[1]] - p[1])))[1]
+            return min(hits, key=lambda h: (centre_distance(h[1]), h[0]))[1]
+        return min(hits, key=lambda h: (h[0], centre_distance(h[1])))[1]
 
     def is_free(self, p: Point, q: Point) -> bool:
         return not self.blockers(p, q)
 
     def inside_any(self, v: Point) -> bool:
         """v strictly inside some polygon (touching a boundary is allowed)."""
-        return any(point_in_convex(v, self.polygons[i], self.eps) for i in self._broad(v, v))
+        return any(point_in_convex(v, self.polygon(i), self.eps) for i in self._broad(v, v))
 
     def in_box(self, v: Point) -> bool:
         e = self.eps
@@ -84,7 +101,7 @@ class TangentMap:
 
     # -- tangents and children (§4.5, §4.6) ------------------------------------------------
     def tangent_points(self, p: Point, g: Point, index: int):
-        poly = self.polygons[index]
+        poly = self.polygon(index)
         if self.opt["tangent_rule"] == "paper_perpendicular":
             sides = perpendicular_tangents(p, g, poly, self.eps)
         else:
@@ -114,7 +131,7 @@ class TangentMap:
             return [t] if self.in_box(t) else []
         self.repairs += count_repair
         policy = self.opt["blocked"]
-        if policy == "drop" or depth > len(self.polygons):
+        if policy == "drop" or depth > self.n:
             return []
         if policy == "wrap_cluster":
             return self._wrap(p, g, t, side, hit, expanded, depth, swung)
@@ -127,14 +144,14 @@ class TangentMap:
         return out
 
     def _occluder_tangents(self, p, t, index):
-        poly = self.polygons[index]
+        poly = self.polygon(index)
         left, right = angular_tangents(p, (t[0] - p[0], t[1] - p[1]), poly)
         return [(poly[k], s) for k, s in ((left, 1), (right, -1)) if k is not None]
 
     def _wrap(self, p, g, t, side, hit, expanded, depth, swung):
         """`wrap_cluster`: swing further out on the same side, angle unwrapped (errata E2)."""
         swung = swing_angle(p, (g[0] - p[0], g[1] - p[1]), t) if swung is None else swung
-        poly = self.polygons[hit]
+        poly = self.polygon(hit)
         angles = [side * swing_angle(p, (t[0] - p[0], t[1] - p[1]), v) for v in poly]
         k = int(np.argmax(angles))
         swung += side * angles[k]

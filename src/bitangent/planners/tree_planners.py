@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..circle import Circle, min_enclosing_circle
-from ..obstacles import prepare_obstacle
+from ..circle import Circle
+from ..obstacles import prepare_obstacle, regular_ngon
 from ..scenario import Scenario
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
 from .tangent_tree import TangentMap
@@ -74,6 +74,21 @@ def _length(path) -> float | None:
     return path_length(path) if path else None
 
 
+def _rough_circles(scenario: Scenario, grow: float, scale: float = 1.0):
+    """Cheap circles enclosing each obstacle's model, vectorised over all obstacles: centred
+    on the bounding box, radius = (farthest vertex * scale) + grow. Only a broad phase."""
+    if not scenario.obstacles:
+        return []
+    sizes = [len(o.polygon) for o in scenario.obstacles]
+    xy = np.concatenate([np.asarray(o.polygon, dtype=float) for o in scenario.obstacles])
+    starts = np.cumsum([0] + sizes[:-1])
+    lo, hi = np.minimum.reduceat(xy, starts), np.maximum.reduceat(xy, starts)
+    centre = (lo + hi) / 2
+    owner = np.repeat(np.arange(len(sizes)), sizes)
+    far = np.maximum.reduceat(np.hypot(*(xy - centre[owner]).T), starts)
+    return [(x, y, r * scale + grow) for (x, y), r in zip(centre.tolist(), far.tolist())]
+
+
 class _TreePlanner(Planner):
     defaults = _TREE_DEFAULTS
 
@@ -81,19 +96,30 @@ class _TreePlanner(Planner):
         for key, allowed in _CHOICES.items():
             self._choice(key, allowed)
 
-    def _polygons_and_circles(self, records):
+    def _shape_of(self, record):
+        """(convex polygon planned on, circle enclosing it) for one obstacle record."""
+        raise NotImplementedError
+
+    def _rough(self, scenario, clearance):
         raise NotImplementedError
 
     def _prepare(self, scenario: Scenario) -> TreeMap:
         r = scenario.robot
         clearance = r.radius + r.margin if self.options["inflate"] else 0.0
-        rng = np.random.default_rng(0)  # the circle is unique; the seed only orders the work
-        records = [prepare_obstacle(o, clearance, rng) for o in scenario.obstacles]
-        polygons, circles = self._polygons_and_circles(records)
+        records: dict[int, object] = {}
+
+        def shape_of(i):
+            if i not in records:  # the circle is unique; the seed only orders Welzl's work
+                records[i] = prepare_obstacle(scenario.obstacles[i], clearance,
+                                              np.random.default_rng(i))
+            return self._shape_of(records[i])
+
         ws = scenario.workspace
         box = (ws.min[0] + clearance, ws.min[1] + clearance,
                ws.max[0] - clearance, ws.max[1] - clearance)
-        tmap = TangentMap(polygons, circles, box, self.options, eps=1e-9 * ws.diagonal)
+        n_vertices = sum(len(o.polygon) for o in scenario.obstacles)
+        tmap = TangentMap(self._rough(scenario, clearance), shape_of, box, self.options,
+                          eps=1e-9 * ws.diagonal, n_vertices=n_vertices)
         return TreeMap(tmap, self.options, records, scenario)
 
 
@@ -103,11 +129,14 @@ class PSTPlanner(_TreePlanner):
     name = "pst"
     capabilities = Capabilities(exact=False, obstacle_model="convex hulls")
 
-    def _polygons_and_circles(self, records):
-        polygons = [rec.inflated if self.options["inflate"] else rec.hull for rec in records]
-        circles = [min_enclosing_circle(p) if not self.options["inflate"] else rec.mec_inflated
-                   for p, rec in zip(polygons, records)]
-        return polygons, circles
+    def _rough(self, scenario, clearance):
+        # a mitre offset with limit 2 stays within 2 * clearance of the hull
+        return _rough_circles(scenario, 2 * clearance)
+
+    def _shape_of(self, rec):
+        if self.options["inflate"]:
+            return rec.inflated, rec.mec_inflated
+        return rec.hull, rec.mec_raw
 
 
 class VCTPlanner(_TreePlanner):
@@ -124,15 +153,12 @@ class VCTPlanner(_TreePlanner):
             raise PlannerError(f"planner 'vct': sides must be an integer >= 8, "
                                f"got {self.options['sides']!r}")
 
-    def _polygons_and_circles(self, records):
+    def _rough(self, scenario, clearance):
+        # the enclosing circle lies within twice the farthest vertex of the box centre
+        stretch = 1 / np.cos(np.pi / self.options["sides"])
+        return [(x, y, r * stretch) for x, y, r in _rough_circles(scenario, clearance, 2.0)]
+
+    def _shape_of(self, rec):
         n = self.options["sides"]
-        circles = [rec.vct_circle if self.options["inflate"] else rec.mec_raw
-                   for rec in records]
-        polygons = [_ngon(c, n) for c in circles]
-        broad = [Circle(c.x, c.y, c.r / np.cos(np.pi / n)) for c in circles]
-        return polygons, broad
-
-
-def _ngon(circle, n):
-    from ..obstacles import regular_ngon
-    return regular_ngon(circle, n)
+        circle = rec.vct_circle if self.options["inflate"] else rec.mec_raw
+        return regular_ngon(circle, n), Circle(circle.x, circle.y, circle.r / np.cos(np.pi / n))

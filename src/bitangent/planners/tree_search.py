@@ -39,7 +39,7 @@ class _Budget:
 
 def search_tree(tmap, start: Point, goal: Point, opt: dict) -> SearchOutcome:
     budget = _Budget(opt["max_nodes"], opt["time_limit_s"])
-    max_depth = opt["max_depth"] or sum(len(p) for p in tmap.polygons) + 2
+    max_depth = opt["max_depth"] or tmap.n_vertices + 2
     if opt["search"] == "exhaustive":
         return _exhaustive(tmap, start, goal, budget, max_depth)
     return _best_first(tmap, start, goal, budget, max_depth, opt["closed_set"])
