@@ -153,6 +153,37 @@ def random_disjoint_scene(rng, n_obstacles, radius=0.0, start=(0.0, 0.0), goal=(
     return make_scenario(polys, start, goal, lo=(-8, -14), hi=(28, 14), radius=radius)
 
 
+def random_mixed_scene(rng, radius=0.0, n_max=8):
+    """Non-convex, overlapping, touching obstacles and rings with holes on an integer grid
+    (plus a few float stars); S and G sampled in the free space of a disc of `radius`."""
+    lo, hi = (-3.0, -10.0), (23.0, 10.0)
+    obs = []
+    for _ in range(int(rng.integers(1, n_max + 1))):
+        kind = int(rng.integers(0, 4))
+        x, y = int(rng.integers(0, 16)), int(rng.integers(-6, 6))
+        w, h = (int(v) for v in rng.integers(2, 6, 2))
+        if kind == 0:
+            obs.append(rect(x, y, x + w - 1, y + h - 1))
+        elif kind == 1:   # an L
+            obs.append([(x, y), (x + w, y), (x + w, y + 1), (x + 1, y + 1), (x + 1, y + h),
+                        (x, y + h)])
+        elif kind == 2:
+            obs.append(random_star(rng, (x + rng.uniform(), y + rng.uniform()),
+                                   rng.uniform(1, 3)))
+        else:             # a ring
+            w, h = w + 1, h + 1
+            obs.append({"polygon": rect(x, y, x + w, y + h),
+                        "holes": [rect(x + 1, y + 1, x + w - 1, y + h - 1)]})
+    blocked = raw_union(make_scenario(obs, lo=lo, hi=hi))
+    room = box(lo[0] + radius, lo[1] + radius, hi[0] - radius, hi[1] - radius).buffer(-0.05)
+    ends = []
+    while len(ends) < 2:
+        p = (float(rng.uniform(lo[0], hi[0])), float(rng.uniform(lo[1], hi[1])))
+        if room.contains(Point(p)) and blocked.distance(Point(p)) > radius + 0.05:
+            ends.append(p)
+    return make_scenario(obs, ends[0], ends[1], lo=lo, hi=hi, radius=radius)
+
+
 # -- named scenes --------------------------------------------------------------------------
 
 @pytest.fixture

@@ -133,7 +133,7 @@ class Mover:
         return np.where(self.present(t)[..., None], v, np.nan)
 
 
-def _as_path(path) -> np.ndarray:
+def as_path(path) -> np.ndarray:
     """The polyline without legs shorter than EPS, which add no motion but break timing."""
     pts = _frozen(path, (2,), "path")
     eps = REL_EPS * float(np.linalg.norm(np.ptp(pts, axis=0)))
@@ -177,7 +177,7 @@ class Trajectory:
             raise ValueError(f"speed must be finite and > 0, got {speed}")
         if not (math.isfinite(delay) and delay >= 0):
             raise ValueError(f"delay must be finite and >= 0, got {delay}")
-        pts = _as_path(path)
+        pts = as_path(path)
         times = delay + arc_lengths(pts) / speed
         keep = np.append(np.diff(times) > 0, True)  # a leg too short to change a float time
         times, pts = times[keep], pts[keep]

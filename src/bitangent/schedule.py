@@ -21,7 +21,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .dynamics import (Mover, Trajectory, _as_path, arc_lengths, clearance, closest_on_pieces,
+from .dynamics import (Mover, Trajectory, as_path, arc_lengths, clearance, closest_on_pieces,
                        conflicts, scene_tolerance)
 
 __all__ = ["ScheduleResult", "plan_delay", "plan_wait"]
@@ -71,7 +71,7 @@ def check_inputs(path, speed: float, robot_radius: float, steps: float, what: st
         raise ValueError(f"robot_radius must be finite and >= 0, got {robot_radius}")
     if not (math.isfinite(steps) and steps >= 0):
         raise ValueError(f"{what} must be finite and >= 0, got {steps}")
-    return _as_path(path)
+    return as_path(path)
 
 
 # --- delay policy ----------------------------------------------------------------------------
