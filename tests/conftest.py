@@ -18,7 +18,7 @@ from shapely.geometry import LineString, Point, Polygon, box
 import bitangent
 
 settings.register_profile(
-    "bitangent", deadline=None, max_examples=40, derandomize=True,
+    "bitangent", deadline=None, max_examples=40, derandomize=True, database=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
 settings.load_profile("bitangent")

@@ -85,6 +85,9 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--out", default="bitangent_demo", help="folder for the pictures")
     d.add_argument("--json", action="store_true", help="print the results as JSON")
     d.set_defaults(func=cmd_demo)
+
+    from .simulate import add_simulate_parser
+    add_simulate_parser(sub)
     return parser
 
 

@@ -93,6 +93,7 @@ class ExperimentConfig:
         """Flat fields, or the spec §9 layout with an `experiment:` section."""
         data = {**data, **data.get("experiment", {})}
         data.pop("experiment", None)
+        data.pop("scene_resolved", None)  # written by to_dict for the record; scene rules
         known = {f.name for f in fields(cls)}
         unknown = set(data) - known
         if unknown:
@@ -211,7 +212,8 @@ def seed_rows(index: int, cfg: ExperimentConfig) -> list[dict]:
                            "n_dynamic": nd, "planner": planner, "variant": row_variant,
                            "policy": "paper" if policy == "paper_fixed" else policy}
                     dyn = _dynamic_columns(result, static.robot, movers, policy, cfg)
-                    rows.append({**key, **columns[(planner, variant)], **dyn})
+                    rows.append({**dict.fromkeys(COLUMNS), **key, **columns[(planner, variant)],
+                                 **dyn})
     return rows
 
 

@@ -7,8 +7,6 @@ edge, which is what the exact planner and the segment test work on.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from .obstacles import prepare_obstacle
@@ -47,53 +45,64 @@ def inflated_union(scenario: Scenario, clearance: float):
     return shapely.union_all(shapes) if shapes else Polygon()
 
 
-@dataclass(frozen=True)
 class FreeSpace:
-    region: object          # shapely (Multi)Polygon, closed free space of the robot centre
-    blocked: object         # shapely union of inflated obstacles
-    box: tuple[float, float, float, float]
-    eps: float
+    """The closed free region (shapely), its box, and the tolerance used on it."""
+
+    def __init__(self, region, box, eps: float, shapes=()):
+        self.region, self.box, self.eps = region, box, eps
+        self._shapes = shapes
+
+    @property
+    def blocked(self):
+        """Union of the inflated obstacles (computed on demand)."""
+        import shapely
+        from shapely.geometry import Polygon
+        return shapely.union_all(self._shapes) if len(self._shapes) else Polygon()
 
     def components(self):
         return list(getattr(self.region, "geoms", [self.region]))
 
-    def component_of(self, p):
-        from shapely.geometry import Point
-        pt = Point(p)
-        for comp in self.components():
-            if comp.distance(pt) <= self.eps:
-                return comp
-        return None
 
-    def is_free(self, p) -> bool:
-        return self.component_of(p) is not None
+def _disjoint_inside(shapes, inner) -> bool:
+    """True if no two shapes meet, none has a hole, and all lie strictly inside `inner`."""
+    import shapely
+
+    if any(len(s.interiors) for s in shapes) or not all(s.geom_type == "Polygon" for s in shapes):
+        return False
+    if not shapely.contains_properly(inner, shapes).all():
+        return False
+    geoms = np.empty(len(shapes), dtype=object)
+    geoms[:] = shapes
+    pairs = shapely.STRtree(geoms).query(geoms, predicate="intersects")
+    return bool((pairs[0] == pairs[1]).all())
 
 
 def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
+    import shapely
+    from shapely.geometry import Polygon
     from shapely.geometry import box as shapely_box
 
     ws = scenario.workspace
     bounds = (ws.min[0] + clearance, ws.min[1] + clearance,
               ws.max[0] - clearance, ws.max[1] - clearance)
     eps = 1e-9 * ws.diagonal
-    blocked = inflated_union(scenario, clearance)
     if bounds[0] > bounds[2] or bounds[1] > bounds[3]:
-        from shapely.geometry import Polygon
-        return FreeSpace(Polygon(), blocked, bounds, eps)
-    region = shapely_box(*bounds).difference(blocked)
-    return FreeSpace(region, blocked, bounds, eps)
+        return FreeSpace(Polygon(), bounds, eps)
+    inner = shapely_box(*bounds)
+    shapes = [inflated_obstacle(o, clearance) for o in scenario.obstacles]
+    if _disjoint_inside(shapes, inner):  # the common case: holes in a box, no overlay needed
+        region = Polygon(inner.exterior.coords, [s.exterior.coords for s in shapes])
+    else:
+        region = inner.difference(shapely.union_all(shapes)) if shapes else inner
+    return FreeSpace(region, bounds, eps, shapes)
 
 
 def _drop_repeats(ring: np.ndarray, eps: float) -> np.ndarray:
     """Remove vertices within eps of their predecessor: GEOS can leave near-duplicates, and a
     duplicate would hide the corner's true neighbours from the tangent tests."""
-    keep = [ring[0]]
-    for v in ring[1:]:
-        if np.hypot(*(v - keep[-1])) > eps:
-            keep.append(v)
-    while len(keep) > 1 and np.hypot(*(keep[0] - keep[-1])) <= eps:
-        keep.pop()
-    return np.array(keep)
+    step = np.hypot(*(ring - np.roll(ring, 1, axis=0)).T)
+    keep = step > eps
+    return ring[keep] if keep.any() else ring[:1]
 
 
 def rings_of(polygon, eps: float = 0.0) -> list[np.ndarray]:

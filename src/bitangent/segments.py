@@ -1,8 +1,11 @@
-"""Exact, vectorised test of a segment against a polygonal region (rings as edge arrays).
+"""Exact, vectorised test of a segment against a polygonal region given by its rings.
 
 A segment lies in the closed region iff it properly crosses no boundary edge and every piece
 between the boundary points it touches lies in the region: each piece is then entirely in one
-face, so its midpoint decides. Grazing a vertex or running along an edge is allowed.
+face, so one interior point decides. Grazing a vertex or running along an edge is allowed.
+
+Rings are first culled by an exact segment-versus-box (slab) test, so a long segment only
+looks at the edges of the rings it actually passes.
 """
 
 from __future__ import annotations
@@ -16,64 +19,73 @@ class EdgeSet:
     """The boundary edges of a region, with the region on the left of every edge."""
 
     def __init__(self, rings: list[np.ndarray], eps: float):
-        starts = [r for r in rings]
-        ends = [np.roll(r, -1, axis=0) for r in rings]
-        self.a = np.concatenate(starts) if starts else np.zeros((0, 2))
-        self.b = np.concatenate(ends) if ends else np.zeros((0, 2))
         self.eps = eps
-        lo, hi = np.minimum(self.a, self.b), np.maximum(self.a, self.b)
-        self.lo_x, self.lo_y, self.hi_x, self.hi_y = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
-        self.d = self.b - self.a
+        sizes = [len(r) for r in rings]
+        self.a = np.concatenate(rings) if rings else np.zeros((0, 2))
+        nxt = np.arange(len(self.a)) + 1
+        ends = np.cumsum(sizes)
+        nxt[ends - 1] = ends - np.array(sizes)       # each ring closes on its first vertex
+        self.b = self.a[nxt] if len(self.a) else self.a
+        prv = np.empty_like(nxt)
+        prv[nxt] = np.arange(len(nxt))
+        self.prev = self.a[prv] if len(self.a) else self.a   # each vertex's predecessor
+        d = self.b - self.a
+        self.length = np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)
+        self.ux, self.uy = d[:, 0] / self.length, d[:, 1] / self.length
+        self.k = (d[:, 0] * self.a[:, 1] - d[:, 1] * self.a[:, 0]) / self.length
+        n = len(self.a)
+        # the four orientation tests of every edge against a segment as two matrix products:
+        # [x, y, 1] of each edge end point, and each edge's unit line [-uy, ux, -k]
+        self.ends = np.concatenate([np.column_stack([self.a, np.ones(n)]),
+                                    np.column_stack([self.b, np.ones(n)])])
+        self.lines = np.column_stack([-self.uy, self.ux, -self.k])
 
-    def _near(self, p, q) -> np.ndarray:
-        """Indices of edges whose bounding box meets the segment's (cheap prefilter)."""
-        e = self.eps
-        x0, x1 = min(p[0], q[0]) - e, max(p[0], q[0]) + e
-        y0, y1 = min(p[1], q[1]) - e, max(p[1], q[1]) + e
-        return np.flatnonzero((self.lo_x <= x1) & (self.hi_x >= x0)
-                              & (self.lo_y <= y1) & (self.hi_y >= y0))
+    def _distance2(self, p) -> np.ndarray:
+        a = self.a
+        along = np.clip((p[0] - a[:, 0]) * self.ux + (p[1] - a[:, 1]) * self.uy, 0, self.length)
+        dx = a[:, 0] + along * self.ux - p[0]
+        dy = a[:, 1] + along * self.uy - p[1]
+        return dx * dx + dy * dy
+
+    def on_boundary(self, p) -> bool:
+        d2 = self._distance2(p)
+        return bool(d2.size) and d2.min() <= self.eps ** 2
 
     def contains_point(self, p) -> bool:
         """p in the closed region (boundary counts as inside): even-odd rule."""
-        a, b, d = self.a, self.b, self.d
-        seg = np.maximum((d ** 2).sum(1), 1e-300)
-        t = np.clip(((p[0] - a[:, 0]) * d[:, 0] + (p[1] - a[:, 1]) * d[:, 1]) / seg, 0, 1)
-        dist2 = (a[:, 0] + t * d[:, 0] - p[0]) ** 2 + (a[:, 1] + t * d[:, 1] - p[1]) ** 2
-        if dist2.size and dist2.min() <= self.eps ** 2:
+        a, b = self.a, self.b
+        if self.on_boundary(p):
             return True
         straddle = (a[:, 1] > p[1]) != (b[:, 1] > p[1])
         with np.errstate(divide="ignore", invalid="ignore"):
-            x_cross = a[:, 0] + (p[1] - a[:, 1]) * d[:, 0] / d[:, 1]
+            x_cross = a[:, 0] + (p[1] - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
         return bool(np.count_nonzero(straddle & (x_cross > p[0])) % 2)
 
-    def segment_inside(self, p, q) -> bool:
-        """True iff the closed segment p-q lies in the closed region."""
-        idx = self._near(p, q)
-        a, b = self.a[idx], self.b[idx]
+    def segment_inside(self, p, q, ends_free: bool = False) -> bool:
+        """True iff the closed segment p-q lies in the closed region.
+
+        `ends_free`: the caller knows the segment leaves p and enters q through free space
+        (p and q are tangent vertices or interior points), so with no crossing and no touch in
+        between, the segment is free without a point-in-region test.
+        """
         sx, sy = q[0] - p[0], q[1] - p[1]
-        length = np.hypot(sx, sy)
-        if length == 0:
+        length2 = sx * sx + sy * sy
+        if length2 == 0:
             return self.contains_point(p)
-        tol = self.eps * length
-        # orientation of edge end points about the segment, and of p, q about each edge
-        oa = sx * (a[:, 1] - p[1]) - sy * (a[:, 0] - p[0])
-        ob = sx * (b[:, 1] - p[1]) - sy * (b[:, 0] - p[0])
-        ex, ey = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
-        elen = np.maximum(np.hypot(ex, ey), 1e-300)
-        op = (ex * (p[1] - a[:, 1]) - ey * (p[0] - a[:, 0])) / elen
-        oq = (ex * (q[1] - a[:, 1]) - ey * (q[0] - a[:, 0])) / elen
-        proper = (((oa > tol) & (ob < -tol)) | ((oa < -tol) & (ob > tol))) & \
-                 (((op > self.eps) & (oq < -self.eps)) | ((op < -self.eps) & (oq > self.eps)))
+        n = len(self.a)
+        tol = self.eps * np.sqrt(length2)
+        o_ends = self.ends @ np.array([-sy, sx, -(sx * p[1] - sy * p[0])])  # ends vs segment
+        side_ends = (o_ends > tol).view(np.int8) - (o_ends < -tol).view(np.int8)
+        o_pq = self.lines @ np.array([[p[0], q[0]], [p[1], q[1]], [1.0, 1.0]])  # p, q vs edges
+        side_pq = (o_pq > self.eps).view(np.int8) - (o_pq < -self.eps).view(np.int8)
+        proper = (side_ends[:n] * side_ends[n:] < 0) & (side_pq[:, 0] * side_pq[:, 1] < 0)
         if proper.any():
             return False
-        cuts = [0.0, 1.0]
-        for pts, o in ((a, oa), (b, ob)):  # edge end points lying on the segment
-            on = np.abs(o) <= tol
-            if on.any():
-                t = ((pts[on, 0] - p[0]) * sx + (pts[on, 1] - p[1]) * sy) / (length ** 2)
-                cuts.extend(t[(t > 0) & (t < 1)].tolist())
-        # an edge crossed exactly at the segment's interior (p or q on the edge line handled
-        # by the end-point pieces) needs no cut: it would be a proper crossing or a touch
-        cuts = np.unique(cuts)
+        on = np.flatnonzero(side_ends[:n] == 0)   # edge start points lying on the line
+        t = ((self.a[on, 0] - p[0]) * sx + (self.a[on, 1] - p[1]) * sy) / length2
+        cuts = t[(t > 1e-12) & (t < 1 - 1e-12)]
+        if ends_free and cuts.size == 0:
+            return True
+        cuts = np.unique(np.concatenate(([0.0, 1.0], cuts)))
         mids = (cuts[:-1] + cuts[1:]) / 2
         return all(self.contains_point((p[0] + m * sx, p[1] + m * sy)) for m in mids)

@@ -131,7 +131,6 @@ def example_panels(cfg, seed: int, path, moments: int = 4):
             if plans[0].path:
                 _draw_people(ax, scenario, plans[0], cfg, moments)
             ax.set_title(f"seed {seed}: {ns} static, {nd} people", fontsize=9)
-            ax.set_xlim(*static.workspace.min[:1], static.workspace.max[0])
             ax.legend(fontsize=6, loc="upper left")
     return _save(fig, path)
 

@@ -31,8 +31,10 @@ def _rng(seed: int, label: str) -> np.random.Generator:
 def bootstrap_ci(values, rng: np.random.Generator, resamples: int, level: float = 0.95):
     """Percentile bootstrap interval of the mean; a single value is its own interval."""
     x = np.asarray(values, dtype=float)
-    if len(x) < 2:
-        return [float(x[0])] * 2 if len(x) else [None, None]
+    if len(x) == 0:
+        return [None, None]
+    if np.ptp(x) == 0:  # one value, or all equal: every resample has the same mean
+        return [float(x[0])] * 2
     means = x[rng.integers(0, len(x), (resamples, len(x)), dtype=np.int32)].mean(axis=1)
     lo, hi = np.quantile(means, [(1 - level) / 2, (1 + level) / 2])
     return [float(lo), float(hi)]
@@ -45,7 +47,9 @@ def wilson(k: int, n: int, z: float = 1.959963984540054):
     p = k / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return [float(max(0.0, centre - half)), float(min(1.0, centre + half))]
+    lo = 0.0 if k == 0 else max(0.0, centre - half)  # the ends are exact, not rounded
+    hi = 1.0 if k == n else min(1.0, centre + half)
+    return [float(lo), float(hi)]
 
 
 def describe(values, rng, resamples: int) -> dict:

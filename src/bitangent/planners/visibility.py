@@ -25,18 +25,12 @@ class _Component:
     """One connected piece of free space: its edges and its reflex vertices."""
 
     def __init__(self, polygon, eps: float):
-        rings = rings_of(polygon, eps)
-        self.edges = EdgeSet(rings, eps)
-        pts, prev, nxt = [], [], []
-        for r in rings:
-            before, after = np.roll(r, 1, axis=0), np.roll(r, -1, axis=0)
-            turn = ((r[:, 0] - before[:, 0]) * (after[:, 1] - r[:, 1])
-                    - (r[:, 1] - before[:, 1]) * (after[:, 0] - r[:, 0]))
-            reflex = turn < -eps * eps  # free space on the left: a right turn is an obstacle corner
-            pts.append(r[reflex]), prev.append(before[reflex]), nxt.append(after[reflex])
-        self.xy = np.concatenate(pts) if pts else np.zeros((0, 2))
-        self.prev = np.concatenate(prev) if prev else np.zeros((0, 2))
-        self.next = np.concatenate(nxt) if nxt else np.zeros((0, 2))
+        self.edges = edges = EdgeSet(rings_of(polygon, eps), eps)
+        before, here, after = edges.prev, edges.a, edges.b
+        turn = ((here[:, 0] - before[:, 0]) * (after[:, 1] - here[:, 1])
+                - (here[:, 1] - before[:, 1]) * (after[:, 0] - here[:, 0]))
+        reflex = turn < -eps * eps  # free space on the left: a right turn is an obstacle corner
+        self.xy, self.prev, self.next = here[reflex], before[reflex], after[reflex]
         self.polygon = polygon
 
 
@@ -67,7 +61,8 @@ class VisibilityMap(PreparedMap):
         comp = self._component(start)
         if self._component(goal) is not comp:
             return PlanResult(Status.NO_PATH, name, info={"reason": "goal in another component"})
-        path, expanded, validated = _lazy_astar(comp, start, goal, self.eps)
+        interior = not (comp.edges.on_boundary(start) or comp.edges.on_boundary(goal))
+        path, expanded, validated = _lazy_astar(comp, start, goal, self.eps, interior)
         status = Status.SOLVED if path else Status.NO_PATH
         return PlanResult(status, name, tuple(path), nodes_expanded=expanded,
                           info={"edges_validated": validated})
@@ -101,7 +96,7 @@ def _candidates(comp, u, parent, u_index, eps):
     return np.flatnonzero(ok)
 
 
-def _lazy_astar(comp, start, goal, eps):
+def _lazy_astar(comp, start, goal, eps, ends_free):
     """Lazy A* over bitangent edges; returns (path, vertices expanded, edges validated)."""
     xy = comp.xy
     goal_id = -2
@@ -116,7 +111,7 @@ def _lazy_astar(comp, start, goal, eps):
         point = start if node == -1 else (goal if node == goal_id else tuple(xy[node]))
         if parent is not None:
             validated += 1
-            if not comp.edges.segment_inside(closed[parent][0], point):
+            if not comp.edges.segment_inside(closed[parent][0], point, ends_free):
                 continue
         closed[node] = (point, parent, g)
         if node == goal_id:

@@ -1,0 +1,209 @@
+"""Running a scenario through time: plan the path, time it among the people, verify it.
+
+The planner fixes *where* the robot goes (static obstacles only); a policy fixes *when*
+(spec §6, path-velocity decomposition). Whatever the policy believed, the run is verified with
+the exact continuous clearance, so a collision is always reported, never hidden.
+
+Policies: `delay` (default) waits at the start for the smallest whole number of steps with no
+conflict anywhere; `wait` may stop or slow down anywhere on the path and never arrives later
+than `delay`; `paper` is the paper's single-instant rule (§6.4), `paper_fixed` with D2-D5.
+
+>>> import bitangent
+>>> s = bitangent.Scenario.from_dict({"workspace": {"min": [-2, -10], "max": [22, 10]},
+...     "robot": {"start": [0, 0], "goal": [20, 0], "radius": 1.0, "speed": 1.0, "dt": 0.5},
+...     "moving": [{"id": "p", "radius": 1.0, "start": [10, -10], "velocity": [0, 1]}]})
+>>> r = simulate(s, policy="delay")
+>>> r.status, r.delay_steps, r.arrival_step, r.arrival_time, r.collided
+('arrived', 3, 23, 11.5, False)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .dynamics import Mover
+from .errors import PlannerError
+from .paper_delay import plan_paper
+from .planners import PlanResult, get_planner
+from .scenario import Scenario
+from .schedule import ScheduleResult, plan_delay, plan_wait
+
+__all__ = ["SimulationResult", "simulate", "movers_of", "POLICIES", "add_simulate_parser",
+           "cmd_simulate"]
+
+POLICIES = ("delay", "wait", "paper", "paper_fixed")
+
+
+def movers_of(scenario: Scenario) -> list[Mover]:
+    """The scenario's people as movers timed in robot steps, each disc at position + offset."""
+    dt = scenario.robot.dt
+    return [Mover(m.id, m.radius, np.asarray(m.times, float) / dt,
+                  np.asarray(m.positions, float) + np.asarray(m.offset, float), m.extrapolate)
+            for m in scenario.moving]
+
+
+@dataclass(frozen=True, eq=False)
+class SimulationResult:
+    """One run: the static plan, its timing (None when planning failed) and the movers used.
+
+    `status` is "arrived", "no_safe_schedule", or the planner's failure ("no_path",
+    "invalid_start", ...). `collided` is the exact verdict; `ok` means arrived without collision.
+    Times: `arrival_time` and the trajectory rows are in seconds, `*_step(s)` in steps.
+    """
+
+    status: str
+    planner: str
+    policy: str
+    plan: PlanResult
+    schedule: ScheduleResult | None
+    movers: tuple[Mover, ...]
+    scenario: Scenario = field(repr=False)
+
+    @property
+    def dt(self) -> float:
+        return self.scenario.robot.dt
+
+    @property
+    def path(self) -> tuple:
+        return self.plan.path
+
+    @property
+    def length(self) -> float | None:
+        return self.plan.length if self.plan.path else None
+
+    @property
+    def delay_steps(self) -> float | None:
+        return self.schedule.delay_steps if self.schedule else None
+
+    @property
+    def arrival_step(self) -> int | None:
+        return self.schedule.arrival_step if self.schedule else None
+
+    @property
+    def arrival_time(self) -> float | None:
+        """Seconds from t = 0 until the robot is at the goal (exact, not rounded to a step)."""
+        return self.schedule.arrival_time * self.dt if self.schedule else None
+
+    @property
+    def collided(self) -> bool:
+        return bool(self.schedule and self.schedule.collided)
+
+    @property
+    def min_clearance(self) -> float | None:
+        """Smallest gap to any person over the whole run; None without people (or a run)."""
+        if self.schedule is None or not math.isfinite(self.schedule.min_clearance):
+            return None
+        return self.schedule.min_clearance
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "arrived" and not self.collided
+
+    def rows(self) -> list[list[float]]:
+        """[[t_seconds, x, y], ...] at every step and every turn between steps, to arrival."""
+        return self.schedule.to_rows(self.dt) if self.schedule else []
+
+    def to_json(self) -> dict:
+        s = self.schedule
+        return {
+            "status": self.status, "planner": self.planner, "policy": self.policy,
+            "plan_status": self.plan.status.value,
+            "path": [list(p) for p in self.path], "length": self.length,
+            "delay_steps": self.delay_steps, "arrival_step": self.arrival_step,
+            "arrival_time": self.arrival_time, "dt": self.dt, "collided": self.collided,
+            "min_clearance": self.min_clearance,
+            "clearance_time": s.clearance_time * self.dt if self.min_clearance is not None
+            else None,
+            "clearance_mover": s.clearance_mover if s else None,
+            "trajectory": self.rows(),
+        }
+
+    def summary(self) -> str:
+        head = f"{self.planner} + {self.policy}: {self.status}"
+        if self.schedule is None:
+            return head
+        gap = ("no people" if self.min_clearance is None else
+               f"min clearance {self.min_clearance:.3f} ({self.schedule.clearance_mover} "
+               f"at {self.schedule.clearance_time * self.dt:.2f} s)")
+        return (f"{head} at step {self.arrival_step} ({self.arrival_time:.2f} s), "
+                f"path {self.length:.3f}, delay {self.delay_steps:.4g} steps, {gap}, "
+                f"{'COLLIDED' if self.collided else 'no collision'}")
+
+
+def _schedule(policy: str, path, robot, movers, d_max: int, margin: float) -> ScheduleResult:
+    args = (path, robot.speed, robot.radius, movers)
+    if policy == "delay":
+        return plan_delay(*args, d_max=d_max, margin=margin)
+    if policy == "wait":  # the same time budget as the delay policy
+        free_time = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1))) / robot.speed
+        return plan_wait(*args, t_max=d_max + free_time, margin=margin)
+    return plan_paper(*args, d_max=d_max, margin=margin, dyn_check=policy)
+
+
+def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
+             d_max: int = 2000, margin: float = 0.0, **planner_options) -> SimulationResult:
+    """Plan `scenario` with `planner`, time the path among its people by `policy`, verify it.
+
+    `d_max` caps the start delay (and the wait policy's time budget beyond the free run);
+    `margin` is extra clearance demanded from people; other options go to the planner.
+    """
+    if policy not in POLICIES:
+        raise PlannerError(f"unknown policy {policy!r}; choose one of {', '.join(POLICIES)}")
+    if not (isinstance(d_max, int) and d_max >= 0):
+        raise PlannerError(f"d_max must be an integer >= 0, got {d_max!r}")
+    result = get_planner(planner, **planner_options).plan(scenario)
+    movers = tuple(movers_of(scenario))
+    if not result.path:
+        return SimulationResult(result.status.value, planner, policy, result, None, movers,
+                                scenario)
+    path = np.asarray(result.path, dtype=float)
+    timed = _schedule(policy, path, scenario.robot, movers, d_max, float(margin))
+    return SimulationResult(timed.status, planner, policy, result, timed, movers, scenario)
+
+
+# --- command line -------------------------------------------------------------------------------
+
+def add_simulate_parser(subparsers) -> None:
+    from .planners import PLANNERS
+
+    p = subparsers.add_parser("simulate", help="plan a path and time it among moving people")
+    p.add_argument("scenario", help="scenario file (.json, .yaml)")
+    p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
+    p.add_argument("--policy", choices=POLICIES, default="delay",
+                   help="delay: smallest safe start delay (default); wait: may stop anywhere; "
+                        "paper: the paper's rule, verified")
+    p.add_argument("--d-max", type=int, default=2000, help="largest start delay, in steps")
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    p.add_argument("--gif", metavar="GIF", help="write an animation of the run")
+    p.add_argument("--frames", metavar="PNG", help="write a panel of six instants of the run")
+    p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
+                   help="planner option, e.g. -o tangent_rule=paper_perpendicular")
+    p.set_defaults(func=cmd_simulate)
+
+
+def cmd_simulate(args) -> int:
+    import json
+
+    from .cli import EXIT_FAILED, EXIT_OK, _planner_options
+    from .loading import load
+
+    if args.d_max < 0:
+        raise PlannerError(f"--d-max must be >= 0, got {args.d_max}")
+    result = simulate(load(args.scenario), args.planner, args.policy, d_max=args.d_max,
+                      **_planner_options(args.option))
+    pictures = []
+    if result.schedule is not None and (args.gif or args.frames):
+        from .animation import animate, frames_figure
+
+        pictures += [animate(result, args.gif)] if args.gif else []
+        pictures += [frames_figure(result, args.frames)] if args.frames else []
+    if args.json:
+        print(json.dumps(result.to_json()))
+    else:
+        print(result.summary())
+        for picture in pictures:
+            print(f"picture: {picture}")
+    return EXIT_OK if result.ok else EXIT_FAILED

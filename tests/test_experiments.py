@@ -1,0 +1,121 @@
+"""The study runner (spec §7): invariants of §7.6 on a small grid, and CSV determinism (§10.9)."""
+
+import csv
+import io
+
+import numpy as np
+import pytest
+
+from bitangent import get_planner, scenes
+from bitangent.experiments import (ABLATIONS, COLUMNS, CPU_COLUMNS, ExperimentConfig,
+                                   run_experiment, scene_for, write_csv)
+from bitangent.study_stats import check_invariants, paired, summarise, wilson
+
+SMALL = ExperimentConfig(seeds=4, figures=False, bootstrap=200)
+
+
+@pytest.fixture(scope="module")
+def small_rows():
+    return run_experiment(SMALL, jobs=1, progress=False)
+
+
+def csv_without_cpu(rows) -> str:
+    buf = io.StringIO()
+    write_csv(rows, "/dev/null")  # the writer must accept every row
+    writer = csv.writer(buf, lineterminator="\n")
+    kept = [c for c in COLUMNS if c not in CPU_COLUMNS]
+    writer.writerow(kept)
+    for r in rows:
+        writer.writerow([r.get(c) for c in kept])
+    return buf.getvalue()
+
+
+def test_scene_for_matches_study_scenes():
+    expected = scenes.study_scenes(SMALL.base_seed, SMALL.seeds, SMALL.scene_config)
+    assert [scene_for(i, SMALL) for i in range(SMALL.seeds)] == expected
+
+
+def test_one_row_per_cell(small_rows):
+    keys = {(r["seed"], r["n_static"], r["n_dynamic"], r["planner"], r["variant"], r["policy"])
+            for r in small_rows}
+    assert len(keys) == len(small_rows) == 4 * 2 * 3 * 3 * 3
+
+
+def test_people_do_not_change_paths():
+    """Why one static plan per (seed, n_static) is enough: planners ignore moving obstacles."""
+    study = scene_for(1, SMALL)
+    for planner in ("pst", "vct", "visibility"):
+        alone = get_planner(planner).plan(study.scenario(4, 0))
+        crowded = get_planner(planner).plan(study.scenario(4, 6))
+        assert alone.path == crowded.path
+
+
+def test_invariants_hold(small_rows):
+    invariants = check_invariants(small_rows)
+    for name, result in invariants.items():
+        assert result["checked"] > 0, name
+        assert result["holds"], (name, result["examples"])
+
+
+def test_invariant_checks_catch_violations(small_rows):
+    """The checks can fail: a shorter T_arr with more people, a collision, a sub-optimal gap."""
+    rows = [dict(r) for r in small_rows]
+    delayed = [r for r in rows if (r["policy"], r["dynamic_status"]) == ("delay", "arrived")]
+    six = next(r for r in delayed if r["n_dynamic"] == 6)
+    six["T_arr_steps"] = -1
+    delayed[0]["collided"] = True
+    tree = next(r for r in rows if r["planner"] == "pst" and r["opt_gap"] is not None)
+    tree["opt_gap"] = -0.01
+    broken = check_invariants(rows)
+    assert not broken["T_arr_monotone_delay"]["holds"]
+    assert not broken["no_collision_when_arrived"]["holds"]
+    assert not broken["tree_not_shorter_than_optimum"]["holds"]
+
+
+def test_csv_is_deterministic_across_jobs(small_rows):
+    two_jobs = run_experiment(SMALL, jobs=2, progress=False)
+    assert csv_without_cpu(two_jobs) == csv_without_cpu(small_rows)
+
+
+def test_outputs_written(tmp_path):
+    cfg = ExperimentConfig(seeds=2, n_static=(2,), n_dynamic=(2, 4), planners=("pst", "vct"),
+                           policies=("delay", "paper"), bootstrap=100, figures=False)
+    run_experiment(cfg, jobs=1, out_dir=tmp_path, progress=False)
+    assert {p.name for p in tmp_path.iterdir()} == {"rows.csv", "config.yaml", "summary.json",
+                                                    "summary.md"}
+    text = (tmp_path / "rows.csv").read_text()
+    assert text.splitlines()[0].split(",") == list(COLUMNS)
+    assert str(cfg.base_seed) in (tmp_path / "config.yaml").read_text()
+    reloaded = ExperimentConfig.from_file(tmp_path / "config.yaml")
+    assert reloaded == cfg
+
+
+def test_ablation_rows():
+    cfg = ExperimentConfig(seeds=2, n_static=(4,), n_dynamic=(2,), policies=("paper",),
+                           ablations=tuple(ABLATIONS), bootstrap=100, figures=False)
+    rows = run_experiment(cfg, jobs=1, progress=False)
+    variants = {(r["planner"], r["variant"]) for r in rows}
+    assert ("visibility", "blocked=drop") not in variants  # static ablations are for trees
+    assert ("visibility", "dyn_check=paper_fixed") in variants
+    assert {v for p, v in variants if p == "pst"} == {"default", *ABLATIONS}
+
+
+def test_config_errors_name_the_problem(tmp_path):
+    with pytest.raises(ValueError, match="unknown key"):
+        ExperimentConfig.from_dict({"seedz": 3})
+    with pytest.raises(ValueError, match="unknown ablation"):
+        ExperimentConfig(ablations=("blocked=never",))
+    spec_layout = {"experiment": {"seeds": 3, "n_static": [2]}}
+    assert ExperimentConfig.from_dict(spec_layout).seeds == 3
+
+
+def test_statistics_helpers():
+    same = paired([1.0, 2.0], [1.0, 2.0], np.random.default_rng(0), 10)
+    assert same["wilcoxon_p"] == 1.0 and same["equal"] == 1.0  # all-zero differences
+    lo, hi = wilson(0, 50)
+    assert lo == 0.0 and 0 < hi < 0.08
+
+
+def test_summary_has_seeded_bootstrap(small_rows):
+    a, b = summarise(small_rows, SMALL), summarise(small_rows, SMALL)
+    assert a == b and a["bootstrap"]["seed"] == SMALL.base_seed
