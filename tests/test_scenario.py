@@ -120,7 +120,7 @@ def test_malformed_scenarios_are_refused_with_a_message_naming_the_problem(chang
         bitangent.Scenario.from_dict(_with(change))
     message = str(info.value)
     for w in words:
-        assert w in message, f"{w!r} not in {message!r}"
+        assert w.lower() in message.lower(), f"{w!r} not in {message!r}"
     assert isinstance(info.value, ValueError)
 
 
@@ -130,16 +130,12 @@ def test_zero_area_polygon_is_refused_naming_the_obstacle():
         bitangent.Scenario.from_dict(flat)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "bug: holes are not checked against their shell: a hole crossing the shell is accepted "
-    "and the visibility planner then raises shapely's GEOSException (TopologyException)"))
 def test_hole_crossing_its_shell_is_refused():
     d = _with(_set(["obstacles", 0, "holes"], [[[5, 5], [8, 5], [8, 8], [5, 8]]]))
     with pytest.raises(ScenarioError, match=r"obstacles\[0\].*holes\[0\]"):
         bitangent.Scenario.from_dict(d)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: a hole lying outside its shell is accepted")
 def test_hole_outside_its_shell_is_refused():
     d = _with(_set(["obstacles", 0, "holes"], [[[8, 8], [9, 8], [9, 9]]]))
     with pytest.raises(ScenarioError, match=r"holes\[0\]"):
@@ -199,9 +195,6 @@ def test_json_non_finite_constants_are_refused(tmp_path, constant):
     assert str(p) in str(info.value) and constant.lstrip("-") in str(info.value)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "bug: a JSON NaN/Infinity is refused with 'non-finite number NaN in the file', naming "
-    "neither the source given to loads() nor the field"))
 def test_json_nan_message_names_the_source_and_field():
     text = json.dumps(BASE).replace("[1, 1]", "[NaN, 1]", 1)
     with pytest.raises(ScenarioError) as info:
@@ -268,17 +261,6 @@ def test_huge_file_is_refused_before_reading(tmp_path, monkeypatch):
         bitangent.load(p)
 
 
-def test_too_many_vertices_are_refused_via_the_validation_limit(monkeypatch):
-    import bitangent.validation
-
-    monkeypatch.setattr(bitangent.validation, "MAX_VERTICES", 5)
-    with pytest.raises(ScenarioError, match="limit"):
-        bitangent.Scenario.from_dict(BASE)
-
-
-@pytest.mark.xfail(strict=True, reason=(
-    "bug: validation.py does `from .scenario import MAX_VERTICES`, so the documented "
-    "bitangent.scenario.MAX_VERTICES limit cannot be changed at run time"))
 def test_too_many_vertices_are_refused_via_the_scenario_limit(monkeypatch):
     import bitangent.scenario
 

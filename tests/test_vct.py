@@ -16,11 +16,6 @@ from bitangent.circle import min_enclosing_circle
 from conftest import assert_collision_free, make_scenario, random_disjoint_scene, rect
 
 
-DEPTH_BUG = pytest.mark.xfail(strict=True, reason=(
-    "bug: the default max_depth is (raw polygon vertices + 2), but VCT plans on n-gons whose "
-    "wrap needs up to ~sides/2 tree levels per obstacle, so the search stops early: no_path"))
-
-
 def around_disc(d: float, radius: float) -> float:
     """Shortest path between two points at distance d on opposite sides of a disc's centre."""
     alpha = math.acos(radius / d)
@@ -43,7 +38,7 @@ def test_single_circle_analytic_length_within_half_a_percent():
     assert_collision_free(r.path, s)
 
 
-@pytest.mark.parametrize("sides", [8, 16, 64, pytest.param(256, marks=DEPTH_BUG)])
+@pytest.mark.parametrize("sides", [8, 16, 64, 256])
 def test_ngon_length_lies_between_the_inscribed_and_circumscribed_circles(sides):
     s = _single_square()
     grown = math.sqrt(2) + 0.6
@@ -52,7 +47,6 @@ def test_ngon_length_lies_between_the_inscribed_and_circumscribed_circles(sides)
     assert lower * (1 - 1e-12) <= r.length <= upper * (1 + 1e-12)
 
 
-@DEPTH_BUG
 def test_vct_wraps_a_single_near_obstacle():
     """One 2x4 rectangle, no robot radius: S and G are 5 from the circle's centre."""
     s = make_scenario([rect(4, -2, 6, 2)], (0, 0), (10, 0), lo=(-5, -5), hi=(15, 5))
@@ -125,7 +119,6 @@ def test_e7_goal_between_circle_and_ngon_is_invalid_goal():
     assert bitangent.plan(start_between, "vct").status == Status.INVALID_START
 
 
-@DEPTH_BUG
 def test_overlapping_circles_close_a_passage_that_pst_uses():
     # two squares with a 1-wide slot between them; their enclosing circles overlap
     s = make_scenario([rect(4, 0.5, 8, 4.5), rect(4, -4.5, 8, -0.5)], (0, 0), (12, 0),

@@ -143,12 +143,7 @@ def test_goal_enclosed_by_obstacles_is_no_path(name, enclosed_goal_scene):
     assert r.path == () and r.length == math.inf and not r.ok
 
 
-SEAM_BUG = pytest.mark.xfail(strict=True, reason=(
-    "bug: PST tests each obstacle's hull separately, so a zero-clearance path may run along "
-    "the seam shared by two obstacles that touch along an edge, i.e. through their union"))
-
-
-@pytest.mark.parametrize("name", [pytest.param("pst", marks=SEAM_BUG), "vct", "visibility"])
+@pytest.mark.parametrize("name", ["pst", "vct", "visibility"])
 def test_goal_walled_in_by_separate_touching_bars_is_no_path(name):
     walls = [rect(8, -3, 14, -2), rect(8, 2, 14, 3), rect(8, -2, 9, 2), rect(13, -2, 14, 2)]
     scene = make_scenario(walls, (0, 0), (11, 0), lo=(-2, -8), hi=(18, 8))
@@ -183,7 +178,7 @@ def test_goal_within_radius_of_the_wall_is_invalid_goal(name, square_scene):
     assert r.status == Status.INVALID_GOAL
 
 
-@pytest.mark.parametrize("name", [pytest.param("pst", marks=SEAM_BUG), "vct", "visibility"])
+@pytest.mark.parametrize("name", ["pst", "vct", "visibility"])
 def test_no_path_along_the_seam_between_two_squares_sharing_an_edge(name):
     scene = make_scenario([rect(4, -2, 6, 0), rect(4, 0, 6, 2)], (0, 0), (10, 0),
                           lo=(-5, -5), hi=(15, 5))

@@ -31,7 +31,7 @@ from .planners import get_planner
 from .schedule import plan_delay, plan_wait
 
 __all__ = ["ExperimentConfig", "ABLATIONS", "run_experiment", "write_csv", "main_experiment",
-           "movers_of", "schedule", "COLUMNS", "CPU_COLUMNS"]
+           "movers_of", "schedule", "scene_for", "seed_rows", "COLUMNS", "CPU_COLUMNS"]
 
 # Ablations of §7.3: name -> planner options (static) or the paper policy's dyn_check.
 ABLATIONS = {

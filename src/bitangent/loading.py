@@ -16,7 +16,7 @@ MAX_FILE_BYTES = 50 * 1024 * 1024
 def _parse(text: str, source: str, yaml_first: bool):
     if not yaml_first:
         try:
-            return json.loads(text, parse_constant=_reject_constant)
+            return json.loads(text)  # NaN and Infinity parse; validation names the field
         except json.JSONDecodeError as e:
             if source.lower().endswith(".json"):
                 raise ScenarioError(f"{source}: not valid JSON: {e}") from None
@@ -28,17 +28,20 @@ def _parse(text: str, source: str, yaml_first: bool):
         raise ScenarioError(f"{source}: not valid YAML or JSON: {e}") from None
 
 
-def _reject_constant(name: str):
-    raise ScenarioError(f"non-finite number {name} in the file")
-
-
 def loads(text: str, source: str = "<string>") -> Scenario:
     """Parse a scenario from JSON or YAML text."""
+    if len(text) > MAX_FILE_BYTES:
+        raise ScenarioError(f"{source}: {len(text)} characters is over the "
+                            f"{MAX_FILE_BYTES}-byte limit")
     data = _parse(text, source, yaml_first=source.lower().endswith((".yaml", ".yml")))
     if not isinstance(data, dict):
         raise ScenarioError(f"{source}: expected a mapping at the top level, "
                             f"got {type(data).__name__}")
-    return Scenario.from_dict(data, source)
+    try:
+        return Scenario.from_dict(data, source)
+    except ScenarioError as e:
+        msg = str(e)
+        raise ScenarioError(msg if msg.startswith(source) else f"{source}: {msg}") from None
 
 
 def load(path: str | os.PathLike) -> Scenario:

@@ -5,16 +5,22 @@ from __future__ import annotations
 import math
 
 from .errors import ScenarioError
-from .scenario import (MAX_VERTICES, MovingObstacle, Obstacle, Robot, Scenario, Workspace,
-                       check_structure)
+from . import scenario as _scenario
+from .scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace, check_structure
 
 __all__ = ["scenario_from_dict", "scenario_to_dict"]
+
+
+def _show(v: float) -> str:
+    if math.isnan(v):
+        return "NaN"
+    return ("-Infinity" if v < 0 else "Infinity") if math.isinf(v) else repr(v)
 
 
 def _point(value, where: str) -> tuple[float, float]:
     x, y = (float(v) for v in value)
     if not (math.isfinite(x) and math.isfinite(y)):
-        raise ScenarioError(f"{where}: coordinates must be finite, got [{x}, {y}]")
+        raise ScenarioError(f"{where}: coordinates must be finite, got [{_show(x)}, {_show(y)}]")
     return (x, y)
 
 
@@ -26,12 +32,15 @@ def _ring(value, where: str) -> tuple[tuple[float, float], ...]:
         pts.pop()  # a closing repeat of the first point is common and harmless
     if len(set(pts)) < 3:
         raise ScenarioError(f"{where}: needs at least 3 distinct points, got {len(set(pts))}")
-    ring = LinearRing(pts)
-    if not ring.is_simple:
+    scale2 = max(1.0, max(abs(v) for p in pts for v in p)) ** 2
+    o = pts[0]
+    flat = all(abs((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
+               <= 1e-12 * scale2 for a, b in zip(pts[1:], pts[2:]))
+    if flat:
+        raise ScenarioError(f"{where}: the polygon has zero area (its points are collinear)")
+    if not LinearRing(pts).is_simple:
         raise ScenarioError(f"{where}: the polygon's edges cross each other (self-intersection)")
     area2 = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(pts, pts[1:] + pts[:1]))
-    if abs(area2) <= 1e-12 * max(1.0, max(abs(v) for p in pts for v in p)) ** 2:
-        raise ScenarioError(f"{where}: the polygon has zero area")
     return tuple(pts if area2 > 0 else pts[::-1])  # stored counter-clockwise
 
 
@@ -39,7 +48,7 @@ def _positive(value, where: str, allow_zero: bool) -> float:
     v = float(value)
     if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
         need = "non-negative" if allow_zero else "positive"
-        raise ScenarioError(f"{where}: must be a finite {need} number, got {value!r}")
+        raise ScenarioError(f"{where}: must be a finite {need} number, got {_show(v)}")
     return v
 
 
@@ -72,10 +81,26 @@ def _ids(items, prefix: str) -> list[str]:
 
 
 def _obstacle(d, oid: str, i: int) -> Obstacle:
-    where = f"obstacles[{i}] (id {oid!r}).polygon"
-    holes = tuple(_ring(h, f"obstacles[{i}] (id {oid!r}).holes[{k}]")
-                  for k, h in enumerate(d.get("holes", ())))
-    return Obstacle(oid, _ring(d["polygon"], where), holes)
+    where = f"obstacles[{i}] (id {oid!r})"
+    shell = _ring(d["polygon"], f"{where}.polygon")
+    holes = tuple(_ring(h, f"{where}.holes[{k}]") for k, h in enumerate(d.get("holes", ())))
+    if holes:
+        _check_holes(shell, holes, where)
+    return Obstacle(oid, shell, holes)
+
+
+def _check_holes(shell, holes, where: str) -> None:
+    from shapely.geometry import Polygon
+    from shapely.validation import explain_validity
+
+    outer = Polygon(shell)
+    for k, hole in enumerate(holes):
+        if not outer.contains(Polygon(hole)):
+            raise ScenarioError(f"{where}.holes[{k}]: the hole must lie inside the polygon")
+    whole = Polygon(shell, holes)
+    if not whole.is_valid:
+        raise ScenarioError(f"{where}.holes: the holes overlap or cross each other "
+                            f"({explain_validity(whole)})")
 
 
 def _moving(d, oid: str, i: int, dt: float) -> MovingObstacle:
@@ -123,9 +148,10 @@ def _count_vertices(data) -> int:
 def scenario_from_dict(data, source: str = "") -> Scenario:
     check_structure(data, source)
     n = _count_vertices(data)
-    if n > MAX_VERTICES:
+    limit = _scenario.MAX_VERTICES  # read at call time, so the limit can be changed
+    if n > limit:
         raise ScenarioError(f"{source or 'scenario'}: {n} vertices and samples exceed the "
-                            f"limit of {MAX_VERTICES}; simplify the map first")
+                            f"limit of {limit}; simplify the map first")
     try:
         robot = _robot(data["robot"])
         statics = data.get("obstacles", [])

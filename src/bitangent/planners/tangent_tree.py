@@ -20,6 +20,18 @@ Point = tuple[float, float]
 _VECTOR_THRESHOLD = 24  # below this many polygons plain Python beats numpy's call overhead
 
 
+def _overlapping_circles(cx, cy, cr) -> np.ndarray:
+    """Boolean per circle: does it meet another one (where seams between polygons can be)?"""
+    out = np.zeros(len(cx), dtype=bool)
+    for start in range(0, len(cx), 256):  # in row blocks, to bound memory
+        rows = slice(start, start + 256)
+        d = np.hypot(cx[rows, None] - cx[None, :], cy[rows, None] - cy[None, :])
+        meet = d <= cr[rows, None] + cr[None, :]
+        meet[np.arange(meet.shape[0]), np.arange(start, start + meet.shape[0])] = False
+        out[rows] = meet.any(axis=1)
+    return out
+
+
 class TangentMap:
     """Convex polygons behind broad-phase circles, made lazily: only the obstacles a search
     actually meets are hulled and inflated (`shape_of(i)` -> (polygon, tight circle))."""
@@ -36,6 +48,7 @@ class TangentMap:
         self._cy = np.array([c[1] for c in circles], dtype=float)
         self._cr = np.array([c[2] for c in circles], dtype=float) + eps
         self.repairs = 0  # paper-rule tangents that had to be repaired (§4.5)
+        self._crowded = _overlapping_circles(self._cx, self._cy, self._cr)
 
     def _shape(self, i: int):
         if i not in self._shapes:
@@ -68,13 +81,41 @@ class TangentMap:
         return np.flatnonzero(d < self._cr).tolist()
 
     def blockers(self, p: Point, q: Point):
-        """(t_in, index) for every polygon whose interior the segment p->q enters."""
+        """(t_in, index) for every polygon whose interior the segment p->q enters.
+
+        Polygons that touch along an edge form a seam: running along it is inside their
+        union, though it enters neither polygon, so it blocks too.
+        """
         hits = []
-        for i in self._broad(p, q):
+        near = self._broad(p, q)
+        for i in near:
             t = segment_enters_halfplanes(p, q, self._shape(i)[1], self.eps)
             if t is not None:
                 hits.append((t, i))
+        if not hits and self._crowded.size:
+            hits = [h for i in near if self._crowded[i] for h in self._seam(p, q, i)]
         return hits
+
+    def _seam(self, p, q, i):
+        """[(t, j)] if p->q runs along an edge of polygon i with polygon j right across it."""
+        dx, dy = q[0] - p[0], q[1] - p[1]
+        length2 = dx * dx + dy * dy
+        poly, planes = self._shape(i)
+        for k, (a, b, c) in enumerate(planes):
+            if abs(a * p[0] + b * p[1] + c) > self.eps or abs(a * q[0] + b * q[1] + c) > self.eps:
+                continue
+            v0, v1 = poly[k], poly[(k + 1) % len(poly)]
+            s0 = ((v0[0] - p[0]) * dx + (v0[1] - p[1]) * dy) / length2
+            s1 = ((v1[0] - p[0]) * dx + (v1[1] - p[1]) * dy) / length2
+            lo, hi = max(0.0, min(s0, s1)), min(1.0, max(s0, s1))
+            if (hi - lo) ** 2 * length2 <= self.eps ** 2:
+                continue
+            m = (lo + hi) / 2
+            across = (p[0] + m * dx - 1e3 * self.eps * a, p[1] + m * dy - 1e3 * self.eps * b)
+            for j in self._broad(across, across):
+                if j != i and point_in_convex(across, self.polygon(j), self.eps):
+                    return [(lo, j)]
+        return []
 
     def first_blocking(self, p: Point, q: Point):
         hits = self.blockers(p, q)

@@ -117,7 +117,7 @@ class _TreePlanner(Planner):
         ws = scenario.workspace
         box = (ws.min[0] + clearance, ws.min[1] + clearance,
                ws.max[0] - clearance, ws.max[1] - clearance)
-        n_vertices = sum(len(o.polygon) for o in scenario.obstacles)
+        n_vertices = self._model_vertices(scenario)
         tmap = TangentMap(self._rough(scenario, clearance), shape_of, box, self.options,
                           eps=1e-9 * ws.diagonal, n_vertices=n_vertices)
         return TreeMap(tmap, self.options, records, scenario)
@@ -128,6 +128,9 @@ class PSTPlanner(_TreePlanner):
 
     name = "pst"
     capabilities = Capabilities(exact=False, obstacle_model="convex hulls")
+
+    def _model_vertices(self, scenario) -> int:
+        return 2 * sum(len(o.polygon) for o in scenario.obstacles)  # a bevel adds one a corner
 
     def _rough(self, scenario, clearance):
         # a mitre offset with limit 2 stays within 2 * clearance of the hull
@@ -152,6 +155,9 @@ class VCTPlanner(_TreePlanner):
             from ..errors import PlannerError
             raise PlannerError(f"planner 'vct': sides must be an integer >= 8, "
                                f"got {self.options['sides']!r}")
+
+    def _model_vertices(self, scenario) -> int:
+        return self.options["sides"] * len(scenario.obstacles)
 
     def _rough(self, scenario, clearance):
         # the enclosing circle lies within twice the farthest vertex of the box centre

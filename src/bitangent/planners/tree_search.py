@@ -29,12 +29,15 @@ class SearchOutcome:
 class _Budget:
     def __init__(self, max_nodes: int, time_limit: float):
         self.max_nodes, self.deadline = max_nodes, time.perf_counter() + time_limit
-        self.nodes = 0
+        self.nodes, self.over = 0, False
 
     def spent(self) -> bool:
+        """Count one expansion; True (and from then on) once a budget is used up."""
         self.nodes += 1
-        return self.nodes > self.max_nodes or (self.nodes % 64 == 0
-                                               and time.perf_counter() > self.deadline)
+        if self.nodes > self.max_nodes or (self.nodes % 64 == 0
+                                           and time.perf_counter() > self.deadline):
+            self.over = True
+        return self.over
 
 
 def search_tree(tmap, start: Point, goal: Point, opt: dict) -> SearchOutcome:
@@ -74,6 +77,7 @@ def _best_first(tmap, start, goal, budget, max_depth, closed_set) -> SearchOutco
         closed.add(point)
         out.nodes_expanded += 1
         if depth[k] >= max_depth:
+            out.exhausted = True  # the depth budget cut this branch
             continue
         on_branch = None if closed_set else set(_path(nodes, k))
         for child in tmap.children(point, goal):
@@ -103,7 +107,8 @@ def _exhaustive(tmap, start, goal, budget, max_depth) -> SearchOutcome:
             if g < best[0]:
                 best[:] = [g, list(branch)]
             return
-        if len(branch) > max_depth or out.exhausted:
+        if len(branch) > max_depth:
+            out.exhausted = True
             return
         if budget.spent():
             out.exhausted = True
