@@ -62,7 +62,7 @@ def _people_colors(n: int) -> list:
 class _RunArtists:
     """The background of a run drawn once, and the artists that move, updated by `show(t)`."""
 
-    def __init__(self, result, ax, labels: bool, predictions: bool = True):
+    def __init__(self, result, ax, labels: bool, clock: bool = True):
         from matplotlib.patches import Circle
 
         from .plotting import plot_scenario
@@ -77,20 +77,20 @@ class _RunArtists:
         self.people = []
         for m, c in zip(result.movers, colors):
             motion = _motion(m, self.traj.arrival)
-            if predictions and motion is not None:
+            if motion is not None:
                 ax.plot(*motion.T, ":", color=c, lw=1.1, alpha=0.8, zorder=2)
                 cross = _crossings(result.path, motion)
                 ax.plot(*cross.T, "x", color=c, ms=7, mew=2, zorder=4)
             disc = ax.add_patch(Circle((0, 0), max(m.radius, 1e-9), fc=c, ec=c, alpha=0.85,
                                        lw=1.5, zorder=6))
             name = ax.text(0, 0, m.id, fontsize=7, ha="center", va="bottom", color="0.15",
-                           zorder=7) if labels else None
+                           zorder=7, clip_on=True) if labels else None
             self.people.append((m, disc, name))
         self.trail, = ax.plot([], [], "-", color=ROBOT_COLOR, lw=2.2, zorder=5)
         self.robot = ax.add_patch(Circle(result.path[0], max(self.robot_radius, 1e-9),
                                          fc=ROBOT_COLOR, ec="navy", lw=1.5, zorder=8))
         self.clock = ax.text(0.02, 0.98, "", transform=ax.transAxes, ha="left", va="top",
-                             fontsize=9, family="monospace", zorder=9,
+                             fontsize=9, family="monospace", zorder=9, visible=clock,
                              bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.9))
 
     def show(self, t: float) -> list:
@@ -120,7 +120,14 @@ class _RunArtists:
         dt = self.result.dt
         self.clock.set_text(f"t = {t * dt:6.2f} s  step {math.floor(t + 1e-9):3d}\n{state}"
                             + ("  COLLISION" if hit else ""))
-        return [self.trail, self.robot, self.clock, *(d for _, d, _ in self.people)]
+        return self.moving
+
+    @property
+    def moving(self) -> list:
+        """The artists `show` changes, in drawing order."""
+        found = [self.trail, self.robot, self.clock]
+        found += [a for _, disc, name in self.people for a in (disc, name) if a is not None]
+        return sorted(found, key=lambda a: a.get_zorder())
 
 
 def _headline(result) -> str:
@@ -152,23 +159,53 @@ def frame_times(arrival_s: float, fps: float, max_frames: int, hold_s: float = 1
 
 def animate(result, path: str, fps: float = 12.0, max_frames: int = 300, width: float = 6.4,
             dpi: int = 80) -> str:
-    """Write the run as an animated GIF (matplotlib's PillowWriter); returns `path`."""
+    """Write the run as an animated GIF with matplotlib's PillowWriter; returns `path`.
+
+    The background is drawn once and only the moving artists are drawn per frame (blitting),
+    which is about five times faster than redrawing the whole figure.
+    """
     import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import PillowWriter
 
     if result.schedule is None:
         raise ValueError(f"nothing to animate: the run has no schedule (status {result.status})")
     fig, ax = _figure(result.scenario, width)
+    fig.set_dpi(dpi)
     artists = _RunArtists(result, ax, labels=True)
     times, speedup = frame_times(result.arrival_time, fps, max_frames)
     ax.set_title(_headline(result) + (f"\n(played {speedup:.1f}x faster)" if speedup > 1.05
                                       else ""), fontsize=8)
     fig.tight_layout()
-    anim = FuncAnimation(fig, lambda t: artists.show(t / result.dt), frames=times,
-                         blit=False, cache_frame_data=False)
-    anim.save(path, writer=PillowWriter(fps=fps), dpi=dpi)
-    plt.close(fig)
+    for a in artists.moving:
+        a.set_animated(True)
+    canvas = fig.canvas
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    screen, image = _screen(np.asarray(canvas.buffer_rgba()), dpi)
+    writer = PillowWriter(fps=fps)
+    try:
+        with writer.saving(screen, path, dpi=dpi):
+            for t in times:
+                canvas.restore_region(background)
+                for a in artists.show(t / result.dt):
+                    ax.draw_artist(a)
+                image.set_data(np.array(canvas.buffer_rgba()))
+                writer.grab_frame()
+    finally:
+        plt.close(fig)
+        plt.close(screen)
     return path
+
+
+def _screen(first_frame: np.ndarray, dpi: int):
+    """A figure that is exactly one frame's pixels, for the writer to grab."""
+    import matplotlib.pyplot as plt
+
+    h, w = first_frame.shape[:2]
+    screen = plt.figure(figsize=(w / dpi, h / dpi), dpi=dpi)
+    image = screen.figimage(first_frame, resize=False)
+    image.set_interpolation("none")  # pixels 1:1, nothing to resample
+    return screen, image
 
 
 def frames_figure(result, path: str, n: int = 6, ncols: int = 3, width: float = 12.0,
@@ -181,16 +218,15 @@ def frames_figure(result, path: str, n: int = 6, ncols: int = 3, width: float = 
     nrows = math.ceil(n / ncols)
     lo, hi = result.scenario.workspace.min, result.scenario.workspace.max
     aspect = (hi[1] - lo[1]) / (hi[0] - lo[0])
-    fig, axes = plt.subplots(nrows, ncols, figsize=(width, width / ncols * aspect * nrows + 0.8),
-                             squeeze=False)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width, width / ncols * aspect * nrows + 1.0),
+                             squeeze=False, layout="constrained")
     for ax, t in zip(axes.flat, np.linspace(0.0, result.arrival_time, n)):
-        _RunArtists(result, ax, labels=False).show(t / result.dt)
+        _RunArtists(result, ax, labels=False, clock=False).show(t / result.dt)
         ax.set_title(f"t = {t:.1f} s", fontsize=10)
         ax.tick_params(labelsize=7)
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
     fig.suptitle(f"{result.scenario.name}\n{_headline(result)}", fontsize=10)
-    fig.tight_layout()
     fig.savefig(path, dpi=dpi)
     plt.close(fig)
     return path

@@ -46,11 +46,22 @@ def inflated_union(scenario: Scenario, clearance: float):
 
 
 class FreeSpace:
-    """The closed free region (shapely), its box, and the tolerance used on it."""
+    """The free region as rings per connected component (free space on the left of every
+    edge), its box, and the tolerance used on it. The shapely region is made on demand."""
 
-    def __init__(self, region, box, eps: float, shapes=()):
-        self.region, self.box, self.eps = region, box, eps
-        self._shapes = shapes
+    def __init__(self, components: list[list[np.ndarray]], box, eps: float, shapes=(),
+                 region=None):
+        self.component_rings, self.box, self.eps = components, box, eps
+        self._shapes, self._region = shapes, region
+
+    @property
+    def region(self):
+        """The closed free region as a shapely (Multi)Polygon."""
+        if self._region is None:
+            from shapely.geometry import MultiPolygon, Polygon
+            polys = [Polygon(rings[0], rings[1:]) for rings in self.component_rings]
+            self._region = polys[0] if len(polys) == 1 else MultiPolygon(polys)
+        return self._region
 
     @property
     def blocked(self):
@@ -59,27 +70,54 @@ class FreeSpace:
         from shapely.geometry import Polygon
         return shapely.union_all(self._shapes) if len(self._shapes) else Polygon()
 
-    def components(self):
-        return list(getattr(self.region, "geoms", [self.region]))
+
+def _shapes_of(scenario: Scenario, clearance: float):
+    """The inflated obstacles as a shapely array; built in bulk when nothing is inflated."""
+    import shapely
+
+    obstacles = scenario.obstacles
+    if clearance > 0 or any(o.holes for o in obstacles):
+        out = np.empty(len(obstacles), dtype=object)
+        out[:] = [inflated_obstacle(o, clearance) for o in obstacles]
+        return out
+    sizes = [len(o.polygon) for o in obstacles]
+    if not sizes:
+        return np.empty(0, dtype=object)
+    coords = np.concatenate([np.asarray(o.polygon, dtype=float) for o in obstacles])
+    rings = shapely.linearrings(coords, indices=np.repeat(np.arange(len(sizes)), sizes))
+    return shapely.polygons(rings)
 
 
 def _disjoint_inside(shapes, inner) -> bool:
     """True if no two shapes meet, none has a hole, and all lie strictly inside `inner`."""
     import shapely
 
-    if any(len(s.interiors) for s in shapes) or not all(s.geom_type == "Polygon" for s in shapes):
+    if len(shapes) == 0:
+        return True
+    if (shapely.get_num_interior_rings(shapes) > 0).any():
+        return False
+    if not (shapely.get_type_id(shapes) == 3).all():  # 3: Polygon
         return False
     if not shapely.contains_properly(inner, shapes).all():
         return False
-    geoms = np.empty(len(shapes), dtype=object)
-    geoms[:] = shapes
-    pairs = shapely.STRtree(geoms).query(geoms, predicate="intersects")
+    pairs = shapely.STRtree(shapes).query(shapes, predicate="intersects")
     return bool((pairs[0] == pairs[1]).all())
+
+
+def _hole_rings(shapes, eps: float) -> list[np.ndarray]:
+    """Exterior rings of disjoint shapes, clockwise, as holes of the free region."""
+    import shapely
+
+    exteriors = shapely.get_exterior_ring(shapes)
+    coords, index = shapely.get_coordinates(exteriors, return_index=True)
+    counts = np.bincount(index, minlength=len(shapes))
+    rings = np.split(coords, np.cumsum(counts)[:-1])
+    ccw = shapely.is_ccw(exteriors)
+    return [_drop_repeats((r[-2::-1] if up else r[:-1]), eps) for r, up in zip(rings, ccw)]
 
 
 def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
     import shapely
-    from shapely.geometry import Polygon
     from shapely.geometry import box as shapely_box
 
     ws = scenario.workspace
@@ -87,14 +125,16 @@ def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
               ws.max[0] - clearance, ws.max[1] - clearance)
     eps = 1e-9 * ws.diagonal
     if bounds[0] > bounds[2] or bounds[1] > bounds[3]:
-        return FreeSpace(Polygon(), bounds, eps)
+        return FreeSpace([], bounds, eps)
     inner = shapely_box(*bounds)
-    shapes = [inflated_obstacle(o, clearance) for o in scenario.obstacles]
+    shapes = _shapes_of(scenario, clearance)
     if _disjoint_inside(shapes, inner):  # the common case: holes in a box, no overlay needed
-        region = Polygon(inner.exterior.coords, [s.exterior.coords for s in shapes])
-    else:
-        region = inner.difference(shapely.union_all(shapes)) if shapes else inner
-    return FreeSpace(region, bounds, eps, shapes)
+        x0, y0, x1, y1 = bounds
+        outer = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], dtype=float)
+        return FreeSpace([[outer] + _hole_rings(shapes, eps)], bounds, eps, shapes)
+    region = inner.difference(shapely.union_all(shapes))
+    parts = [c for c in getattr(region, "geoms", [region]) if not c.is_empty]
+    return FreeSpace([rings_of(c, eps) for c in parts], bounds, eps, shapes, region)
 
 
 def _drop_repeats(ring: np.ndarray, eps: float) -> np.ndarray:

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from ..freespace import free_space, rings_of
+from ..freespace import free_space
 from ..scenario import Scenario
 from ..segments import EdgeSet
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
@@ -24,14 +24,13 @@ __all__ = ["VisibilityPlanner"]
 class _Component:
     """One connected piece of free space: its edges and its reflex vertices."""
 
-    def __init__(self, polygon, eps: float):
-        self.edges = edges = EdgeSet(rings_of(polygon, eps), eps)
+    def __init__(self, rings, eps: float):
+        self.edges = edges = EdgeSet(rings, eps)
         before, here, after = edges.prev, edges.a, edges.b
         turn = ((here[:, 0] - before[:, 0]) * (after[:, 1] - here[:, 1])
                 - (here[:, 1] - before[:, 1]) * (after[:, 0] - here[:, 0]))
         reflex = turn < -eps * eps  # free space on the left: a right turn is an obstacle corner
         self.xy, self.prev, self.next = here[reflex], before[reflex], after[reflex]
-        self.polygon = polygon
 
 
 def _side(o, tol):
@@ -43,10 +42,8 @@ class VisibilityMap(PreparedMap):
         self.space, self.components, self.eps = space, components, eps
 
     def _component(self, p):
-        from shapely.geometry import Point
-        pt = Point(p)
         for comp in self.components:
-            if comp.polygon.distance(pt) <= self.eps:
+            if comp.edges.contains_point(p):
                 return comp
         return None
 
@@ -152,5 +149,5 @@ class VisibilityPlanner(Planner):
         r = scenario.robot
         clearance = r.radius + r.margin if self.options["inflate"] else 0.0
         space = free_space(scenario, clearance)
-        comps = [_Component(c, space.eps) for c in space.components() if not c.is_empty]
+        comps = [_Component(rings, space.eps) for rings in space.component_rings]
         return VisibilityMap(space, comps, space.eps)
