@@ -105,15 +105,25 @@ def _disjoint_inside(shapes, inner) -> bool:
 
 
 def _hole_rings(shapes, eps: float) -> list[np.ndarray]:
-    """Exterior rings of disjoint shapes, clockwise, as holes of the free region."""
+    """Exterior rings of disjoint shapes, clockwise, as holes of the free region (in bulk)."""
     import shapely
 
+    if len(shapes) == 0:
+        return []
     exteriors = shapely.get_exterior_ring(shapes)
     coords, index = shapely.get_coordinates(exteriors, return_index=True)
     counts = np.bincount(index, minlength=len(shapes))
-    rings = np.split(coords, np.cumsum(counts)[:-1])
-    ccw = shapely.is_ccw(exteriors)
-    return [_drop_repeats((r[-2::-1] if up else r[:-1]), eps) for r, up in zip(rings, ccw)]
+    sizes = counts - 1                                    # without the closing point
+    owner = np.repeat(np.arange(len(shapes)), sizes)
+    first = np.repeat(np.cumsum(sizes) - sizes, sizes)    # each point's ring start, output
+    k = np.arange(len(owner)) - first                     # position within its ring
+    size = np.repeat(sizes, sizes)
+    flip = np.repeat(shapely.is_ccw(exteriors), sizes)    # CCW rings are read backwards
+    pts = coords[np.repeat(np.cumsum(counts) - counts, sizes) + np.where(flip, size - 1 - k, k)]
+    prev = np.where(k == 0, first + size - 1, np.arange(len(pts)) - 1)
+    keep = np.hypot(*(pts - pts[prev]).T) > eps           # drop GEOS near-duplicates
+    kept = np.bincount(owner[keep], minlength=len(shapes))
+    return np.split(pts[keep], np.cumsum(kept)[:-1])
 
 
 def free_space(scenario: Scenario, clearance: float) -> FreeSpace:

@@ -34,7 +34,8 @@ class _Component:
 
 
 def _side(o, tol):
-    return np.where(o > tol, 1, np.where(o < -tol, -1, 0))
+    """-1, 0 or 1 per entry: right of, on (within tol), or left of a line."""
+    return (o > tol).view(np.int8) - (o < -tol).view(np.int8)
 
 
 class VisibilityMap(PreparedMap):

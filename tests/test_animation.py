@@ -1,0 +1,55 @@
+"""The run's pictures: a GIF with several frames, a panel of instants (Agg, no display)."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import pytest  # noqa: E402
+from PIL import Image  # noqa: E402
+
+import bitangent  # noqa: E402
+from bitangent.animation import animate, draw_run, frame_times, frames_figure  # noqa: E402
+from bitangent.simulate import simulate  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def run():
+    s = bitangent.Scenario.from_dict({
+        "name": "short", "workspace": {"min": [-2, -6], "max": [12, 6]},
+        "robot": {"start": [0, 0], "goal": [10, 0], "radius": 0.5, "speed": 1.0, "dt": 0.5},
+        "obstacles": [{"polygon": [[4, -1], [6, -1], [6, 1], [4, 1]]}],
+        "moving": [{"id": "p", "radius": 0.5, "start": [8, -5], "velocity": [0, 0.8]},
+                   {"id": "t", "radius": 0.4, "track": [[0, 2, 4], [3, 2, 1], [4, 3, 1]]}]})
+    return simulate(s, policy="wait")
+
+
+def test_gif_is_written_with_several_frames(run, tmp_path):
+    path = animate(run, str(tmp_path / "run.gif"), fps=10, max_frames=30)
+    with Image.open(path) as im:
+        assert im.format == "GIF" and im.n_frames > 1
+
+
+def test_panel_and_single_instant(run, tmp_path):
+    path = frames_figure(run, str(tmp_path / "panel.png"), n=4, ncols=2)
+    with Image.open(path) as im:
+        assert im.size[0] > 400
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots()
+    assert draw_run(run, 2.0, ax=ax) is ax
+    plt.close(fig)
+
+
+def test_frames_are_real_time_until_the_cap_then_sped_up():
+    times, speedup = frame_times(10.0, fps=10, max_frames=300)
+    assert speedup == 1.0 and times[0] == 0 and times[-1] == 10.0 and len(times) == 111
+    times, speedup = frame_times(100.0, fps=10, max_frames=300)
+    assert len(times) == 300 and speedup > 3
+
+
+def test_a_failed_plan_has_nothing_to_draw(tmp_path):
+    s = bitangent.Scenario.from_dict({
+        "workspace": {"min": [0, 0], "max": [10, 10]}, "robot": {"start": [1, 1], "goal": [5, 5]},
+        "obstacles": [{"polygon": [[4, 4], [6, 4], [6, 6], [4, 6]]}]})
+    with pytest.raises(ValueError, match="no schedule"):
+        animate(simulate(s), str(tmp_path / "x.gif"))
