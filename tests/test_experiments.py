@@ -1,7 +1,6 @@
 """The study runner (spec §7): invariants of §7.6 on a small grid, and CSV determinism (§10.9)."""
 
 import csv
-import io
 
 import numpy as np
 import pytest
@@ -19,15 +18,11 @@ def small_rows():
     return run_experiment(SMALL, jobs=1, progress=False)
 
 
-def csv_without_cpu(rows) -> str:
-    buf = io.StringIO()
-    write_csv(rows, "/dev/null")  # the writer must accept every row
-    writer = csv.writer(buf, lineterminator="\n")
-    kept = [c for c in COLUMNS if c not in CPU_COLUMNS]
-    writer.writerow(kept)
-    for r in rows:
-        writer.writerow([r.get(c) for c in kept])
-    return buf.getvalue()
+def csv_without_cpu(path) -> list[list[str]]:
+    with open(path, newline="") as f:
+        table = list(csv.reader(f))
+    keep = [i for i, name in enumerate(table[0]) if name not in CPU_COLUMNS]
+    return [[row[i] for i in keep] for row in table]
 
 
 def test_scene_for_matches_study_scenes():
@@ -72,9 +67,11 @@ def test_invariant_checks_catch_violations(small_rows):
     assert not broken["tree_not_shorter_than_optimum"]["holds"]
 
 
-def test_csv_is_deterministic_across_jobs(small_rows):
-    two_jobs = run_experiment(SMALL, jobs=2, progress=False)
-    assert csv_without_cpu(two_jobs) == csv_without_cpu(small_rows)
+def test_csv_is_deterministic_across_jobs(small_rows, tmp_path):
+    write_csv(small_rows, tmp_path / "one.csv")
+    write_csv(run_experiment(SMALL, jobs=2, progress=False), tmp_path / "two.csv")
+    assert csv_without_cpu(tmp_path / "one.csv") == csv_without_cpu(tmp_path / "two.csv")
+    assert len(csv_without_cpu(tmp_path / "one.csv")) == len(small_rows) + 1
 
 
 def test_outputs_written(tmp_path):

@@ -73,6 +73,6 @@ def prepare_obstacle(obstacle: Obstacle, clearance: float,
         hull=hull,
         inflated=inflated,
         mec_raw=mec_raw,
-        mec_inflated=min_enclosing_circle(inflated, rng),
+        mec_inflated=min_enclosing_circle(inflated, rng) if clearance > 0 else mec_raw,
         vct_circle=Circle(mec_raw.x, mec_raw.y, mec_raw.r + clearance),
     )

@@ -146,34 +146,43 @@ def _check(name, violations, checked, asserted=True) -> dict:
 
 
 def check_invariants(rows) -> dict:
-    out = {}
-    lengths = _groups(rows, ("seed", "n_static", "planner", "variant"))
-    bad = [k for k, g in lengths.items() if len({r["path_length"] for r in g}) > 1]
-    out["length_independent_of_people"] = _check("Λ identical across n_dynamic", bad, len(lengths))
-    for policy in ("delay", "wait", "paper"):
-        bad, checked = [], 0
-        groups = _groups([r for r in rows if r["policy"] == policy],
-                         ("seed", "n_static", "planner", "variant"))
-        for key, g in groups.items():
-            ok = sorted((r["n_dynamic"], r["T_arr_steps"]) for r in g
-                        if r["dynamic_status"] == "arrived")
-            for (n0, t0), (n1, t1) in zip(ok, ok[1:]):
-                checked += 1
-                if t1 < t0:
-                    bad.append([*key, n0, t0, n1, t1])
-        out[f"T_arr_monotone_{policy}"] = _check(
-            f"T_arr non-decreasing in n_dynamic ({policy})", bad, checked, policy == "delay")
+    out = {"length_independent_of_people": _length_invariant(rows)}
+    for policy in ("delay", "wait", "paper"):  # asserted for delay; reported for the others
+        out[f"T_arr_monotone_{policy}"] = _monotone_invariant(rows, policy)
     exact = [r for r in rows if r["policy"] in ("delay", "wait") and r["dynamic_status"] == "arrived"]
-    bad = [_where(r) for r in exact if r["collided"]]
-    out["no_collision_when_arrived"] = _check("no collision when arrived (delay, wait)", bad,
-                                              len(exact))
+    out["no_collision_when_arrived"] = _check("no collision when arrived (delay, wait)",
+                                              [_where(r) for r in exact if r["collided"]], len(exact))
+    out["tree_not_shorter_than_optimum"] = _optimum_invariant(rows)
+    return out
+
+
+def _length_invariant(rows) -> dict:
+    groups = _groups(rows, ("seed", "n_static", "planner", "variant"))
+    bad = [list(k) for k, g in groups.items() if len({r["path_length"] for r in g}) > 1]
+    return _check("Λ identical across n_dynamic", bad, len(groups))
+
+
+def _monotone_invariant(rows, policy: str) -> dict:
+    bad, checked = [], 0
+    groups = _groups([r for r in rows if r["policy"] == policy],
+                     ("seed", "n_static", "planner", "variant"))
+    for key, g in groups.items():
+        arrived = sorted((r["n_dynamic"], r["T_arr_steps"]) for r in g
+                         if r["dynamic_status"] == "arrived")
+        for (n0, t0), (n1, t1) in zip(arrived, arrived[1:]):
+            checked += 1
+            if t1 < t0:
+                bad.append([*key, n0, t0, n1, t1])
+    return _check(f"T_arr non-decreasing in n_dynamic ({policy})", bad, checked, policy == "delay")
+
+
+def _optimum_invariant(rows) -> dict:
     trees = [r for r in rows if r["planner"] != "visibility" and r["variant"] != "inflate=false"
              and r["opt_gap"] is not None]
     # Λ − Λ_opt, recovered from the row's gap Λ/Λ_opt − 1
     bad = [_where(r) for r in trees
            if r["path_length"] - r["path_length"] / (1 + r["opt_gap"]) < -LENGTH_EPS]
-    out["tree_not_shorter_than_optimum"] = _check("Λ_PST, Λ_VCT ≥ Λ_opt − eps", bad, len(trees))
-    return out
+    return _check("Λ_PST, Λ_VCT ≥ Λ_opt − eps", bad, len(trees))
 
 
 def _where(r) -> list:

@@ -49,12 +49,14 @@ class TangentMap:
         self._cr = np.array([c[2] for c in circles], dtype=float) + eps
         self.repairs = 0  # paper-rule tangents that had to be repaired (§4.5)
         self._crowded = _overlapping_circles(self._cx, self._cy, self._cr)
+        self._circle_list = list(zip(self._cx.tolist(), self._cy.tolist(), self._cr.tolist()))
 
     def _shape(self, i: int):
         if i not in self._shapes:
             polygon, circle = self._shape_of(i)
             self._shapes[i] = (tuple(polygon), convex_halfplanes(polygon))
             self._cx[i], self._cy[i], self._cr[i] = circle.x, circle.y, circle.r + self.eps
+            self._circle_list[i] = (circle.x, circle.y, circle.r + self.eps)
         return self._shapes[i]
 
     def polygon(self, i: int):
@@ -71,7 +73,7 @@ class TangentMap:
         ll = dx * dx + dy * dy
         if self.n < _VECTOR_THRESHOLD:
             out = []
-            for i, (cx, cy, cr) in enumerate(zip(self._cx, self._cy, self._cr)):
+            for i, (cx, cy, cr) in enumerate(self._circle_list):
                 t = 0.0 if ll == 0 else min(1.0, max(0.0, ((cx - p[0]) * dx + (cy - p[1]) * dy) / ll))
                 if math.hypot(p[0] + t * dx - cx, p[1] + t * dy - cy) < cr:
                     out.append(i)

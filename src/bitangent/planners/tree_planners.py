@@ -107,11 +107,11 @@ class _TreePlanner(Planner):
         r = scenario.robot
         clearance = r.radius + r.margin if self.options["inflate"] else 0.0
         records: dict[int, object] = {}
+        rng = np.random.default_rng(0)  # the circle is unique; the seed only orders the work
 
         def shape_of(i):
-            if i not in records:  # the circle is unique; the seed only orders Welzl's work
-                records[i] = prepare_obstacle(scenario.obstacles[i], clearance,
-                                              np.random.default_rng(i))
+            if i not in records:
+                records[i] = prepare_obstacle(scenario.obstacles[i], clearance, rng)
             return self._shape_of(records[i])
 
         ws = scenario.workspace
