@@ -10,7 +10,7 @@ import pytest
 import bitangent
 
 PUBLIC = {
-    "load", "loads", "plan",
+    "load", "loads", "plan", "simulate", "SimulationResult",
     "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
     "PlanResult", "Status", "PLANNERS", "get_planner",
     "BitangentError", "ScenarioError", "PlannerError",

@@ -1,5 +1,7 @@
 """bitangent: tangent-based path planning among polygons and moving obstacles.
 
+Plan a path with `plan`, time it among moving obstacles with `simulate`.
+
 >>> import bitangent
 >>> s = bitangent.Scenario.from_dict({"workspace": {"min": [0, 0], "max": [10, 10]},
 ...     "robot": {"start": [1, 5], "goal": [9, 5]},
@@ -15,9 +17,10 @@ from .errors import BitangentError, PlannerError, ScenarioError
 from .loading import load, loads
 from .planners import PLANNERS, PlanResult, Status, get_planner
 from .scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
+from .simulate import SimulationResult, simulate
 
 __all__ = [
-    "load", "loads", "plan",
+    "load", "loads", "plan", "simulate", "SimulationResult",
     "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
     "PlanResult", "Status", "PLANNERS", "get_planner",
     "BitangentError", "ScenarioError", "PlannerError",
