@@ -100,6 +100,10 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # `bitangent ... | head`: the reader left, which is fine
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
     except Exception as e:  # a bug: say so plainly rather than dump a traceback on users
         print(f"bitangent: internal error ({type(e).__name__}: {e}); "
               "please report it with the input file", file=sys.stderr)

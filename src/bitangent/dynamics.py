@@ -203,7 +203,8 @@ class Trajectory:
         """[[t_seconds, x, y], ...]; the motion is straight between consecutive rows."""
         t = self.row_times()
         xy = self.position(t)
-        return [[float(ti * dt), float(x), float(y)] for ti, (x, y) in zip(t, xy)]
+        # seconds rounded to 1e-12 s, so step 3 at dt 0.4 reads 1.2, not 1.2000000000000002
+        return [[round(float(ti * dt), 12), float(x), float(y)] for ti, (x, y) in zip(t, xy)]
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,62 @@
+"""Safety and arrival times of the timing policies on seeded random scenes.
+
+    python benchmarks/dynamic_quality.py --scenes 1000
+
+Scenes are the paper-like study scenes (bitangent.scenes: 4 static obstacles, 6 people who
+really walk straight, so the prediction is exact). For each policy it prints how many runs
+ended with a collision (verified by the exact continuous clearance), how many found no safe
+schedule, and the arrival-time saving of `wait` over `delay`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+
+import bitangent
+from bitangent.scenes import study_scenes
+
+POLICIES = ("delay", "wait", "paper", "paper_fixed")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenes", type=int, default=1000)
+    ap.add_argument("--seed", type=int, default=20210001)
+    ap.add_argument("--static", type=int, default=4)
+    ap.add_argument("--people", type=int, default=6)
+    ap.add_argument("--planner", default="pst")
+    args = ap.parse_args(argv)
+    from tqdm import tqdm
+
+    runs = {p: [] for p in POLICIES}
+    for scene in tqdm(study_scenes(args.seed, args.scenes), desc="scenes", file=sys.stderr):
+        scenario = scene.scenario(args.static, args.people)
+        for policy in POLICIES:
+            runs[policy].append(bitangent.simulate(scenario, planner=args.planner,
+                                                   policy=policy))
+    print(f"seed {args.seed}, {args.scenes} scenes, {args.static} static, {args.people} people, "
+          f"planner {args.planner}")
+    print(f"{'policy':<12} {'arrived':>8} {'no safe':>8} {'collided':>9} {'median arrival s':>17}")
+    for policy, rs in runs.items():
+        arrived = [r for r in rs if r.status == "arrived"]
+        print(f"{policy:<12} {len(arrived):>8} {sum(r.status == 'no_safe_schedule' for r in rs):>8} "
+              f"{sum(bool(r.collided) for r in rs):>9} "
+              f"{statistics.median(r.arrival_time for r in arrived):>17.2f}")
+    pairs = [(d, w) for d, w in zip(runs["delay"], runs["wait"])
+             if d.status == "arrived" and w.status == "arrived"]
+    saving = [d.arrival_time - w.arrival_time for d, w in pairs]
+    later = sum(s < -1e-9 for s in saving)
+    print(f"\nwait vs delay on {len(pairs)} scenes where both arrive: median saving "
+          f"{statistics.median(saving):.3f} s, mean {statistics.mean(saving):.3f} s, "
+          f"max {max(saving):.2f} s; earlier in {sum(s > 1e-9 for s in saving)}, "
+          f"later in {later}")
+    rescued = sum(d.status != "arrived" and w.status == "arrived"
+                  for d, w in zip(runs["delay"], runs["wait"]))
+    print(f"scenes where no start delay is safe but wait arrives safely: {rescued}")
+    return 1 if later else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
