@@ -39,6 +39,7 @@ class EdgeSet:
         self.ends = np.concatenate([np.column_stack([self.a, np.ones(n)]),
                                     np.column_stack([self.b, np.ones(n)])])
         self.lines = np.column_stack([-self.uy, self.ux, -self.k])
+        self._scalar = None  # per-edge tuples for `crosses`, built on first use
 
     def _distance2(self, p) -> np.ndarray:
         a = self.a
@@ -61,8 +62,31 @@ class EdgeSet:
             x_cross = a[:, 0] + (p[1] - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
         return bool(np.count_nonzero(straddle & (x_cross > p[0])) % 2)
 
+    def crosses(self, p, q, edges) -> bool:
+        """Does p-q properly cross one of the few `edges` (indices)? Plain Python, for a cache
+        of recent blockers; the same test as `segment_inside`'s vectorised one."""
+        if self._scalar is None:
+            self._scalar = np.column_stack([self.a, self.b, self.ux, self.uy, self.k]).tolist()
+        sx, sy = q[0] - p[0], q[1] - p[1]
+        c = sx * p[1] - sy * p[0]
+        tol = self.eps * (sx * sx + sy * sy) ** 0.5
+        eps = self.eps
+        for i in edges:
+            ax, ay, bx, by, ux, uy, k = self._scalar[i]
+            oa, ob = sx * ay - sy * ax - c, sx * by - sy * bx - c
+            if oa * ob < 0 and abs(oa) > tol and abs(ob) > tol:
+                op, oq = ux * p[1] - uy * p[0] - k, ux * q[1] - uy * q[0] - k
+                if op * oq < 0 and abs(op) > eps and abs(oq) > eps:
+                    return True
+        return False
+
     def segment_inside(self, p, q, ends_free: bool = False) -> bool:
-        """True iff the closed segment p-q lies in the closed region.
+        """True iff the closed segment p-q lies in the closed region."""
+        return self.blocking_edge(p, q, ends_free) is None
+
+    def blocking_edge(self, p, q, ends_free: bool = False):
+        """None if the closed segment p-q lies in the closed region; else the index of an edge
+        it properly crosses, or -1 when it leaves the region through a touch point.
 
         `ends_free`: the caller knows the segment leaves p and enters q through free space
         (p and q are tangent vertices or interior points), so with no crossing and no touch in
@@ -71,7 +95,7 @@ class EdgeSet:
         sx, sy = q[0] - p[0], q[1] - p[1]
         length2 = sx * sx + sy * sy
         if length2 == 0:
-            return self.contains_point(p)
+            return None if self.contains_point(p) else -1
         n = len(self.a)
         tol = self.eps * np.sqrt(length2)
         o_ends = self.ends @ np.array([-sy, sx, -(sx * p[1] - sy * p[0])])  # ends vs segment
@@ -80,12 +104,13 @@ class EdgeSet:
         side_pq = (o_pq > self.eps).view(np.int8) - (o_pq < -self.eps).view(np.int8)
         proper = (side_ends[:n] * side_ends[n:] < 0) & (side_pq[:, 0] * side_pq[:, 1] < 0)
         if proper.any():
-            return False
+            return int(proper.argmax())
         on = np.flatnonzero(side_ends[:n] == 0)   # edge start points lying on the line
         t = ((self.a[on, 0] - p[0]) * sx + (self.a[on, 1] - p[1]) * sy) / length2
         cuts = t[(t > 1e-12) & (t < 1 - 1e-12)]
         if ends_free and cuts.size == 0:
-            return True
+            return None
         cuts = np.unique(np.concatenate(([0.0, 1.0], cuts)))
         mids = (cuts[:-1] + cuts[1:]) / 2
-        return all(self.contains_point((p[0] + m * sx, p[1] + m * sy)) for m in mids)
+        inside = all(self.contains_point((p[0] + m * sx, p[1] + m * sy)) for m in mids)
+        return None if inside else -1

@@ -95,40 +95,68 @@ def _candidates(comp, u, parent, u_index, eps):
 
 
 def _lazy_astar(comp, start, goal, eps, ends_free):
-    """Lazy A* over bitangent edges; returns (path, vertices expanded, edges validated)."""
+    """Lazy A* over bitangent edges; returns (path, vertices expanded, edges validated).
+
+    An expanded vertex's candidate edges are sorted by f once and enter the heap as one
+    cursor: only the edges actually reached are popped, validated and advanced past.
+    """
     xy = comp.xy
-    goal_id = -2
-    heap = [(math.dist(start, goal), 0.0, 0, -1, None)]  # (f, g, tie, node id, parent key)
-    closed: dict = {}                                   # node id -> (point, parent id, g)
-    counter, expanded, validated = 1, 0, 0
+    goal_id, start_id = -2, -1
     h = np.hypot(xy[:, 0] - goal[0], xy[:, 1] - goal[1])
+    fans: dict = {}       # node id -> (candidate ids, their g, their f), sorted by f
+    closed: dict = {}     # node id -> (point, parent id, g)
+    recent: dict = {}     # node id -> edges that lately blocked segments from it
+    heap = [(math.dist(start, goal), 0, start_id, None, 0.0)]  # (f, tie, node, parent, g)
+    counter, expanded, validated = 1, 0, 0
     while heap:
-        f, g, _, node, parent = heapq.heappop(heap)
+        f, _, node, parent, g = heapq.heappop(heap)
+        if parent is not None and node is None:   # a cursor into parent's fan
+            ids, gs, fs = fans[parent]
+            k = int(g)
+            if k + 1 < len(ids):
+                counter += 1
+                heapq.heappush(heap, (fs[k + 1], counter, None, parent, k + 1))
+            node, g = ids[k], gs[k]
         if node in closed:
             continue
-        point = start if node == -1 else (goal if node == goal_id else tuple(xy[node]))
+        point = start if node == start_id else (goal if node == goal_id else tuple(xy[node]))
         if parent is not None:
             validated += 1
-            if not comp.edges.segment_inside(closed[parent][0], point, ends_free):
+            if not _edge_is_free(comp.edges, closed[parent][0], point, ends_free,
+                                 recent.setdefault(parent, [])):
                 continue
         closed[node] = (point, parent, g)
         if node == goal_id:
             return _unwind(closed, node), expanded, validated
         expanded += 1
-        parent_point = None if parent is None else closed[parent][0]
-        u_index = None if node == -1 else node
         if goal_id not in closed:
             counter += 1
-            gg = g + math.dist(point, goal)
-            heapq.heappush(heap, (gg, gg, counter, goal_id, node))
-        cand = _candidates(comp, point, parent_point, u_index, eps)
+            to_goal = g + math.dist(point, goal)
+            heapq.heappush(heap, (to_goal, counter, goal_id, node, to_goal))
+        parent_point = None if parent is None else closed[parent][0]
+        cand = _candidates(comp, point, parent_point, None if node == start_id else node, eps)
         if cand.size:
-            step = np.hypot(xy[cand, 0] - point[0], xy[cand, 1] - point[1])
-            for v, gv, fv in zip(cand.tolist(), (g + step).tolist(), (g + step + h[cand]).tolist()):
-                if v not in closed:
-                    counter += 1
-                    heapq.heappush(heap, (fv, gv, counter, v, node))
+            gs = g + np.hypot(xy[cand, 0] - point[0], xy[cand, 1] - point[1])
+            fs = gs + h[cand]
+            order = np.argsort(fs, kind="stable")
+            fans[node] = (cand[order].tolist(), gs[order].tolist(), fs[order].tolist())
+            counter += 1
+            heapq.heappush(heap, (fans[node][2][0], counter, None, node, 0))
     return [], expanded, validated
+
+
+def _edge_is_free(edges, p, q, ends_free, recent: list) -> bool:
+    """Exact test of p-q, trying first the few edges that blocked p's last segments: segments
+    fanning out of one vertex are mostly stopped by the same nearby walls."""
+    if recent and edges.crosses(p, q, recent):
+        return False
+    blocker = edges.blocking_edge(p, q, ends_free)
+    if blocker is None:
+        return True
+    if blocker >= 0:
+        recent.insert(0, blocker)
+        del recent[6:]
+    return False
 
 
 def _unwind(closed, node):
