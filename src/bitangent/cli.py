@@ -64,6 +64,12 @@ def cmd_demo(args) -> int:
     return run_demo(args.out, quiet=args.json)
 
 
+def cmd_experiment(args) -> int:
+    from .experiments import main_experiment
+
+    return main_experiment(args.config, args.seeds, args.jobs, args.out, args.ablations)
+
+
 def _parser() -> argparse.ArgumentParser:
     from .planners import PLANNERS
 
@@ -88,6 +94,14 @@ def _parser() -> argparse.ArgumentParser:
 
     from .simulate import add_simulate_parser
     add_simulate_parser(sub)
+
+    e = sub.add_parser("experiment", help="the paper's study: PST vs VCT over seeded scenes")
+    e.add_argument("--config", metavar="FILE", help="YAML or JSON experiment configuration")
+    e.add_argument("--seeds", type=int, help="scenes per cell (default 200)")
+    e.add_argument("--jobs", type=int, help="worker processes (default: all cores)")
+    e.add_argument("--out", default="study_results", help="folder for rows, stats, figures")
+    e.add_argument("--ablations", action="store_true", help="also run the ablations")
+    e.set_defaults(func=cmd_experiment)
     return parser
 
 
