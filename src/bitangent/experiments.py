@@ -25,13 +25,13 @@ from dataclasses import asdict, dataclass, field, fields
 import numpy as np
 
 from . import scenes
-from .dynamics import Mover
 from .paper_delay import plan_paper
+from .simulate import movers_of
 from .planners import get_planner
 from .schedule import plan_delay, plan_wait
 
 __all__ = ["ExperimentConfig", "ABLATIONS", "run_experiment", "write_csv", "main_experiment",
-           "movers_of", "schedule", "scene_for", "seed_rows", "COLUMNS", "CPU_COLUMNS"]
+           "schedule", "scene_for", "seed_rows", "COLUMNS", "CPU_COLUMNS"]
 
 # Ablations of §7.3: name -> planner options (static) or the paper policy's dyn_check.
 ABLATIONS = {
@@ -117,21 +117,15 @@ class ExperimentConfig:
 
 # --- the two adapters: scenario people -> movers, and a policy -> a schedule ----------------
 
-def movers_of(scenario) -> list[Mover]:
-    """Scenario people (times in seconds) as movers timed in robot steps."""
-    dt = scenario.robot.dt
-    return [Mover(m.id, m.radius, np.asarray(m.times, float) / dt,
-                  np.asarray(m.positions, float) + np.asarray(m.offset, float), m.extrapolate)
-            for m in scenario.moving]
-
-
-def schedule(path, length: float, robot, movers, policy: str, cfg: ExperimentConfig):
+def schedule(path, length: float, robot, movers, policy: str, cfg: ExperimentConfig,
+             by_delay=None):
     """Time a fixed path among movers by one policy; 'paper_fixed' is the paper rule with D2-D5."""
     args = (path, robot.speed, robot.radius, movers)
     if policy == "delay":
         return plan_delay(*args, d_max=cfg.d_max, margin=cfg.dyn_margin)
     if policy == "wait":  # the same time budget as the delay policy
-        return plan_wait(*args, t_max=cfg.d_max + length / robot.speed, margin=cfg.dyn_margin)
+        return plan_wait(*args, t_max=cfg.d_max + length / robot.speed, margin=cfg.dyn_margin,
+                         by_delay=by_delay)
     return plan_paper(*args, d_max=cfg.d_max, margin=cfg.dyn_margin, dyn_check=policy)
 
 
@@ -139,13 +133,7 @@ def schedule(path, length: float, robot, movers, policy: str, cfg: ExperimentCon
 
 def scene_for(index: int, cfg: ExperimentConfig) -> scenes.StudyScenes:
     """Seed `index`'s nested scenes alone, equal to study_scenes(base_seed, n)[index]."""
-    sc = cfg.scene_config
-    child = np.random.SeedSequence(cfg.base_seed, spawn_key=(index,))
-    static_seq, people_seq = child.spawn(2)
-    polygons, grown = scenes._static_obstacles(np.random.default_rng(static_seq), sc)
-    people, flagged = scenes._people(np.random.default_rng(people_seq), sc, grown)
-    return scenes.StudyScenes(index, sc, tuple(tuple(p) for p in polygons), tuple(people),
-                              tuple(flagged))
+    return scenes.study_scene(cfg.base_seed, index, cfg.scene_config)
 
 
 def _static_runs(cfg: ExperimentConfig):
@@ -184,15 +172,22 @@ def _static_columns(result, scenario, optimum: float) -> dict:
     }
 
 
-def _dynamic_columns(result, robot, movers, policy: str, cfg: ExperimentConfig) -> dict:
+def _dynamic_columns(result, robot, movers, policy: str, cfg: ExperimentConfig,
+                     delay_run: list) -> dict:
+    """One policy's columns; `delay_run` carries the delay policy's (result, cpu ms) on to
+    `wait`, which starts from it (its CPU time is counted in wait's too)."""
     if not result.path:
         return {"dynamic_status": "not_run"}
     t0 = time.process_time()
-    s = schedule(result.path, result.length, robot, movers, policy, cfg)
+    by_delay, delay_ms = delay_run if (policy == "wait" and delay_run) else (None, 0.0)
+    s = schedule(result.path, result.length, robot, movers, policy, cfg, by_delay)
+    cpu_ms = 1e3 * (time.process_time() - t0) + delay_ms
+    if policy == "delay":
+        delay_run[:] = [s, cpu_ms]
     return {"delay_steps": s.delay_steps, "T_arr_steps": s.arrival_step,
             "T_arr_s": s.arrival_step * robot.dt, "collided": s.collided,
             "min_dyn_clearance": s.min_clearance, "dynamic_status": s.status,
-            "cpu_ms_dynamic": 1e3 * (time.process_time() - t0)}
+            "cpu_ms_dynamic": cpu_ms}
 
 
 def seed_rows(index: int, cfg: ExperimentConfig) -> list[dict]:
@@ -207,11 +202,13 @@ def seed_rows(index: int, cfg: ExperimentConfig) -> list[dict]:
         for nd in cfg.n_dynamic:
             movers = movers_of(study.scenario(ns, nd))
             for (planner, variant), result in plans.items():
+                delay_run: list = []
                 for policy, row_variant in _timings(cfg, variant):
                     key = {"base_seed": cfg.base_seed, "seed": index, "n_static": ns,
                            "n_dynamic": nd, "planner": planner, "variant": row_variant,
                            "policy": "paper" if policy == "paper_fixed" else policy}
-                    dyn = _dynamic_columns(result, static.robot, movers, policy, cfg)
+                    dyn = _dynamic_columns(result, static.robot, movers, policy, cfg,
+                                           delay_run)
                     rows.append({**dict.fromkeys(COLUMNS), **key, **columns[(planner, variant)],
                                  **dyn})
     return rows

@@ -15,7 +15,7 @@ import numpy as np
 
 from .scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
 
-__all__ = ["SceneConfig", "StudyScenes", "study_scenes", "star_polygon"]
+__all__ = ["SceneConfig", "StudyScenes", "study_scene", "study_scenes", "star_polygon"]
 
 
 @dataclass(frozen=True)
@@ -146,14 +146,17 @@ class StudyScenes:
                                      f"{n_dynamic} moving")
 
 
+def study_scene(base_seed: int, index: int, cfg: SceneConfig | None = None) -> StudyScenes:
+    """Seed `index`'s nested scenes alone: equal to `study_scenes(base_seed, n)[index]`."""
+    cfg = cfg or SceneConfig()
+    child = np.random.SeedSequence(base_seed, spawn_key=(index,))
+    static_seq, people_seq = child.spawn(2)
+    polygons, grown = _static_obstacles(np.random.default_rng(static_seq), cfg)
+    people, flagged = _people(np.random.default_rng(people_seq), cfg, grown)
+    return StudyScenes(index, cfg, tuple(tuple(p) for p in polygons), tuple(people),
+                       tuple(flagged))
+
+
 def study_scenes(base_seed: int, n_seeds: int, cfg: SceneConfig | None = None):
     """One StudyScenes per seed index, reproducible from `base_seed` alone."""
-    cfg = cfg or SceneConfig()
-    out = []
-    for i, child in enumerate(np.random.SeedSequence(base_seed).spawn(n_seeds)):
-        static_seq, people_seq = child.spawn(2)
-        polygons, grown = _static_obstacles(np.random.default_rng(static_seq), cfg)
-        people, flagged = _people(np.random.default_rng(people_seq), cfg, grown)
-        out.append(StudyScenes(i, cfg, tuple(tuple(p) for p in polygons), tuple(people),
-                               tuple(flagged)))
-    return out
+    return [study_scene(base_seed, i, cfg) for i in range(n_seeds)]

@@ -263,19 +263,22 @@ def _make_grid(pts: np.ndarray, speed: float, substeps: int, cells_per_substep: 
 
 def plan_wait(path, speed: float, robot_radius: float, movers: Sequence[Mover], t_max: float,
               margin: float = 0.0, *, substeps: int = 2,
-              cells_per_substep: int = 2) -> ScheduleResult:
+              cells_per_substep: int = 2, by_delay: ScheduleResult | None = None) -> ScheduleResult:
     """Earliest safe schedule that may stop or slow down anywhere on the path (never backwards).
 
     A breadth-first search over (time layer, arc-length node) avoids conservatively forbidden
     blocks; its schedule is verified exactly and returned only if it beats `plan_delay`'s, so
     `wait` never arrives later than `delay`. Resolution: `substeps` layers per step and
-    `cells_per_substep` cells covered per layer at full speed.
+    `cells_per_substep` cells covered per layer at full speed. `by_delay`: `plan_delay`'s
+    result for the same inputs and budget, when the caller has it already.
     """
     pts = check_inputs(path, speed, robot_radius, t_max, "t_max")
     grid, centres = _make_grid(pts, speed, substeps, cells_per_substep)
     free_time = arc_lengths(pts)[-1] / speed
     d_max = max(0, math.floor(t_max - free_time))
-    by_delay = replace(plan_delay(pts, speed, robot_radius, movers, d_max, margin), policy="wait")
+    if by_delay is None:
+        by_delay = plan_delay(pts, speed, robot_radius, movers, d_max, margin)
+    by_delay = replace(by_delay, policy="wait")
     if free_time == 0 or (by_delay.status == "arrived" and by_delay.delay_steps == 0):
         return by_delay  # nothing arrives earlier than leaving at once
     horizon = by_delay.arrival_time if by_delay.status == "arrived" else t_max
