@@ -78,18 +78,26 @@ def test_start_equal_to_goal_is_a_zero_length_plan(empty_scene):
         assert r.length == pytest.approx(0.0, abs=1e-12)
 
 
-@pytest.mark.parametrize("clearance", [0.0, 0.5])
-def test_single_square_gives_the_analytic_length(square_scene, clearance):
-    # square [4,6]x[-1,1], S=(0,0), G=(10,0); PST wraps the mitre-inflated square
-    s = square_scene.with_robot(radius=clearance * 0.6, margin=clearance * 0.4)
-    c = clearance
-    expected = 2 * math.hypot(4 - c, 1 + c) + 2 + 2 * c
+def test_single_square_gives_the_analytic_length(square_scene):
+    # square [4,6]x[-1,1], S=(0,0), G=(10,0): over two corners and the top edge
+    r = bitangent.plan(square_scene, "pst")
+    assert r.status == Status.SOLVED
+    assert r.length == pytest.approx(2 * math.hypot(4, 1) + 2, rel=REL)
+    assert len(r.path) == 4
+    assert r.info["direct_blocked"] is True
+
+
+def test_inflated_square_lies_between_the_bare_and_the_mitre_lengths(square_scene):
+    # with clearance c, PST plans on the mitre offset cut by VCT's 64-gon: never shorter than
+    # around the bare square, never longer than around the mitre square, and for a convex
+    # obstacle exactly the exact planner's length (both plan on the same model)
+    c = 0.5
+    s = square_scene.with_robot(radius=c * 0.6, margin=c * 0.4)
     r = bitangent.plan(s, "pst")
     assert r.status == Status.SOLVED
-    assert r.length == pytest.approx(expected, rel=REL)
-    assert len(r.path) == 4
+    assert 2 * math.hypot(4, 1) + 2 < r.length <= 2 * math.hypot(4 - c, 1 + c) + 2 + 2 * c
+    assert r.length == pytest.approx(bitangent.plan(s, "visibility").length, rel=REL)
     assert_collision_free(r.path, s, radius=s.robot.radius + s.robot.margin)
-    assert r.info["direct_blocked"] is True
 
 
 def test_square_path_is_mirror_symmetric_under_reversal(square_scene):

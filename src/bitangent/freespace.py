@@ -20,11 +20,10 @@ MITRE_LIMIT = 2.0
 def inflated_obstacle(obstacle, clearance: float):
     """The obstacle grown by `clearance`: the tightest of the conservative models.
 
-    Each model here contains the exact grown shape (obstacle plus disc): the mitre offset of
-    the polygon, the mitre offset of its hull (what PST plans on) and the 64-gon around its
-    grown enclosing circle (what VCT plans on by default). Their intersection contains it too
-    and lies inside each heuristic's model, so no heuristic path can be shorter than the
-    exact one; where the circle cuts a mitre spike, the exact path is shorter than PST's.
+    Both models here contain the exact grown shape (obstacle plus disc): the mitre offset of
+    the polygon, and PST's convex model (the mitre offset of its hull, cut by the 64-gon VCT
+    plans on by default). Their intersection contains it too and lies inside each heuristic's
+    model, so no heuristic path can be shorter than the exact one.
     """
     from shapely.geometry import Polygon
 
@@ -33,7 +32,7 @@ def inflated_obstacle(obstacle, clearance: float):
         return shape
     rec = prepare_obstacle(obstacle, clearance)
     grown = shape.buffer(clearance, join_style="mitre", mitre_limit=MITRE_LIMIT)
-    return grown.intersection(Polygon(rec.inflated)).intersection(Polygon(rec.vct_ngon(64)))
+    return grown.intersection(Polygon(rec.inflated))
 
 
 def inflated_union(scenario: Scenario, clearance: float):

@@ -2,10 +2,10 @@
 
 >>> from bitangent.scenario import Obstacle
 >>> rec = prepare_obstacle(Obstacle("sq", ((0, 0), (2, 0), (2, 2), (0, 2))), clearance=1.0)
->>> rec.inflated
-((-1.0, -1.0), (3.0, -1.0), (3.0, 3.0), (-1.0, 3.0))
 >>> round(rec.vct_circle.r, 6)
 2.414214
+>>> len(rec.hull), len(rec.inflated)   # the mitre corners are cut by VCT's 64-gon
+(4, 20)
 """
 
 from __future__ import annotations
@@ -44,13 +44,21 @@ def _as_tuple(points) -> Polygon:
     return tuple((float(x), float(y)) for x, y in points)
 
 
-def inflate_convex(hull: Polygon, distance: float) -> Polygon:
-    """Mitre offset of a CCW convex polygon (shapely), CCW from the lexicographic minimum."""
+def inflate_convex(hull: Polygon, distance: float, clip: Circle | None = None) -> Polygon:
+    """Mitre offset of a CCW convex polygon (shapely), CCW from the lexicographic minimum.
+
+    With `clip`, the offset is cut by the regular 64-gon around that circle. The grown
+    enclosing circle contains the exact offset (hull plus disc) too, so the cut stays
+    conservative; it removes the mitre spikes that would otherwise poke out of VCT's circle,
+    so PST's obstacle model lies inside VCT's, as the paper's comparison presumes.
+    """
     if distance <= 0:
         return hull
     from shapely.geometry import Polygon as ShapelyPolygon
 
     grown = ShapelyPolygon(hull).buffer(distance, join_style="mitre", mitre_limit=MITRE_LIMIT)
+    if clip is not None:
+        grown = grown.intersection(ShapelyPolygon(regular_ngon(clip, 64)))
     return _as_tuple(monotone_chain(np.asarray(grown.exterior.coords)[:-1]))
 
 
@@ -65,8 +73,9 @@ def prepare_obstacle(obstacle: Obstacle, clearance: float,
                      rng: np.random.Generator | None = None) -> ObstacleRecord:
     """Everything the tangent planners need of one obstacle; `clearance` = radius + margin."""
     hull = _as_tuple(chan_hull(obstacle.polygon))
-    inflated = inflate_convex(hull, clearance)
     mec_raw = min_enclosing_circle(hull, rng)
+    vct_circle = Circle(mec_raw.x, mec_raw.y, mec_raw.r + clearance)
+    inflated = inflate_convex(hull, clearance, clip=vct_circle)
     return ObstacleRecord(
         id=obstacle.id,
         raw=obstacle.polygon,
@@ -74,5 +83,5 @@ def prepare_obstacle(obstacle: Obstacle, clearance: float,
         inflated=inflated,
         mec_raw=mec_raw,
         mec_inflated=min_enclosing_circle(inflated, rng) if clearance > 0 else mec_raw,
-        vct_circle=Circle(mec_raw.x, mec_raw.y, mec_raw.r + clearance),
+        vct_circle=vct_circle,
     )
