@@ -34,12 +34,16 @@ def _overlapping_circles(cx, cy, cr) -> np.ndarray:
 
 class TangentMap:
     """Convex polygons behind broad-phase circles, made lazily: only the obstacles a search
-    actually meets are hulled and inflated (`shape_of(i)` -> (polygon, tight circle))."""
+    actually meets are hulled and inflated. `shape_of(i)` gives (polygon, a tighter circle or
+    None); `centre_of(i)` the obstacle's reference point (its enclosing circle's centre)."""
 
-    def __init__(self, circles, shape_of, box, options: dict, eps: float, n_vertices: int):
+    def __init__(self, circles, shape_of, centre_of, box, options: dict, eps: float,
+                 n_vertices: int):
         self.n = len(circles)
-        self._shape_of = shape_of
+        self._shape_of, self._centre_of = shape_of, centre_of
         self._shapes: dict[int, tuple] = {}
+        self._centres: dict[int, Point] = {}
+        self._memo: dict = {}
         self.box = box  # (xmin, ymin, xmax, ymax) the robot centre must stay in
         self.opt = options
         self.eps = eps
@@ -55,16 +59,18 @@ class TangentMap:
         if i not in self._shapes:
             polygon, circle = self._shape_of(i)
             self._shapes[i] = (tuple(polygon), convex_halfplanes(polygon))
-            self._cx[i], self._cy[i], self._cr[i] = circle.x, circle.y, circle.r + self.eps
-            self._circle_list[i] = (circle.x, circle.y, circle.r + self.eps)
+            if circle is not None:  # tighten the broad phase
+                self._cx[i], self._cy[i], self._cr[i] = circle.x, circle.y, circle.r + self.eps
+                self._circle_list[i] = (circle.x, circle.y, circle.r + self.eps)
         return self._shapes[i]
 
     def polygon(self, i: int):
         return self._shape(i)[0]
 
     def center(self, i: int) -> Point:
-        self._shape(i)
-        return (self._cx[i], self._cy[i])
+        if i not in self._centres:
+            self._centres[i] = self._centre_of(i)
+        return self._centres[i]
 
     # -- blocking (§4.3, §4.4) -------------------------------------------------------------
     def _broad(self, p: Point, q: Point):
@@ -86,8 +92,17 @@ class TangentMap:
         """(t_in, index) for every polygon whose interior the segment p->q enters.
 
         Polygons that touch along an edge form a seam: running along it is inside their
-        union, though it enters neither polygon, so it blocks too.
+        union, though it enters neither polygon, so it blocks too. The map is static, so
+        answers are remembered.
         """
+        key = (p, q)
+        if key not in self._memo:
+            if len(self._memo) > 200_000:
+                self._memo.clear()
+            self._memo[key] = self._blockers(p, q)
+        return self._memo[key]
+
+    def _blockers(self, p: Point, q: Point):
         hits = []
         near = self._broad(p, q)
         for i in near:
@@ -123,12 +138,15 @@ class TangentMap:
         hits = self.blockers(p, q)
         if not hits:
             return None
+
         def centre_distance(i):
             return math.dist(self.center(i), p)
 
         if self.opt["order"] == "paper_center":  # eq. 5: nearest reference point
             return min(hits, key=lambda h: (centre_distance(h[1]), h[0]))[1]
-        return min(hits, key=lambda h: (h[0], centre_distance(h[1])))[1]
+        first = min(t for t, _ in hits)
+        tied = [i for t, i in hits if t - first <= self.eps]  # eq. 5 breaks first-hit ties
+        return tied[0] if len(tied) == 1 else min(tied, key=centre_distance)
 
     def is_free(self, p: Point, q: Point) -> bool:
         return not self.blockers(p, q)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..circle import Circle
+from ..hull import chan_hull
 from ..obstacles import prepare_obstacle, regular_ngon
 from ..scenario import Scenario
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
@@ -96,8 +97,9 @@ class _TreePlanner(Planner):
         for key, allowed in _CHOICES.items():
             self._choice(key, allowed)
 
-    def _shape_of(self, record):
-        """(convex polygon planned on, circle enclosing it) for one obstacle record."""
+    def _shape_of(self, obstacle, clearance, record):
+        """(convex polygon planned on, a circle enclosing it or None) for one obstacle;
+        `record()` gives its full ObstacleRecord (hull, circles), computed once."""
         raise NotImplementedError
 
     def _rough(self, scenario, clearance):
@@ -109,17 +111,24 @@ class _TreePlanner(Planner):
         records: dict[int, object] = {}
         rng = np.random.default_rng(0)  # the circle is unique; the seed only orders the work
 
-        def shape_of(i):
+        def record(i):
             if i not in records:
                 records[i] = prepare_obstacle(scenario.obstacles[i], clearance, rng)
-            return self._shape_of(records[i])
+            return records[i]
+
+        def shape_of(i):
+            return self._shape_of(scenario.obstacles[i], clearance, lambda: record(i))
+
+        def centre_of(i):
+            c = record(i).mec_raw
+            return (c.x, c.y)
 
         ws = scenario.workspace
         box = (ws.min[0] + clearance, ws.min[1] + clearance,
                ws.max[0] - clearance, ws.max[1] - clearance)
         n_vertices = self._model_vertices(scenario)
-        tmap = TangentMap(self._rough(scenario, clearance), shape_of, box, self.options,
-                          eps=1e-9 * ws.diagonal, n_vertices=n_vertices)
+        tmap = TangentMap(self._rough(scenario, clearance), shape_of, centre_of, box,
+                          self.options, eps=1e-9 * ws.diagonal, n_vertices=n_vertices)
         return TreeMap(tmap, self.options, records, scenario)
 
 
@@ -136,10 +145,11 @@ class PSTPlanner(_TreePlanner):
         # a mitre offset with limit 2 stays within 2 * clearance of the hull
         return _rough_circles(scenario, 2 * clearance)
 
-    def _shape_of(self, rec):
-        if self.options["inflate"]:
-            return rec.inflated, rec.mec_inflated
-        return rec.hull, rec.mec_raw
+    def _shape_of(self, obstacle, clearance, record):
+        if clearance <= 0:  # the hull alone; its circle only if the order rule asks
+            return [tuple(v) for v in chan_hull(obstacle.polygon).tolist()], None
+        rec = record()
+        return rec.inflated, rec.mec_inflated
 
 
 class VCTPlanner(_TreePlanner):
@@ -164,7 +174,8 @@ class VCTPlanner(_TreePlanner):
         stretch = 1 / np.cos(np.pi / self.options["sides"])
         return [(x, y, r * stretch) for x, y, r in _rough_circles(scenario, clearance, 2.0)]
 
-    def _shape_of(self, rec):
+    def _shape_of(self, obstacle, clearance, record):
         n = self.options["sides"]
+        rec = record()
         circle = rec.vct_circle if self.options["inflate"] else rec.mec_raw
         return regular_ngon(circle, n), Circle(circle.x, circle.y, circle.r / np.cos(np.pi / n))
