@@ -32,18 +32,36 @@ def _overlapping_circles(cx, cy, cr) -> np.ndarray:
     return out
 
 
+def _segment_meets_box(p, q, box, eps: float) -> bool:
+    """Slab test: does segment p-q meet the box (x0, y0, x1, y1), grown by eps?"""
+    t0, t1 = 0.0, 1.0
+    for axis in (0, 1):
+        d = q[axis] - p[axis]
+        lo, hi = box[axis] - eps, box[axis + 2] + eps
+        if d == 0.0:
+            if not lo <= p[axis] <= hi:
+                return False
+            continue
+        a, b = (lo - p[axis]) / d, (hi - p[axis]) / d
+        t0, t1 = max(t0, min(a, b)), min(t1, max(a, b))
+        if t0 > t1:
+            return False
+    return True
+
+
 class TangentMap:
     """Convex polygons behind broad-phase circles, made lazily: only the obstacles a search
     actually meets are hulled and inflated. `shape_of(i)` gives (polygon, a tighter circle or
     None); `centre_of(i)` the obstacle's reference point (its enclosing circle's centre)."""
 
     def __init__(self, circles, shape_of, centre_of, box, options: dict, eps: float,
-                 n_vertices: int):
+                 n_vertices: int, boxes=None):
         self.n = len(circles)
         self._shape_of, self._centre_of = shape_of, centre_of
         self._shapes: dict[int, tuple] = {}
         self._centres: dict[int, Point] = {}
         self._memo: dict = {}
+        self._boxes = boxes  # optional (x0, y0, x1, y1) per obstacle, checked before hulling
         self.box = box  # (xmin, ymin, xmax, ymax) the robot centre must stay in
         self.opt = options
         self.eps = eps
@@ -79,9 +97,17 @@ class TangentMap:
         ll = dx * dx + dy * dy
         if self.n < _VECTOR_THRESHOLD:
             out = []
+            px, py = p
             for i, (cx, cy, cr) in enumerate(self._circle_list):
-                t = 0.0 if ll == 0 else min(1.0, max(0.0, ((cx - p[0]) * dx + (cy - p[1]) * dy) / ll))
-                if math.hypot(p[0] + t * dx - cx, p[1] + t * dy - cy) < cr:
+                wx, wy = cx - px, cy - py
+                along = wx * dx + wy * dy
+                if along <= 0 or ll == 0:      # closest to p
+                    d2 = wx * wx + wy * wy
+                elif along >= ll:              # closest to q
+                    d2 = (cx - q[0]) ** 2 + (cy - q[1]) ** 2
+                else:                          # closest inside the segment
+                    d2 = wx * wx + wy * wy - along * along / ll
+                if d2 < cr * cr:
                     out.append(i)
             return out
         t = np.clip(((self._cx - p[0]) * dx + (self._cy - p[1]) * dy) / (ll or 1.0), 0.0, 1.0)
@@ -105,6 +131,9 @@ class TangentMap:
     def _blockers(self, p: Point, q: Point):
         hits = []
         near = self._broad(p, q)
+        if self._boxes is not None:  # spare the hull of an obstacle whose box is missed
+            near = [i for i in near if i in self._shapes
+                    or _segment_meets_box(p, q, self._boxes[i], self.eps)]
         for i in near:
             t = segment_enters_halfplanes(p, q, self._shape(i)[1], self.eps)
             if t is not None:

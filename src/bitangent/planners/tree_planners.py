@@ -75,11 +75,12 @@ def _length(path) -> float | None:
     return path_length(path) if path else None
 
 
-def _rough_circles(scenario: Scenario, grow: float, scale: float = 1.0):
-    """Cheap circles enclosing each obstacle's model, vectorised over all obstacles: centred
-    on the bounding box, radius = (farthest vertex * scale) + grow. Only a broad phase."""
+def _rough_bounds(scenario: Scenario, grow: float, scale: float = 1.0):
+    """Cheap circles and boxes enclosing each obstacle's model, vectorised over all
+    obstacles: circles centred on the bounding box with radius (farthest vertex * scale) +
+    grow, boxes grown by `grow`. Only a broad phase."""
     if not scenario.obstacles:
-        return []
+        return [], []
     sizes = [len(o.polygon) for o in scenario.obstacles]
     xy = np.concatenate([np.asarray(o.polygon, dtype=float) for o in scenario.obstacles])
     starts = np.cumsum([0] + sizes[:-1])
@@ -87,7 +88,8 @@ def _rough_circles(scenario: Scenario, grow: float, scale: float = 1.0):
     centre = (lo + hi) / 2
     owner = np.repeat(np.arange(len(sizes)), sizes)
     far = np.maximum.reduceat(np.hypot(*(xy - centre[owner]).T), starts)
-    return [(x, y, r * scale + grow) for (x, y), r in zip(centre.tolist(), far.tolist())]
+    circles = [(x, y, r * scale + grow) for (x, y), r in zip(centre.tolist(), far.tolist())]
+    return circles, np.column_stack([lo - grow, hi + grow]).tolist()
 
 
 class _TreePlanner(Planner):
@@ -127,8 +129,9 @@ class _TreePlanner(Planner):
         box = (ws.min[0] + clearance, ws.min[1] + clearance,
                ws.max[0] - clearance, ws.max[1] - clearance)
         n_vertices = self._model_vertices(scenario)
-        tmap = TangentMap(self._rough(scenario, clearance), shape_of, centre_of, box,
-                          self.options, eps=1e-9 * ws.diagonal, n_vertices=n_vertices)
+        circles, boxes = self._rough(scenario, clearance)
+        tmap = TangentMap(circles, shape_of, centre_of, box, self.options,
+                          eps=1e-9 * ws.diagonal, n_vertices=n_vertices, boxes=boxes)
         return TreeMap(tmap, self.options, records, scenario)
 
 
@@ -143,7 +146,7 @@ class PSTPlanner(_TreePlanner):
 
     def _rough(self, scenario, clearance):
         # a mitre offset with limit 2 stays within 2 * clearance of the hull
-        return _rough_circles(scenario, 2 * clearance)
+        return _rough_bounds(scenario, 2 * clearance)
 
     def _shape_of(self, obstacle, clearance, record):
         if clearance <= 0:  # the hull alone; its circle only if the order rule asks
@@ -172,7 +175,8 @@ class VCTPlanner(_TreePlanner):
     def _rough(self, scenario, clearance):
         # the enclosing circle lies within twice the farthest vertex of the box centre
         stretch = 1 / np.cos(np.pi / self.options["sides"])
-        return [(x, y, r * stretch) for x, y, r in _rough_circles(scenario, clearance, 2.0)]
+        circles, _ = _rough_bounds(scenario, clearance, 2.0)
+        return [(x, y, r * stretch) for x, y, r in circles], None
 
     def _shape_of(self, obstacle, clearance, record):
         n = self.options["sides"]
