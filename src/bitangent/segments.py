@@ -52,11 +52,18 @@ class EdgeSet:
         d2 = self._distance2(p)
         return bool(d2.size) and d2.min() <= self.eps ** 2
 
+    def locate(self, p) -> str:
+        """'boundary', 'inside' or 'outside' the closed region."""
+        if self.on_boundary(p):
+            return "boundary"
+        return "inside" if self._odd_crossings(p) else "outside"
+
     def contains_point(self, p) -> bool:
         """p in the closed region (boundary counts as inside): even-odd rule."""
+        return self.on_boundary(p) or self._odd_crossings(p)
+
+    def _odd_crossings(self, p) -> bool:
         a, b = self.a, self.b
-        if self.on_boundary(p):
-            return True
         straddle = (a[:, 1] > p[1]) != (b[:, 1] > p[1])
         with np.errstate(divide="ignore", invalid="ignore"):
             x_cross = a[:, 0] + (p[1] - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])

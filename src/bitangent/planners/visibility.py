@@ -31,6 +31,11 @@ class _Component:
                 - (here[:, 1] - before[:, 1]) * (after[:, 0] - here[:, 0]))
         reflex = turn < -eps * eps  # free space on the left: a right turn is an obstacle corner
         self.xy, self.prev, self.next = here[reflex], before[reflex], after[reflex]
+        # cross(v - u, w - u) = cross(v, w) - cross(v, u) - cross(u, w), for w = prev, next:
+        # rows [vx, vy, wx, wy, cross(v, w)] against [-uy, ux, uy, -ux, 1]
+        self.neighbour_terms = np.concatenate(
+            [np.column_stack([self.xy, w, self.xy[:, 0] * w[:, 1] - self.xy[:, 1] * w[:, 0]])
+             for w in (self.prev, self.next)])
 
 
 def _side(o, tol):
@@ -42,24 +47,27 @@ class VisibilityMap(PreparedMap):
     def __init__(self, space, components, eps):
         self.space, self.components, self.eps = space, components, eps
 
-    def _component(self, p):
+    def _locate(self, p):
+        """(component holding p or None, whether p lies on its boundary)."""
+        box, e = self.space.box, self.eps
+        if not (box[0] - e <= p[0] <= box[2] + e and box[1] - e <= p[1] <= box[3] + e):
+            return None, False
         for comp in self.components:
-            if comp.edges.contains_point(p):
-                return comp
-        return None
+            where = comp.edges.locate(p)
+            if where != "outside":
+                return comp, where == "boundary"
+        return None, False
 
     def _query(self, start, goal) -> PlanResult:
         name = self.planner_name
-        box = self.space.box
-        for p, bad in ((start, Status.INVALID_START), (goal, Status.INVALID_GOAL)):
-            inside = box[0] - self.eps <= p[0] <= box[2] + self.eps and \
-                box[1] - self.eps <= p[1] <= box[3] + self.eps
-            if not inside or self._component(p) is None:
-                return PlanResult(bad, name)
-        comp = self._component(start)
-        if self._component(goal) is not comp:
+        (comp, start_edge), (goal_comp, goal_edge) = self._locate(start), self._locate(goal)
+        if comp is None:
+            return PlanResult(Status.INVALID_START, name)
+        if goal_comp is None:
+            return PlanResult(Status.INVALID_GOAL, name)
+        if goal_comp is not comp:
             return PlanResult(Status.NO_PATH, name, info={"reason": "goal in another component"})
-        interior = not (comp.edges.on_boundary(start) or comp.edges.on_boundary(goal))
+        interior = not (start_edge or goal_edge)
         path, expanded, validated = _lazy_astar(comp, start, goal, self.eps, interior)
         status = Status.SOLVED if path else Status.NO_PATH
         return PlanResult(status, name, tuple(path), nodes_expanded=expanded,
@@ -68,29 +76,31 @@ class VisibilityMap(PreparedMap):
 
 def _candidates(comp, u, parent, u_index, eps):
     """Indices of reflex vertices v such that u->v could be an edge of a shortest path."""
-    xy = comp.xy
-    dx, dy = xy[:, 0] - u[0], xy[:, 1] - u[1]
+    dx, dy = comp.xy[:, 0] - u[0], comp.xy[:, 1] - u[1]
     tol = eps * (np.abs(dx) + np.abs(dy) + 1.0)
-
-    def orient(px, py):  # side of point(s) relative to the directed line u->v
-        return _side(dx * (py - u[1]) - dy * (px - u[0]), tol)
-
-    # tangent at v: v's two boundary neighbours do not lie on opposite sides of line u-v
-    sp, sn = orient(comp.prev[:, 0], comp.prev[:, 1]), orient(comp.next[:, 0], comp.next[:, 1])
+    # tangent at v: v's two boundary neighbours do not lie on opposite sides of line u-v;
+    # both sides from one product: cross(v - u, w - u) is linear in (u, 1)
+    o = comp.neighbour_terms @ np.array([-u[1], u[0], u[1], -u[0], 1.0])
+    k = len(dx)
+    sp, sn = _side(o[:k], tol), _side(o[k:], tol)
     ok = (sp * sn >= 0) & ((dx != 0) | (dy != 0))
-    if u_index is not None:
-        ok[u_index] = False
-        pu, nu = comp.prev[u_index], comp.next[u_index]
-        # tangent at u, and taut: u's obstacle corner lies inside the turn parent->u->v
-        a, b = orient(pu[0], pu[1]), orient(nu[0], nu[1])
-        ok &= a * b >= 0
-        if parent is not None:
-            ix, iy = u[0] - parent[0], u[1] - parent[1]
-            turn = _side(ix * dy - iy * dx, tol)
-            ok &= (turn != 0) & (a * turn >= 0) & (b * turn >= 0)
-            tol_in = eps * (abs(ix) + abs(iy) + 1.0)
-            for w in (pu, nu):
-                ok &= _side(ix * (w[1] - parent[1]) - iy * (w[0] - parent[0]), tol_in) * turn >= 0
+    if u_index is None:
+        return np.flatnonzero(ok)
+    ok[u_index] = False
+    pu, nu = comp.prev[u_index], comp.next[u_index]
+    # tangent at u, and taut: u's obstacle corner lies inside the turn parent->u->v
+    a = _side(dx * (pu[1] - u[1]) - dy * (pu[0] - u[0]), tol)
+    b = _side(dx * (nu[1] - u[1]) - dy * (nu[0] - u[0]), tol)
+    ok &= a * b >= 0
+    if parent is not None:
+        ix, iy = u[0] - parent[0], u[1] - parent[1]
+        turn = _side(ix * dy - iy * dx, tol)
+        ok &= (turn != 0) & (a * turn >= 0) & (b * turn >= 0)
+        tol_in = eps * (abs(ix) + abs(iy) + 1.0)
+        for w in (pu, nu):  # u's corner on the turn's inner side of the incoming line too
+            side_in = ix * (w[1] - parent[1]) - iy * (w[0] - parent[0])
+            sign = 1 if side_in > tol_in else (-1 if side_in < -tol_in else 0)
+            ok &= turn * sign >= 0
     return np.flatnonzero(ok)
 
 
