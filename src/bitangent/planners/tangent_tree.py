@@ -20,18 +20,6 @@ Point = tuple[float, float]
 _VECTOR_THRESHOLD = 24  # below this many polygons plain Python beats numpy's call overhead
 
 
-def _overlapping_circles(cx, cy, cr) -> np.ndarray:
-    """Boolean per circle: does it meet another one (where seams between polygons can be)?"""
-    out = np.zeros(len(cx), dtype=bool)
-    for start in range(0, len(cx), 256):  # in row blocks, to bound memory
-        rows = slice(start, start + 256)
-        d = np.hypot(cx[rows, None] - cx[None, :], cy[rows, None] - cy[None, :])
-        meet = d <= cr[rows, None] + cr[None, :]
-        meet[np.arange(meet.shape[0]), np.arange(start, start + meet.shape[0])] = False
-        out[rows] = meet.any(axis=1)
-    return out
-
-
 def _segment_meets_box(p, q, box, eps: float) -> bool:
     """Slab test: does segment p-q meet the box (x0, y0, x1, y1), grown by eps?"""
     t0, t1 = 0.0, 1.0
@@ -70,7 +58,7 @@ class TangentMap:
         self._cy = np.array([c[1] for c in circles], dtype=float)
         self._cr = np.array([c[2] for c in circles], dtype=float) + eps
         self.repairs = 0  # paper-rule tangents that had to be repaired (§4.5)
-        self._crowded = _overlapping_circles(self._cx, self._cy, self._cr)
+        self._crowded: dict[int, bool] = {}  # does obstacle i's circle meet another's?
         self._circle_list = list(zip(self._cx.tolist(), self._cy.tolist(), self._cr.tolist()))
 
     def _shape(self, i: int):
@@ -110,9 +98,19 @@ class TangentMap:
                 if d2 < cr * cr:
                     out.append(i)
             return out
-        t = np.clip(((self._cx - p[0]) * dx + (self._cy - p[1]) * dy) / (ll or 1.0), 0.0, 1.0)
-        d = np.hypot(p[0] + t * dx - self._cx, p[1] + t * dy - self._cy)
-        return np.flatnonzero(d < self._cr).tolist()
+        t = ((self._cx - p[0]) * dx + (self._cy - p[1]) * dy) / (ll or 1.0)
+        t = np.minimum(np.maximum(t, 0.0), 1.0)
+        ex, ey = p[0] + t * dx - self._cx, p[1] + t * dy - self._cy
+        return np.flatnonzero(ex * ex + ey * ey < self._cr * self._cr).tolist()
+
+    def _is_crowded(self, i: int) -> bool:
+        """Does obstacle i's circle meet another one (so that a seam may run along it)?"""
+        if i not in self._crowded:
+            d = np.hypot(self._cx - self._cx[i], self._cy - self._cy[i])
+            meet = d <= self._cr + self._cr[i]
+            meet[i] = False
+            self._crowded[i] = bool(meet.any())
+        return self._crowded[i]
 
     def blockers(self, p: Point, q: Point):
         """(t_in, index) for every polygon whose interior the segment p->q enters.
@@ -131,15 +129,14 @@ class TangentMap:
     def _blockers(self, p: Point, q: Point):
         hits = []
         near = self._broad(p, q)
-        if self._boxes is not None:  # spare the hull of an obstacle whose box is missed
-            near = [i for i in near if i in self._shapes
-                    or _segment_meets_box(p, q, self._boxes[i], self.eps)]
+        if self._boxes is not None:  # a cheap box test before the polygon's
+            near = [i for i in near if _segment_meets_box(p, q, self._boxes[i], self.eps)]
         for i in near:
             t = segment_enters_halfplanes(p, q, self._shape(i)[1], self.eps)
             if t is not None:
                 hits.append((t, i))
-        if not hits and self._crowded.size:
-            hits = [h for i in near if self._crowded[i] for h in self._seam(p, q, i)]
+        if not hits:
+            hits = [h for i in near if self._is_crowded(i) for h in self._seam(p, q, i)]
         return hits
 
     def _seam(self, p, q, i):
