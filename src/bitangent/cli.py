@@ -58,6 +58,30 @@ def cmd_plan(args) -> int:
     return EXIT_OK if result.path else EXIT_FAILED
 
 
+def cmd_simulate(args) -> int:
+    from .errors import PlannerError
+    from .loading import load
+    from .simulate import simulate
+
+    if args.d_max < 0:
+        raise PlannerError(f"--d-max must be >= 0, got {args.d_max}")
+    result = simulate(load(args.scenario), args.planner, args.policy, d_max=args.d_max,
+                      **_planner_options(args.option))
+    pictures = []
+    if result.schedule is not None and (args.gif or args.frames):
+        from .animation import animate, frames_figure
+
+        pictures += [animate(result, args.gif)] if args.gif else []
+        pictures += [frames_figure(result, args.frames)] if args.frames else []
+    if args.json:
+        print(json.dumps(result.to_json()))
+    else:
+        print(result.summary())
+        for picture in pictures:
+            print(f"picture: {picture}")
+    return EXIT_OK if result.ok else EXIT_FAILED
+
+
 def cmd_demo(args) -> int:
     from .demo import run_demo
 
@@ -77,23 +101,36 @@ def _parser() -> argparse.ArgumentParser:
         prog="bitangent", description="Tangent-based path planning among polygon obstacles.")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    p = sub.add_parser("plan", help="plan a path around a scenario's static obstacles")
-    p.add_argument("scenario", help="scenario file (.json, .yaml)")
-    p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
-    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    def with_scenario(name, help_text, func):
+        """A subcommand on a scenario file, with the planner choice, options and --json."""
+        p = sub.add_parser(name, help=help_text)
+        p.add_argument("scenario", help="scenario file (.json, .yaml)")
+        p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
+        p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+        p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
+                       help="planner option, e.g. -o tangent_rule=paper_perpendicular")
+        p.set_defaults(func=func)
+        return p
+
+    p = with_scenario("plan", "plan a path around a scenario's static obstacles", cmd_plan)
     p.add_argument("--plot", metavar="PNG", help="draw the workspace and the path")
     p.add_argument("--tree", action="store_true", help="with --plot, draw the explored tree")
-    p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
-                   help="planner option, e.g. -o tangent_rule=paper_perpendicular")
-    p.set_defaults(func=cmd_plan)
+
+    from .simulate import POLICIES
+
+    s = with_scenario("simulate", "plan a path and time it among moving people", cmd_simulate)
+    s.add_argument("--policy", choices=POLICIES, default="delay",
+                   help="delay: smallest safe start delay (default); wait: may stop anywhere; "
+                        "paper: the paper's rule, verified")
+    s.add_argument("--d-max", type=int, default=2000, help="largest start delay, in steps")
+    s.add_argument("--gif", metavar="GIF", help="write an animation of the run")
+    s.add_argument("--frames", metavar="PNG", help="write a panel of six instants of the run")
 
     d = sub.add_parser("demo", help="plan a built-in scenario with every planner and draw it")
     d.add_argument("--out", default="bitangent_demo", help="folder for the pictures")
     d.add_argument("--json", action="store_true", help="print the results as JSON")
     d.set_defaults(func=cmd_demo)
 
-    from .simulate import add_simulate_parser
-    add_simulate_parser(sub)
 
     e = sub.add_parser("experiment", help="the paper's study: PST vs VCT over seeded scenes")
     e.add_argument("--config", metavar="FILE", help="YAML or JSON experiment configuration")

@@ -31,8 +31,7 @@ from .planners import PlanResult, get_planner
 from .scenario import Scenario
 from .schedule import ScheduleResult, plan_delay, plan_wait
 
-__all__ = ["SimulationResult", "simulate", "movers_of", "POLICIES", "add_simulate_parser",
-           "cmd_simulate"]
+__all__ = ["SimulationResult", "simulate", "movers_of", "POLICIES"]
 
 POLICIES = ("delay", "wait", "paper", "paper_fixed")
 
@@ -162,48 +161,3 @@ def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
     path = np.asarray(result.path, dtype=float)
     timed = _schedule(policy, path, scenario.robot, movers, d_max, float(margin))
     return SimulationResult(timed.status, planner, policy, result, timed, movers, scenario)
-
-
-# --- command line -------------------------------------------------------------------------------
-
-def add_simulate_parser(subparsers) -> None:
-    from .planners import PLANNERS
-
-    p = subparsers.add_parser("simulate", help="plan a path and time it among moving people")
-    p.add_argument("scenario", help="scenario file (.json, .yaml)")
-    p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
-    p.add_argument("--policy", choices=POLICIES, default="delay",
-                   help="delay: smallest safe start delay (default); wait: may stop anywhere; "
-                        "paper: the paper's rule, verified")
-    p.add_argument("--d-max", type=int, default=2000, help="largest start delay, in steps")
-    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-    p.add_argument("--gif", metavar="GIF", help="write an animation of the run")
-    p.add_argument("--frames", metavar="PNG", help="write a panel of six instants of the run")
-    p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
-                   help="planner option, e.g. -o tangent_rule=paper_perpendicular")
-    p.set_defaults(func=cmd_simulate)
-
-
-def cmd_simulate(args) -> int:
-    import json
-
-    from .cli import EXIT_FAILED, EXIT_OK, _planner_options
-    from .loading import load
-
-    if args.d_max < 0:
-        raise PlannerError(f"--d-max must be >= 0, got {args.d_max}")
-    result = simulate(load(args.scenario), args.planner, args.policy, d_max=args.d_max,
-                      **_planner_options(args.option))
-    pictures = []
-    if result.schedule is not None and (args.gif or args.frames):
-        from .animation import animate, frames_figure
-
-        pictures += [animate(result, args.gif)] if args.gif else []
-        pictures += [frames_figure(result, args.frames)] if args.frames else []
-    if args.json:
-        print(json.dumps(result.to_json()))
-    else:
-        print(result.summary())
-        for picture in pictures:
-            print(f"picture: {picture}")
-    return EXIT_OK if result.ok else EXIT_FAILED
