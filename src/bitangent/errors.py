@@ -1,6 +1,6 @@
 """The exceptions bitangent raises for misuse; failure to find a path is a status, not one."""
 
-__all__ = ["BitangentError", "ScenarioError", "PlannerError"]
+__all__ = ["BitangentError", "ScenarioError", "PlannerError", "ConfigError"]
 
 
 class BitangentError(Exception):
@@ -13,3 +13,7 @@ class ScenarioError(BitangentError, ValueError):
 
 class PlannerError(BitangentError, ValueError):
     """A planner name or option is unknown or out of range."""
+
+
+class ConfigError(BitangentError, ValueError):
+    """An experiment configuration is malformed; the message names the key and the value."""

@@ -27,6 +27,7 @@ import numpy as np
 from . import scenes
 from .paper_delay import plan_paper
 from .simulate import movers_of
+from .errors import ConfigError
 from .planners import get_planner
 from .schedule import plan_delay, plan_wait
 
@@ -73,18 +74,23 @@ class ExperimentConfig:
             object.__setattr__(self, name, tuple(getattr(self, name)))
         unknown = set(self.ablations) - set(ABLATIONS)
         if unknown:
-            raise ValueError(f"unknown ablation(s) {sorted(unknown)}; known: {list(ABLATIONS)}")
+            raise ConfigError(f"unknown ablation(s) {sorted(unknown)}; known: {list(ABLATIONS)}")
         bad = set(self.policies) - {"delay", "wait", "paper", "paper_fixed"}
         if bad:
-            raise ValueError(f"unknown policy(ies) {sorted(bad)}; known: delay, wait, paper")
+            raise ConfigError(f"unknown policy(ies) {sorted(bad)}; known: delay, wait, paper")
         sc = self.scene_config
         if max(self.n_static) > sc.max_static or max(self.n_dynamic) > sc.max_people:
-            raise ValueError(f"grid needs up to {max(self.n_static)} obstacles and "
+            raise ConfigError(f"grid needs up to {max(self.n_static)} obstacles and "
                              f"{max(self.n_dynamic)} people; scene.max_static={sc.max_static}, "
                              f"scene.max_people={sc.max_people}")
 
     @property
     def scene_config(self) -> scenes.SceneConfig:
+        known = {f.name for f in fields(scenes.SceneConfig)}
+        unknown = set(self.scene) - known
+        if unknown:
+            raise ConfigError(f"experiment config: unknown scene key(s) {sorted(unknown)}; "
+                              f"known: {sorted(known)}")
         return scenes.SceneConfig(**{k: tuple(v) if isinstance(v, list) else v
                                      for k, v in self.scene.items()})
 
@@ -97,7 +103,7 @@ class ExperimentConfig:
         known = {f.name for f in fields(cls)}
         unknown = set(data) - known
         if unknown:
-            raise ValueError(f"experiment config: unknown key(s) {sorted(unknown)}; "
+            raise ConfigError(f"experiment config: unknown key(s) {sorted(unknown)}; "
                              f"known: {sorted(known)}")
         return cls(**data)
 
@@ -105,8 +111,19 @@ class ExperimentConfig:
     def from_file(cls, path) -> ExperimentConfig:
         import yaml
 
-        with open(path, encoding="utf-8") as f:
-            return cls.from_dict(yaml.safe_load(f) or {})
+        try:
+            with open(path, encoding="utf-8") as f:
+                data = yaml.safe_load(f) or {}
+        except OSError as e:
+            raise ConfigError(f"{path}: cannot read the file ({e.strerror or e})") from None
+        except yaml.YAMLError as e:
+            raise ConfigError(f"{path}: not valid YAML or JSON: {e}") from None
+        if not isinstance(data, dict):
+            raise ConfigError(f"{path}: expected a mapping at the top level")
+        try:
+            return cls.from_dict(data)
+        except TypeError as e:
+            raise ConfigError(f"{path}: {e}") from None
 
     def to_dict(self) -> dict:
         out = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
