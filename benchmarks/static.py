@@ -166,14 +166,26 @@ def plot(table, planners, path):
         pts = [(e["n"], e[name]["total_s"]) for e in table if name in e]
         if pts:
             k = fitted_exponent(pts)
-            ax.loglog(*zip(*pts), "o-" if name in OURS else "s--",
-                      label=f"{name} (N^{k:.2f})")
+            label = f"bitangent {name}" if name in OURS else name
+            ax.loglog(*zip(*pts), "o-" if name in OURS else "s--", label=f"{label} (N^{k:.2f})")
     ax.set_xlabel("number of polygons N")
     ax.set_ylabel("one-shot time: preparation + one query (s)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
+
+
+def read_csv(path) -> list[dict]:
+    """Rows of a CSV written by `write_csv`, typed again (to re-plot a finished run)."""
+    rows = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            rows.append({**r, "n": int(r["n"]), "seed": int(r["seed"]),
+                         "vertices": int(r["vertices"]), "valid": r["valid"] == "True",
+                         **{k: float(r[k]) for k in ("prepare_s", "query_s", "total_s",
+                                                     "length", "ratio_to_optimum")}})
+    return rows
 
 
 def main(argv=None) -> int:
@@ -186,7 +198,16 @@ def main(argv=None) -> int:
     ap.add_argument("--peers", nargs="*", default=None, help="default: every installed peer")
     ap.add_argument("--ompl-time", type=float, default=0.5, help="OMPL time budget (s)")
     ap.add_argument("--out", default="results/benchmark")
+    ap.add_argument("--replot", metavar="CSV", help="only redraw the table and plot of a run")
     args = ap.parse_args(argv)
+    if args.replot:
+        rows = read_csv(args.replot)
+        names = list(dict.fromkeys(r["planner"] for r in rows))
+        peers = [p for p in names if p not in OURS]
+        table = summarise(rows, peers)
+        print_table(table, peers)
+        plot(table, names, os.path.join(args.out, "static.png"))
+        return 0
     peers = args.peers if args.peers is not None else available_peers()
     for name in sorted(set(EXACT_PEERS) | {"ompl_rrtstar", "ompl_prmstar"}):
         if name not in peers and peer_import_error(name):
