@@ -116,6 +116,7 @@ def _lazy_astar(comp, start, goal, eps, ends_free):
     fans: dict = {}       # node id -> (candidate ids, their g, their f), sorted by f
     closed: dict = {}     # node id -> (point, parent id, g)
     recent: dict = {}     # node id -> edges that lately blocked segments from it
+    recent_anywhere: list = []  # and those that lately blocked any segment
     heap = [(math.dist(start, goal), 0, start_id, None, 0.0)]  # (f, tie, node, parent, g)
     counter, expanded, validated = 1, 0, 0
     while heap:
@@ -133,7 +134,7 @@ def _lazy_astar(comp, start, goal, eps, ends_free):
         if parent is not None:
             validated += 1
             if not _edge_is_free(comp.edges, closed[parent][0], point, ends_free,
-                                 recent.setdefault(parent, [])):
+                                 recent.setdefault(parent, []), recent_anywhere):
                 continue
         closed[node] = (point, parent, g)
         if node == goal_id:
@@ -155,17 +156,21 @@ def _lazy_astar(comp, start, goal, eps, ends_free):
     return [], expanded, validated
 
 
-def _edge_is_free(edges, p, q, ends_free, recent: list) -> bool:
-    """Exact test of p-q, trying first the few edges that blocked p's last segments: segments
-    fanning out of one vertex are mostly stopped by the same nearby walls."""
+def _edge_is_free(edges, p, q, ends_free, recent: list, recent_anywhere: list) -> bool:
+    """Exact test of p-q, trying first the few edges that blocked p's last segments (segments
+    fanning out of one vertex are mostly stopped by the same nearby walls), then those that
+    blocked any segment lately."""
     if recent and edges.crosses(p, q, recent):
+        return False
+    if recent_anywhere and edges.crosses(p, q, recent_anywhere):
         return False
     blocker = edges.blocking_edge(p, q, ends_free)
     if blocker is None:
         return True
     if blocker >= 0:
-        recent.insert(0, blocker)
-        del recent[6:]
+        for cache, size in ((recent, 6), (recent_anywhere, 8)):
+            cache.insert(0, blocker)
+            del cache[size:]
     return False
 
 
