@@ -94,6 +94,8 @@ def chan_hull(points, eps: float = 0.0) -> np.ndarray:
     while True:
         m = min(2 ** (2 ** t), n)
         subhulls = [graham_scan(pts[i:i + m], eps) for i in range(0, n, m)]
+        if len(subhulls) == 1:  # one group: the merge would just walk its hull from p0
+            return _start_at_lexicographic_min(subhulls[0])
         hull = [p0]
         for _ in range(m):
             cands = [q for q in (_extreme_from(hull[-1], h, eps) for h in subhulls) if q]
