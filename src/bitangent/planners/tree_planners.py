@@ -10,6 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..circle import Circle
+from ..errors import PlannerError
+from ..geometry import path_length
 from ..hull import chan_hull
 from ..obstacles import prepare_obstacle, regular_ngon
 from ..scenario import Scenario
@@ -71,7 +73,6 @@ class TreeMap(PreparedMap):
 
 
 def _length(path) -> float | None:
-    from ..geometry import path_length
     return path_length(path) if path else None
 
 
@@ -165,7 +166,6 @@ class VCTPlanner(_TreePlanner):
     def _check_options(self) -> None:
         super()._check_options()
         if not isinstance(self.options["sides"], int) or self.options["sides"] < 8:
-            from ..errors import PlannerError
             raise PlannerError(f"planner 'vct': sides must be an integer >= 8, "
                                f"got {self.options['sides']!r}")
 
