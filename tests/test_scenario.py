@@ -105,7 +105,7 @@ BAD = [
      ["obstacles[1]", "wall", "self-intersection"]),
     (_set(["obstacles", 0, "polygon"], [[0, 0], [4, 0], [4, 4], [2, -1], [0, 4]]),
      ["obstacles[0]", "'a'"]),
-    (_set(["obstacles", 1, "polygon", 0], [1, 7, 3]), ["obstacles[1].polygon[0]"]),
+    (_set(["obstacles", 1, "polygon", 0], [1, 7, 3]), ["obstacles[1] (id 'wall').polygon[0]"]),
     (_set(["obstacles", 1, "id"], "a"), ["obstacles[1]", "duplicate", "'a'"]),
     (_set(["obstacles", 0, "holes"], [[[5, 5], [5, 5], [5, 5]]]), ["obstacles[0]", "holes[0]"]),
     (_set(["workspace", "max"], [0, 10]), ["workspace", "max"]),
@@ -286,3 +286,14 @@ def test_large_finite_values_are_accepted():
     d = _with(_set(["workspace", "max"], [1e12, 1e12]))
     s = bitangent.Scenario.from_dict(d)
     assert math.isfinite(s.workspace.diagonal)
+
+
+def test_a_map_of_a_million_vertices_is_refused_before_any_slow_check():
+    import time
+
+    ring = [[50 + 40 * math.cos(k * 1e-6), 50 + 40 * math.sin(k * 1e-6)] for k in range(1_000_000)]
+    d = _with(_set(["obstacles"], [{"id": "huge", "polygon": ring}]))
+    t0 = time.perf_counter()
+    with pytest.raises(ScenarioError, match="1000000 vertices"):
+        bitangent.Scenario.from_dict(d)
+    assert time.perf_counter() - t0 < 5.0  # refused by counting, not after a schema pass

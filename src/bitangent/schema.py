@@ -5,7 +5,9 @@ from __future__ import annotations
 __all__ = ["SCENARIO_SCHEMA", "structure_errors"]
 
 _POINT = {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
-_RING = {"type": "array", "items": _POINT, "minItems": 3}
+# Polygon and track points are checked one by one in validation.py, which names the point:
+# a JSON Schema pass over a million points would take seconds.
+_RING = {"type": "array", "minItems": 3}
 _ID = {"type": ["string", "integer"]}
 _NOTE = {"type": "string"}
 
@@ -26,9 +28,7 @@ _MOVING = {
         "observed": {"type": "array", "items": _POINT, "minItems": 2, "maxItems": 2},
         "start": _POINT,
         "velocity": _POINT,
-        "track": {"type": "array", "minItems": 2,
-                  "items": {"type": "array", "items": {"type": "number"},
-                            "minItems": 3, "maxItems": 3}},
+        "track": {"type": "array", "minItems": 2},
         "comment": _NOTE,
     },
     "oneOf": [{"required": ["observed"]}, {"required": ["start", "velocity"]},
@@ -84,7 +84,7 @@ def _describe(error) -> str:
         return f"a moving obstacle needs exactly {_FORMS}"
     if error.validator == "required":
         return error.message.replace("is a required property", "is missing")
-    if error.validator in ("minItems", "maxItems") and error.schema.get("items") == _POINT:
+    if error.validator in ("minItems", "maxItems") and error.schema is not _POINT:
         return f"needs at least {error.validator_value} points, got {len(error.instance)}"
     if error.validator in ("minItems", "maxItems"):
         return f"needs {error.validator_value} numbers, got {len(error.instance)}"

@@ -17,7 +17,14 @@ def _show(v: float) -> str:
     return ("-Infinity" if v < 0 else "Infinity") if math.isinf(v) else repr(v)
 
 
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
 def _point(value, where: str) -> tuple[float, float]:
+    if not isinstance(value, (list, tuple)) or len(value) != 2 or not all(map(_is_number, value)):
+        raise ScenarioError(f"{where}: expected a point [x, y] of two numbers, "
+                            f"got {value!r:.60}")
     x, y = (float(v) for v in value)
     if not (math.isfinite(x) and math.isfinite(y)):
         raise ScenarioError(f"{where}: coordinates must be finite, got [{_show(x)}, {_show(y)}]")
@@ -125,7 +132,7 @@ def _moving(d, oid: str, i: int, dt: float) -> MovingObstacle:
         times, positions, extrapolate = (0.0, dt), (p, (p[0] + v[0], p[1] + v[1])), True
         form = "velocity"
     else:
-        rows = [(float(r[0]), _point(r[1:], f"{where}.track[{k}]"))
+        rows = [(_sample_time(r, f"{where}.track[{k}]"), _point(r[1:], f"{where}.track[{k}]"))
                 for k, r in enumerate(d["track"])]
         ts = [t for t, _ in rows]
         if not all(math.isfinite(t) for t in ts) or any(b <= a for a, b in zip(ts, ts[1:])):
@@ -136,22 +143,39 @@ def _moving(d, oid: str, i: int, dt: float) -> MovingObstacle:
                           footprint, offset, form)
 
 
+def _sample_time(row, where: str) -> float:
+    if not isinstance(row, (list, tuple)) or len(row) != 3 or not _is_number(row[0]):
+        raise ScenarioError(f"{where}: expected a sample [t, x, y] of three numbers, "
+                            f"got {row!r:.60}")
+    return float(row[0])
+
+
 def _count_vertices(data) -> int:
+    """Points in all polygons and tracks; tolerant of a malformed document (counted first,
+    so that a huge file is refused before any slower check)."""
+    def size(value) -> int:
+        return len(value) if isinstance(value, list) else 0
+
+    def items(key):
+        value = data.get(key) if isinstance(data, dict) else None
+        return [x for x in value if isinstance(x, dict)] if isinstance(value, list) else []
+
     count = 0
-    for o in data.get("obstacles", ()):
-        count += len(o["polygon"]) + sum(len(h) for h in o.get("holes", ()))
-    for m in data.get("moving", ()):
-        count += len(m.get("polygon", ())) + len(m.get("track", ()))
+    for o in items("obstacles"):
+        holes = o.get("holes")
+        count += size(o.get("polygon")) + sum(map(size, holes if isinstance(holes, list) else []))
+    for m in items("moving"):
+        count += size(m.get("polygon")) + size(m.get("track"))
     return count
 
 
 def scenario_from_dict(data, source: str = "") -> Scenario:
-    check_structure(data, source)
     n = _count_vertices(data)
     limit = _scenario.MAX_VERTICES  # read at call time, so the limit can be changed
     if n > limit:
         raise ScenarioError(f"{source or 'scenario'}: {n} vertices and samples exceed the "
                             f"limit of {limit}; simplify the map first")
+    check_structure(data, source)
     try:
         robot = _robot(data["robot"])
         statics = data.get("obstacles", [])
