@@ -122,7 +122,8 @@ def _hole_rings(shapes, eps: float) -> list[np.ndarray]:
     prev = np.where(k == 0, first + size - 1, np.arange(len(pts)) - 1)
     keep = np.hypot(*(pts - pts[prev]).T) > eps           # drop GEOS near-duplicates
     kept = np.bincount(owner[keep], minlength=len(shapes))
-    return np.split(pts[keep], np.cumsum(kept)[:-1])
+    rings = np.split(pts[keep], np.cumsum(kept)[:-1])
+    return [r for r in rings if len(r) >= 3]  # an obstacle below the tolerance cannot block
 
 
 def free_space(scenario: Scenario, clearance: float) -> FreeSpace:

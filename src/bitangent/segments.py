@@ -20,10 +20,11 @@ class EdgeSet:
 
     def __init__(self, rings: list[np.ndarray], eps: float):
         self.eps = eps
+        rings = [r for r in rings if len(r)]
         sizes = [len(r) for r in rings]
         self.a = np.concatenate(rings) if rings else np.zeros((0, 2))
         nxt = np.arange(len(self.a)) + 1
-        ends = np.cumsum(sizes)
+        ends = np.cumsum(sizes, dtype=int)
         nxt[ends - 1] = ends - np.array(sizes)       # each ring closes on its first vertex
         self.b = self.a[nxt] if len(self.a) else self.a
         prv = np.empty_like(nxt)

@@ -17,6 +17,9 @@ def _show(v: float) -> str:
     return ("-Infinity" if v < 0 else "Infinity") if math.isinf(v) else repr(v)
 
 
+MAX_MAGNITUDE = 1e12  # beyond this, squared distances lose all precision (or overflow)
+
+
 def _is_number(v) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
@@ -28,6 +31,9 @@ def _point(value, where: str) -> tuple[float, float]:
     x, y = (float(v) for v in value)
     if not (math.isfinite(x) and math.isfinite(y)):
         raise ScenarioError(f"{where}: coordinates must be finite, got [{_show(x)}, {_show(y)}]")
+    if max(abs(x), abs(y)) > MAX_MAGNITUDE:
+        raise ScenarioError(f"{where}: coordinates must lie within ±{MAX_MAGNITUDE:g}, "
+                            f"got [{x:g}, {y:g}]")
     return (x, y)
 
 
@@ -53,9 +59,10 @@ def _ring(value, where: str) -> tuple[tuple[float, float], ...]:
 
 def _positive(value, where: str, allow_zero: bool) -> float:
     v = float(value)
-    if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
+    if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero) or v > MAX_MAGNITUDE:
         need = "non-negative" if allow_zero else "positive"
-        raise ScenarioError(f"{where}: must be a finite {need} number, got {_show(v)}")
+        raise ScenarioError(f"{where}: must be a finite {need} number up to "
+                            f"{MAX_MAGNITUDE:g}, got {_show(v)}")
     return v
 
 
@@ -63,6 +70,11 @@ def _workspace(d) -> Workspace:
     lo, hi = _point(d["min"], "workspace.min"), _point(d["max"], "workspace.max")
     if not (hi[0] > lo[0] and hi[1] > lo[1]):
         raise ScenarioError(f"workspace: max {list(hi)} must exceed min {list(lo)} in x and y")
+    width, height = hi[0] - lo[0], hi[1] - lo[1]
+    if max(width, height) > 1e6 * min(width, height):
+        raise ScenarioError(f"workspace: {width:g} x {height:g} is too thin (sides more than "
+                            f"1e6 apart): the tolerance, 1e-9 of the diagonal, would swallow "
+                            f"the short side")
     return Workspace(lo, hi)
 
 
@@ -144,9 +156,10 @@ def _moving(d, oid: str, i: int, dt: float) -> MovingObstacle:
 
 
 def _sample_time(row, where: str) -> float:
-    if not isinstance(row, (list, tuple)) or len(row) != 3 or not _is_number(row[0]):
-        raise ScenarioError(f"{where}: expected a sample [t, x, y] of three numbers, "
-                            f"got {row!r:.60}")
+    if not isinstance(row, (list, tuple)) or len(row) != 3 or not _is_number(row[0]) \
+            or not abs(float(row[0])) <= MAX_MAGNITUDE:
+        raise ScenarioError(f"{where}: expected a sample [t, x, y] of three numbers "
+                            f"(|t| up to {MAX_MAGNITUDE:g}), got {row!r:.60}")
     return float(row[0])
 
 
