@@ -53,8 +53,9 @@ def plot_scenario(scenario, ax=None, hulls: bool = True, circles: bool = True,
                                      lw=0.8, alpha=0.7))
         if labels:
             cx, cy = rec.mec_raw.x, rec.mec_raw.y
-            ax.annotate(o.id, (cx, cy), ha="center", va="center", fontsize=7, color="white",
-                        zorder=3)
+            ax.annotate(o.id, (cx, cy), ha="center", va="center", fontsize=7, color="black",
+                        zorder=3, bbox={"boxstyle": "round,pad=0.15", "fc": "white",
+                                        "ec": "none", "alpha": 0.7})
     for p, mark, name in ((robot.start, "o", "start"), (robot.goal, "*", "goal")):
         ax.plot(*p, mark, color="black", ms=9 if mark == "o" else 14, zorder=5, label=name)
     ax.set_xlim(ws.min[0] - 0.02 * ws.diagonal, ws.max[0] + 0.02 * ws.diagonal)
