@@ -58,14 +58,28 @@ def check_run(result, scenario):
     gaps = [np.linalg.norm(here - true_position(m, t), axis=1) - robot.radius - m.radius
             for m in scenario.moving]
     sampled = np.nanmin(gaps) if scenario.moving and not np.all(np.isnan(gaps)) else None
+    tol = 1e-7 * scenario.workspace.diagonal
     if sampled is None:
-        assert out["min_clearance"] is None
+        assert out["min_people_clearance"] is None
     else:
-        tol = 1e-7 * scenario.workspace.diagonal
-        assert sampled >= out["min_clearance"] - tol  # exact is a true minimum
-        assert sampled <= out["min_clearance"] + 0.01  # and sampling gets close to it
-        assert out["collided"] == (out["min_clearance"] < -tol)
+        assert sampled >= out["min_people_clearance"] - tol  # exact is a true minimum
+        assert sampled <= out["min_people_clearance"] + 0.01  # and sampling gets close to it
+    static = static_gap(path, scenario)
+    assert out["min_static_clearance"] == pytest.approx(static, abs=tol)
+    overall = min(g for g in (sampled, static) if g is not None)
+    assert out["min_clearance"] == pytest.approx(overall, abs=0.01 + tol)
+    assert out["collided"] == (out["min_clearance"] < -tol)
     return out
+
+
+def static_gap(path, scenario) -> float:
+    """Independent: the path's distance to each raw obstacle and to the border, less r."""
+    from shapely.geometry import Polygon, box
+
+    ws, r = scenario.workspace, scenario.robot.radius
+    gaps = [box(*ws.min, *ws.max).exterior.distance(path)]
+    gaps += [path.distance(Polygon(o.polygon, o.holes)) for o in scenario.obstacles]
+    return min(gaps) - r
 
 
 CROSSER = {"id": "p", "radius": 1.0, "start": [10, -10], "velocity": [0, 1]}
@@ -130,7 +144,8 @@ def test_observed_people_and_a_bent_path():
 def test_without_people_the_run_is_free_and_json_has_no_infinity():
     s = scene()
     out = check_run(simulate(s, policy="wait"), s)
-    assert out["min_clearance"] is None and out["delay_steps"] == 0
+    assert out["min_people_clearance"] is None and out["delay_steps"] == 0
+    assert out["min_static_clearance"] >= 0 and out["min_clearance"] >= 0
 
 
 def test_planning_failure_is_a_status_with_no_trajectory():
@@ -182,3 +197,15 @@ def test_cli_exit_codes_and_one_json_object(tmp_path, capsys):
     bad = tmp_path / "bad.json"
     bad.write_text('{"workspace": {}}')
     assert main(["simulate", str(bad)]) == 2
+
+
+def test_a_point_robot_plan_grazing_walls_is_reported_as_a_collision():
+    # inflate=False plans for a point robot (the paper's literal model); the real disc then
+    # overlaps the square's corners, and the run must say so (spec §3.3)
+    s = scene(obstacles=[[[8, -2], [12, -2], [12, 2], [8, 2]]])
+    literal = simulate(s, "pst", "delay", inflate=False)
+    assert literal.status == "arrived" and literal.collided and not literal.ok
+    assert literal.to_json()["static_clearance_to"] == "obstacle-0"
+    assert literal.min_clearance == pytest.approx(-1.0, abs=1e-9)
+    inflated = check_run(simulate(s, "pst", "delay"), s)
+    assert not inflated["collided"] and inflated["min_static_clearance"] >= -1e-9

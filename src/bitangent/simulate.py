@@ -36,6 +36,35 @@ __all__ = ["SimulationResult", "simulate", "movers_of", "POLICIES"]
 POLICIES = ("delay", "wait", "paper", "paper_fixed")
 
 
+def _static_clearance(scenario: Scenario, path) -> tuple[float, str]:
+    """Exact smallest gap between the robot's disc along the polyline and the raw static
+    obstacles or the workspace border (the box is convex, so its gap is least at a vertex)."""
+    import shapely
+    from shapely.geometry import LineString, Point, Polygon
+
+    radius, ws = scenario.robot.radius, scenario.workspace
+    xy = np.asarray(path, dtype=float).reshape(-1, 2)
+    border = min((xy[:, 0] - ws.min[0]).min(), (ws.max[0] - xy[:, 0]).min(),
+                 (xy[:, 1] - ws.min[1]).min(), (ws.max[1] - xy[:, 1]).min())
+    best = (float(border) - radius, "workspace border")
+    if scenario.obstacles:
+        line = LineString(xy) if len(xy) > 1 else Point(xy[0])
+        polygons = [Polygon(o.polygon, o.holes) for o in scenario.obstacles]
+        gaps = shapely.distance(line, polygons)
+        k = int(np.argmin(gaps))
+        if gaps[k] == 0 and line.relate_pattern(polygons[k], "T********"):
+            gaps[k] = -_depth(line.intersection(polygons[k]), polygons[k])  # through it
+        best = min(best, (float(gaps[k]) - radius, scenario.obstacles[k].id))
+    return best
+
+
+def _depth(inside, polygon) -> float:
+    """How deep the part of the path inside a polygon goes (sampled; only reported when the
+    path crosses an obstacle, which is a collision whatever the depth)."""
+    pts = [inside.interpolate(f, normalized=True) for f in np.linspace(0, 1, 65)]
+    return max(polygon.exterior.distance(p) for p in pts)
+
+
 def movers_of(scenario: Scenario) -> list[Mover]:
     """The scenario's people as movers timed in robot steps, each disc at position + offset."""
     dt = scenario.robot.dt
@@ -88,14 +117,37 @@ class SimulationResult:
 
     @property
     def collided(self) -> bool:
-        return bool(self.schedule and self.schedule.collided)
+        """The robot's disc overlapped a person, a static obstacle or the border (touching
+        is allowed)."""
+        if self.schedule is None:
+            return False
+        static = self.static_clearance
+        tol = 1e-9 * self.scenario.workspace.diagonal
+        return bool(self.schedule.collided or (static is not None and static[0] < -tol))
 
     @property
-    def min_clearance(self) -> float | None:
-        """Smallest gap to any person over the whole run; None without people (or a run)."""
+    def people_clearance(self) -> float | None:
+        """Smallest gap to any person over the whole run, exact in continuous time; None
+        without people (or without a run)."""
         if self.schedule is None or not math.isfinite(self.schedule.min_clearance):
             return None
         return self.schedule.min_clearance
+
+    @property
+    def static_clearance(self) -> tuple[float, str] | None:
+        """(smallest gap, what) between the robot's disc anywhere on its path and the static
+        obstacles or the workspace border; None without a run."""
+        if self.schedule is None:
+            return None
+        return _static_clearance(self.scenario, self.path)
+
+    @property
+    def min_clearance(self) -> float | None:
+        """Smallest gap to anything (people, static obstacles, border) over the whole run."""
+        gaps = [g for g in (self.people_clearance,
+                            self.static_clearance[0] if self.static_clearance else None)
+                if g is not None]
+        return min(gaps) if gaps else None
 
     @property
     def ok(self) -> bool:
@@ -114,9 +166,12 @@ class SimulationResult:
             "delay_steps": self.delay_steps, "arrival_step": self.arrival_step,
             "arrival_time": self.arrival_time, "dt": self.dt, "collided": self.collided,
             "min_clearance": self.min_clearance,
-            "clearance_time": s.clearance_time * self.dt if self.min_clearance is not None
+            "min_people_clearance": self.people_clearance,
+            "clearance_time": s.clearance_time * self.dt if self.people_clearance is not None
             else None,
-            "clearance_mover": s.clearance_mover if s else None,
+            "clearance_mover": s.clearance_mover if self.people_clearance is not None else None,
+            "min_static_clearance": self.static_clearance[0] if self.static_clearance else None,
+            "static_clearance_to": self.static_clearance[1] if self.static_clearance else None,
             "trajectory": self.rows(),
         }
 
@@ -124,8 +179,8 @@ class SimulationResult:
         head = f"{self.planner} + {self.policy}: {self.status}"
         if self.schedule is None:
             return head
-        gap = ("no people" if self.min_clearance is None else
-               f"min clearance {self.min_clearance:.3f} ({self.schedule.clearance_mover} "
+        gap = ("no people" if self.people_clearance is None else
+               f"min clearance {self.people_clearance:.3f} ({self.schedule.clearance_mover} "
                f"at {self.schedule.clearance_time * self.dt:.2f} s)")
         return (f"{head} at step {self.arrival_step} ({self.arrival_time:.2f} s), "
                 f"path {self.length:.3f}, delay {self.delay_steps:.4g} steps, {gap}, "
