@@ -112,7 +112,7 @@ def example_seed(rows) -> int:
 def example_panels(cfg, seed: int, path, moments: int = 4):
     """Like Figs. 15-16: one scene per configuration; PST (blue) and VCT (orange) paths,
     people drawn at a few times of the PST schedule, fading with time."""
-    from .experiments import movers_of, scene_for, schedule
+    from .experiments import scene_for
     from .planners import get_planner
     from .plotting import plot_result, plot_scenario
 
@@ -138,7 +138,8 @@ def example_panels(cfg, seed: int, path, moments: int = 4):
 def _draw_people(ax, scenario, result, cfg, moments: int):
     from matplotlib.patches import Circle
 
-    from .experiments import movers_of, schedule
+    from .experiments import schedule
+    from .simulate import movers_of
 
     movers, robot = movers_of(scenario), scenario.robot
     s = schedule(result.path, result.length, robot, movers, POLICY, cfg)
