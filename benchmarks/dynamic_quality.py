@@ -5,7 +5,8 @@
 Scenes are the paper-like study scenes (bitangent.scenes: 4 static obstacles, 6 people who
 really walk straight, so the prediction is exact). For each policy it prints how many runs
 ended with a collision (verified by the exact continuous clearance), how many found no safe
-schedule, and the arrival-time saving of `wait` over `delay`.
+schedule, the arrival-time saving of `wait` over `delay`, and the CPU time of a whole run
+(planning included) per policy.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
+import time
 
 import bitangent
 from bitangent.scenes import study_scenes
@@ -31,19 +33,25 @@ def main(argv=None) -> int:
     from tqdm import tqdm
 
     runs = {p: [] for p in POLICIES}
+    cpu = {p: [] for p in POLICIES}
     for scene in tqdm(study_scenes(args.seed, args.scenes), desc="scenes", file=sys.stderr):
         scenario = scene.scenario(args.static, args.people)
         for policy in POLICIES:
+            t0 = time.process_time()
             runs[policy].append(bitangent.simulate(scenario, planner=args.planner,
                                                    policy=policy))
+            cpu[policy].append(time.process_time() - t0)
     print(f"seed {args.seed}, {args.scenes} scenes, {args.static} static, {args.people} people, "
           f"planner {args.planner}")
-    print(f"{'policy':<12} {'arrived':>8} {'no safe':>8} {'collided':>9} {'median arrival s':>17}")
+    print(f"{'policy':<12} {'arrived':>8} {'no safe':>8} {'collided':>9} {'median arrival s':>17} "
+          f"{'median ms':>10} {'p95 ms':>8}")
     for policy, rs in runs.items():
         arrived = [r for r in rs if r.status == "arrived"]
+        ms = sorted(1e3 * t for t in cpu[policy])
         print(f"{policy:<12} {len(arrived):>8} {sum(r.status == 'no_safe_schedule' for r in rs):>8} "
               f"{sum(bool(r.collided) for r in rs):>9} "
-              f"{statistics.median(r.arrival_time for r in arrived):>17.2f}")
+              f"{statistics.median(r.arrival_time for r in arrived):>17.2f} "
+              f"{statistics.median(ms):>10.2f} {ms[int(0.95 * (len(ms) - 1))]:>8.2f}")
     pairs = [(d, w) for d, w in zip(runs["delay"], runs["wait"])
              if d.status == "arrived" and w.status == "arrived"]
     saving = [d.arrival_time - w.arrival_time for d, w in pairs]

@@ -288,12 +288,14 @@ def test_large_finite_values_are_accepted():
     assert math.isfinite(s.workspace.diagonal)
 
 
-def test_a_map_of_a_million_vertices_is_refused_before_any_slow_check():
-    import time
+def test_a_map_of_a_million_vertices_is_refused_before_any_slow_check(monkeypatch):
+    import bitangent.scenario
 
+    def schema_pass(*_):
+        raise AssertionError("the schema pass ran before the size check")
+
+    monkeypatch.setattr(bitangent.scenario, "structure_errors", schema_pass)
     ring = [[50 + 40 * math.cos(k * 1e-6), 50 + 40 * math.sin(k * 1e-6)] for k in range(1_000_000)]
     d = _with(_set(["obstacles"], [{"id": "huge", "polygon": ring}]))
-    t0 = time.perf_counter()
     with pytest.raises(ScenarioError, match="1000000 vertices"):
         bitangent.Scenario.from_dict(d)
-    assert time.perf_counter() - t0 < 5.0  # refused by counting, not after a schema pass

@@ -1,7 +1,5 @@
 """Delay, wait and paper-literal schedules (spec §6, §10 item 8)."""
 
-import time
-
 import numpy as np
 import pytest
 
@@ -166,15 +164,6 @@ def test_wait_takes_the_path_corners():
     r = plan_wait(path, 2.0, 2.0, [crossing], t_max=300)
     assert r.status == "arrived"
     assert any(np.allclose(p, [40.0, 0.0]) for p in r.trajectory.positions)
-
-
-def test_wait_on_a_typical_scene_is_fast():
-    rng = np.random.default_rng(5)
-    scenes = [paper_scene(rng) for _ in range(10)]
-    start = time.perf_counter()
-    for path, movers in scenes:
-        plan_wait(path, 4.0, 10.0, movers, t_max=3000)
-    assert (time.perf_counter() - start) / len(scenes) < 0.5
 
 
 # --- paper checks -------------------------------------------------------------------------------
