@@ -49,7 +49,11 @@ def monotone_chain(points, eps: float = 0.0) -> np.ndarray:
 
 def graham_scan(points, eps: float = 0.0) -> list[tuple[float, float]]:
     """Graham scan: pivot = lowest y then lowest x; polar sort, ties by distance."""
-    pts = _unique(points)
+    return _graham(_unique(points), eps)
+
+
+def _graham(pts: list, eps: float) -> list[tuple[float, float]]:
+    """Graham scan of distinct points."""
     if len(pts) <= 2:
         return pts
     pivot = min(pts, key=lambda p: (p[1], p[0]))
@@ -69,17 +73,17 @@ def graham_scan(points, eps: float = 0.0) -> list[tuple[float, float]]:
 def _extreme_from(cur, subhull, eps: float):
     """The point q of `subhull` with no point strictly right of cur->q (farthest on ties)."""
     best = None
+    cx, cy = cur
     for q in subhull:
         if q == cur:
             continue
         if best is None:
-            best = q
+            best, bx, by = q, q[0] - cx, q[1] - cy
             continue
-        turn = _cross(cur, best, q)
-        farther = ((q[0] - cur[0]) ** 2 + (q[1] - cur[1]) ** 2
-                   > (best[0] - cur[0]) ** 2 + (best[1] - cur[1]) ** 2)
-        if turn < -eps or (abs(turn) <= eps and farther):
-            best = q
+        qx, qy = q[0] - cx, q[1] - cy
+        turn = bx * qy - by * qx
+        if turn < -eps or (abs(turn) <= eps and qx * qx + qy * qy > bx * bx + by * by):
+            best, bx, by = q, qx, qy
     return best
 
 
@@ -93,7 +97,7 @@ def chan_hull(points, eps: float = 0.0) -> np.ndarray:
     t = 1
     while True:
         m = min(2 ** (2 ** t), n)
-        subhulls = [graham_scan(pts[i:i + m], eps) for i in range(0, n, m)]
+        subhulls = [_graham(pts[i:i + m], eps) for i in range(0, n, m)]
         if len(subhulls) == 1:  # one group: the merge would just walk its hull from p0
             return _start_at_lexicographic_min(subhulls[0])
         hull = [p0]
