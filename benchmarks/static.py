@@ -146,6 +146,36 @@ def print_table(table, peers):
         print(f"{e['n']:>4} " + " ".join(cells))
 
 
+def markdown_tables(table, peers) -> str:
+    """The one-shot and prepared-query tables of docs/performance.md."""
+    exact = [p for p in peers if p in EXACT_PEERS]
+
+    def ms(e, name, key):
+        if name not in e:
+            return "-"
+        v = e[name][key] * 1e3
+        return f"{v:,.0f}" if v >= 100 else (f"{v:.1f}" if v >= 10 else f"{v:.2f}")
+
+    lines = ["| N | vertices | " + " | ".join(f"`{n}`" for n in OURS) + " | "
+             + " | ".join(exact) + " | ours / fastest exact peer |",
+             "|" + "---|" * (3 + len(OURS) + len(exact))]
+    for e in table:
+        fastest = min(e[p]["total_s"] for p in exact if p in e) if exact else float("nan")
+        lines.append(f"| {e['n']} | {e['visibility']['vertices']:,} | "
+                     + " | ".join(ms(e, n, "total_s") for n in (*OURS, *exact))
+                     + f" | {fastest / e['visibility']['total_s']:.1f}x |")
+    lines += ["", "| N | `visibility` | " + " | ".join(exact) + " | fastest peer / ours |",
+              "|" + "---|" * (3 + len(exact))]
+    for e in table:
+        if e["n"] < 16:
+            continue
+        fastest = min(e[p]["query_s"] for p in exact if p in e) if exact else float("nan")
+        lines.append(f"| {e['n']} | " + " | ".join(ms(e, n, "query_s")
+                                                 for n in ("visibility", *exact))
+                     + f" | {fastest / e['visibility']['query_s']:.2f} |")
+    return "\n".join(lines)
+
+
 def write_csv(rows, path):
     keys = ["n", "seed", "vertices", "planner", "ours", "prepare_s", "query_s", "total_s",
             "length", "ratio_to_optimum", "valid", "exact_agrees"]
@@ -206,6 +236,7 @@ def main(argv=None) -> int:
         peers = [p for p in names if p not in OURS]
         table = summarise(rows, peers)
         print_table(table, peers)
+        print("\n" + markdown_tables(table, peers))
         plot(table, names, os.path.join(args.out, "static.png"))
         return 0
     peers = args.peers if args.peers is not None else available_peers()
