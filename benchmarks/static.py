@@ -231,6 +231,7 @@ def main(argv=None) -> int:
     ap.add_argument("--replot", metavar="CSV", help="only redraw the table and plot of a run")
     args = ap.parse_args(argv)
     if args.replot:
+        os.makedirs(args.out, exist_ok=True)
         rows = read_csv(args.replot)
         names = list(dict.fromkeys(r["planner"] for r in rows))
         peers = [p for p in names if p not in OURS]
