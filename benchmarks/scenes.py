@@ -128,13 +128,3 @@ def _random_polygon(rng, centre) -> Polygon:
 def _ring(centre, angles, radii) -> np.ndarray:
     cx, cy = centre
     return np.column_stack([cx + radii * np.cos(angles), cy + radii * np.sin(angles)])
-
-
-def scene_summary(box, holes, start, goal) -> str:
-    """One line describing a scene, for logs."""
-    n_vertices = sum(len(h) for h in holes)
-    convex = sum(Polygon(h).convex_hull.area - Polygon(h).area < 1e-12 for h in holes)
-    return (
-        f"N={len(holes)} vertices={n_vertices} convex={convex} box={box[2] - box[0]:.1f} "
-        f"start={start} goal={goal}"
-    )

@@ -9,12 +9,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .obstacles import prepare_obstacle
+from .obstacles import MITRE_LIMIT, prepare_obstacle
 from .scenario import Scenario
 
-__all__ = ["FreeSpace", "free_space", "inflated_union", "inflated_obstacle", "rings_of"]
-
-MITRE_LIMIT = 2.0
+__all__ = ["FreeSpace", "free_space", "inflated_obstacle", "rings_of"]
 
 
 def inflated_obstacle(obstacle, clearance: float):
@@ -35,23 +33,13 @@ def inflated_obstacle(obstacle, clearance: float):
     return grown.intersection(Polygon(rec.inflated))
 
 
-def inflated_union(scenario: Scenario, clearance: float):
-    """Union of every obstacle grown by `clearance`."""
-    import shapely
-    from shapely.geometry import Polygon
-
-    shapes = [inflated_obstacle(o, clearance) for o in scenario.obstacles]
-    return shapely.union_all(shapes) if shapes else Polygon()
-
-
 class FreeSpace:
     """The free region as rings per connected component (free space on the left of every
     edge), its box, and the tolerance used on it. The shapely region is made on demand."""
 
-    def __init__(self, components: list[list[np.ndarray]], box, eps: float, shapes=(),
-                 region=None):
+    def __init__(self, components: list[list[np.ndarray]], box, eps: float, region=None):
         self.component_rings, self.box, self.eps = components, box, eps
-        self._shapes, self._region = shapes, region
+        self._region = region
 
     @property
     def region(self):
@@ -61,13 +49,6 @@ class FreeSpace:
             polys = [Polygon(rings[0], rings[1:]) for rings in self.component_rings]
             self._region = polys[0] if len(polys) == 1 else MultiPolygon(polys)
         return self._region
-
-    @property
-    def blocked(self):
-        """Union of the inflated obstacles (computed on demand)."""
-        import shapely
-        from shapely.geometry import Polygon
-        return shapely.union_all(self._shapes) if len(self._shapes) else Polygon()
 
 
 def _shapes_of(scenario: Scenario, clearance: float):
@@ -141,10 +122,10 @@ def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
     if _disjoint_inside(shapes, inner):  # the common case: holes in a box, no overlay needed
         x0, y0, x1, y1 = bounds
         outer = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], dtype=float)
-        return FreeSpace([[outer] + _hole_rings(shapes, eps)], bounds, eps, shapes)
+        return FreeSpace([[outer] + _hole_rings(shapes, eps)], bounds, eps)
     region = inner.difference(shapely.union_all(shapes))
     parts = [c for c in getattr(region, "geoms", [region]) if not c.is_empty]
-    return FreeSpace([rings_of(c, eps) for c in parts], bounds, eps, shapes, region)
+    return FreeSpace([rings_of(c, eps) for c in parts], bounds, eps, region)
 
 
 def _drop_repeats(ring: np.ndarray, eps: float) -> np.ndarray:

@@ -36,9 +36,6 @@ class ObstacleRecord:
     mec_inflated: Circle       # PST's broad-phase circle
     vct_circle: Circle         # (c, rho + clearance), the circle VCT plans around
 
-    def vct_ngon(self, sides: int = 64) -> Polygon:
-        return regular_ngon(self.vct_circle, sides)
-
 
 def _as_tuple(points) -> Polygon:
     return tuple((float(x), float(y)) for x, y in points)

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .obstacles import MITRE_LIMIT
 from .scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
 
 __all__ = ["SceneConfig", "StudyScenes", "study_scene", "study_scenes", "star_polygon"]
@@ -81,7 +82,7 @@ def _static_obstacles(rng, cfg: SceneConfig, tries: int = 1000):
             shape = Polygon(poly)
             if not shape.is_valid or shape.area <= 0:
                 continue
-            hull = shape.convex_hull.buffer(clearance, join_style="mitre", mitre_limit=2.0)
+            hull = shape.convex_hull.buffer(clearance, join_style="mitre", mitre_limit=MITRE_LIMIT)
             if (inner.contains(hull)
                     and all(hull.distance(e) >= cfg.robot_radius + cfg.sg_clearance for e in ends)
                     and all(hull.distance(o) >= 2 * cfg.robot_radius + cfg.gap_extra
