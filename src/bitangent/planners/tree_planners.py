@@ -42,8 +42,8 @@ _CHOICES = {
 
 
 class TreeMap(PreparedMap):
-    def __init__(self, tmap: TangentMap, options: dict, records, scenario: Scenario):
-        self.tmap, self.opt, self.records, self.scenario = tmap, options, records, scenario
+    def __init__(self, tmap: TangentMap, options: dict):
+        self.tmap, self.opt = tmap, options
 
     def _invalid(self, p) -> bool:
         return not self.tmap.in_box(p) or self.tmap.inside_any(p)
@@ -133,7 +133,7 @@ class _TreePlanner(Planner):
         circles, boxes = self._rough(scenario, clearance)
         tmap = TangentMap(circles, shape_of, centre_of, box, self.options,
                           eps=1e-9 * ws.diagonal, n_vertices=n_vertices, boxes=boxes)
-        return TreeMap(tmap, self.options, records, scenario)
+        return TreeMap(tmap, self.options)
 
 
 class PSTPlanner(_TreePlanner):
