@@ -2,7 +2,7 @@
 
     python benchmarks/dynamic_quality.py --scenes 1000
 
-Scenes are the paper-like study scenes (bitangent.scenes: 4 static obstacles, 6 people who
+Scenes are the paper-like study scenes (bitangent.study.scenes: 4 static obstacles, 6 people who
 really walk straight, so the prediction is exact). For each policy it prints how many runs
 ended with a collision (verified by the exact continuous clearance), how many found no safe
 schedule, the arrival-time saving of `wait` over `delay`, and the CPU time of a whole run
@@ -17,7 +17,7 @@ import sys
 import time
 
 import bitangent
-from bitangent.scenes import study_scenes
+from bitangent.study.scenes import study_scenes
 
 POLICIES = ("delay", "wait", "paper", "paper_fixed")
 

@@ -3,7 +3,7 @@
     python benchmarks/quality.py --scenes 100
 
 Two families: the paper-like study scenes (800 x 600 px, 2-4 obstacles, robot radius 10,
-bitangent.scenes) and the benchmark scenes (N random convex and non-convex polygons, point
+bitangent.study.scenes) and the benchmark scenes (N random convex and non-convex polygons, point
 robot, benchmarks/scenes.py). Prints, per family and planner, the success rate, the median
 and worst length ratio to the exact optimum, the share of exactly optimal paths and the
 median planning time (CPU, preparation included).
@@ -22,7 +22,7 @@ from scenes import random_scene  # noqa: E402
 from static import scenario_of  # noqa: E402
 
 import bitangent  # noqa: E402
-from bitangent.scenes import study_scenes  # noqa: E402
+from bitangent.study.scenes import study_scenes  # noqa: E402
 
 
 def families(n_scenes: int, seed: int):

@@ -47,7 +47,7 @@ def make_scenario(obstacles=(), start=(0.0, 0.0), goal=(10.0, 0.0), lo=(-20.0, -
     return bitangent.Scenario.from_dict({
         "workspace": {"min": list(lo), "max": list(hi)},
         "robot": {"start": list(start), "goal": list(goal), "radius": radius,
-                  "margin": margin},
+                  "static_margin": margin},
         "obstacles": obs,
     })
 

@@ -8,8 +8,8 @@ import pytest  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import bitangent  # noqa: E402
-from bitangent.animation import animate, draw_run, frame_times, frames_figure  # noqa: E402
-from bitangent.simulate import simulate  # noqa: E402
+from bitangent.viz.animation import animate, draw_run, frame_times, frames_figure  # noqa: E402
+from bitangent import simulate  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -11,8 +11,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 from shapely.geometry import MultiPoint
 
-from bitangent.circle import Circle, brute_force_circle, min_enclosing_circle
-from bitangent.hull import chan_hull
+from bitangent.geometry.circle import Circle, brute_force_circle, min_enclosing_circle
+from bitangent.geometry.hull import chan_hull
 
 REL = 1e-9
 

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import Phase, given, settings
 from hypothesis import strategies as st
 
-from bitangent.dynamics import Mover, Trajectory, clearance, conflicts
+from bitangent.motion import Mover, Trajectory, clearance, conflicts
 
 
 def sampled_min_gap(traj, movers, robot_radius, t1, n=20001):

@@ -5,12 +5,14 @@ import csv
 import numpy as np
 import pytest
 
-from bitangent import get_planner, scenes
-from bitangent.experiments import (ABLATIONS, COLUMNS, CPU_COLUMNS, ExperimentConfig,
-                                   run_experiment, scene_for, write_csv)
-from bitangent.study_stats import check_invariants, paired, summarise, wilson
+from bitangent import get_planner
+from bitangent.study import scenes
+from bitangent.study import (ABLATIONS, COLUMNS, CPU_COLUMNS, ExperimentConfig,
+                                   run_experiment, run_study, scene_for, write_csv)
+from bitangent.study.stats import check_invariants, paired, summarise, wilson
 
 SMALL = ExperimentConfig(seeds=4, figures=False, bootstrap=200)
+TOL = 1e-9 * 1000  # the study scenes' tolerance: 1e-9 of the 800 x 600 diagonal
 
 
 @pytest.fixture(scope="module")
@@ -46,7 +48,7 @@ def test_people_do_not_change_paths():
 
 
 def test_invariants_hold(small_rows):
-    invariants = check_invariants(small_rows)
+    invariants = check_invariants(small_rows, TOL)
     for name, result in invariants.items():
         assert result["checked"] > 0, name
         assert result["holds"], (name, result["examples"])
@@ -61,7 +63,7 @@ def test_invariant_checks_catch_violations(small_rows):
     delayed[0]["collided"] = True
     tree = next(r for r in rows if r["planner"] == "pst" and r["opt_gap"] is not None)
     tree["opt_gap"] = -0.01
-    broken = check_invariants(rows)
+    broken = check_invariants(rows, TOL)
     assert not broken["T_arr_monotone_delay"]["holds"]
     assert not broken["no_collision_when_arrived"]["holds"]
     assert not broken["tree_not_shorter_than_optimum"]["holds"]
@@ -77,7 +79,7 @@ def test_csv_is_deterministic_across_jobs(small_rows, tmp_path):
 def test_outputs_written(tmp_path):
     cfg = ExperimentConfig(seeds=2, n_static=(2,), n_dynamic=(2, 4), planners=("pst", "vct"),
                            policies=("delay", "paper"), bootstrap=100, figures=False)
-    run_experiment(cfg, jobs=1, out_dir=tmp_path, progress=False)
+    run_study(cfg, tmp_path, jobs=1, progress=False)
     assert {p.name for p in tmp_path.iterdir()} == {"rows.csv", "config.yaml", "summary.json",
                                                     "summary.md"}
     text = (tmp_path / "rows.csv").read_text()

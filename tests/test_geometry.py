@@ -11,9 +11,9 @@ from hypothesis import strategies as st
 from shapely.geometry import LineString, Point, Polygon
 
 import bitangent
-from bitangent.geometry import (angular_tangents, path_length, perpendicular_tangents,
+from bitangent.geometry.primitives import (angular_tangents, path_length, perpendicular_tangents,
                                 point_in_convex, segment_enters_convex, signed_distance)
-from bitangent.hull import chan_hull
+from bitangent.geometry.hull import chan_hull
 
 from conftest import make_scenario, rect
 

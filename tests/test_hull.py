@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from shapely.geometry import MultiPoint
 
-from bitangent.hull import chan_hull, graham_scan, monotone_chain
+from bitangent.geometry.hull import chan_hull, graham_scan, monotone_chain
 
 
 def _point_set(rng, kind: str, n: int) -> np.ndarray:

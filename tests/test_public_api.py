@@ -10,10 +10,11 @@ import pytest
 import bitangent
 
 PUBLIC = {
-    "load", "loads", "plan", "simulate", "SimulationResult",
+    "load", "loads", "plan", "simulate", "execute", "SimulationResult", "POLICIES",
     "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
     "PlanResult", "Status", "PLANNERS", "get_planner",
-    "BitangentError", "ScenarioError", "PlannerError",
+    "BitangentError", "ScenarioError", "PlannerError", "MotionError", "GeometryError",
+    "ConfigError", "MissingExtraError",
 }
 
 
@@ -29,11 +30,18 @@ def test_every_public_name_is_importable(name):
     assert namespace[name] is getattr(bitangent, name)
 
 
-def test_exception_tree():
-    assert issubclass(bitangent.ScenarioError, bitangent.BitangentError)
-    assert issubclass(bitangent.PlannerError, bitangent.BitangentError)
-    assert issubclass(bitangent.ScenarioError, ValueError)
-    assert issubclass(bitangent.PlannerError, ValueError)
+@pytest.mark.parametrize("name", ["ScenarioError", "PlannerError", "MotionError",
+                                  "GeometryError", "ConfigError"])
+def test_exception_tree(name):
+    error = getattr(bitangent, name)
+    assert issubclass(error, bitangent.BitangentError) and issubclass(error, ValueError)
+
+
+def test_a_missing_extra_is_an_import_error_naming_the_extra():
+    assert issubclass(bitangent.MissingExtraError, ImportError)
+    with pytest.raises(bitangent.MissingExtraError, match=r"pip install 'bitangent\[plot\]'"):
+        from bitangent.errors import require
+        require("no_such_module_for_bitangent", "plot", "drawing")
 
 
 def test_planner_registry_and_statuses():
@@ -63,5 +71,6 @@ def test_planning_does_not_pull_in_matplotlib():
             " 'robot': {'start': [1, 5], 'goal': [9, 5]},"
             " 'obstacles': [{'polygon': [[4, 4], [6, 4], [6, 6], [4, 6]]}]})\n"
             "for p in ('pst', 'vct', 'visibility'): bitangent.plan(s, p)\n"
-            "print('matplotlib' in sys.modules)")
-    assert _fresh(code) == "False"
+            "bitangent.simulate(s, 'pst', 'wait')\n"
+            "print(sorted({m.split('.')[0] for m in sys.modules} & OPTIONAL))")
+    assert _fresh("OPTIONAL = {'matplotlib', 'PIL', 'scipy', 'tqdm'}\n" + code) == "[]"

@@ -8,7 +8,7 @@ real one).
 
 import numpy as np
 
-from bitangent.schedule import plan_delay, plan_wait
+from bitangent.motion import plan_delay, plan_wait
 
 from test_schedule import paper_scene, small_case
 

@@ -252,19 +252,19 @@ def test_empty_yaml_is_refused(tmp_path):
 
 
 def test_huge_file_is_refused_before_reading(tmp_path, monkeypatch):
-    import bitangent.loading
+    import bitangent.scenario.files
 
     p = tmp_path / "big.json"
     p.write_text(json.dumps(BASE), encoding="utf-8")
-    monkeypatch.setattr(bitangent.loading, "MAX_FILE_BYTES", 100)
+    monkeypatch.setattr(bitangent.scenario.files, "MAX_FILE_BYTES", 100)
     with pytest.raises(ScenarioError, match="limit"):
         bitangent.load(p)
 
 
 def test_too_many_vertices_are_refused_via_the_scenario_limit(monkeypatch):
-    import bitangent.scenario
+    import bitangent.scenario.model
 
-    monkeypatch.setattr(bitangent.scenario, "MAX_VERTICES", 5)
+    monkeypatch.setattr(bitangent.scenario.model, "MAX_VERTICES", 5)
     with pytest.raises(ScenarioError, match="limit"):
         bitangent.Scenario.from_dict(BASE)
 
@@ -289,12 +289,12 @@ def test_large_finite_values_are_accepted():
 
 
 def test_a_map_of_a_million_vertices_is_refused_before_any_slow_check(monkeypatch):
-    import bitangent.scenario
+    import bitangent.scenario.model
 
     def schema_pass(*_):
         raise AssertionError("the schema pass ran before the size check")
 
-    monkeypatch.setattr(bitangent.scenario, "structure_errors", schema_pass)
+    monkeypatch.setattr(bitangent.scenario.model, "structure_errors", schema_pass)
     ring = [[50 + 40 * math.cos(k * 1e-6), 50 + 40 * math.sin(k * 1e-6)] for k in range(1_000_000)]
     d = _with(_set(["obstacles"], [{"id": "huge", "polygon": ring}]))
     with pytest.raises(ScenarioError, match="1000000 vertices"):

@@ -3,9 +3,10 @@
 import numpy as np
 import pytest
 
-from bitangent.dynamics import Mover, Trajectory, clearance, conflicts, scene_tolerance
-from bitangent.paper_delay import plan_paper
-from bitangent.schedule import _plan_delay_bruteforce, plan_delay, plan_wait
+from bitangent.motion import Mover, Trajectory, clearance, conflicts, scene_tolerance
+from bitangent.motion import plan_paper
+from bitangent.motion import plan_delay, plan_wait
+from bitangent.motion.delay import _plan_delay_bruteforce
 
 PATH = np.array([[0.0, 0.0], [100.0, 0.0]])
 

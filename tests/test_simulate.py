@@ -1,4 +1,4 @@
-"""Simulated runs (issue 3): every run is verified again, independently of bitangent.dynamics."""
+"""Simulated runs (issue 3): every run is verified again, independently of bitangent.motion."""
 
 import json
 import math
@@ -10,8 +10,8 @@ from shapely.geometry import LineString, Point
 
 import bitangent
 from bitangent.cli import main
-from bitangent.demo import builtin_scenario
-from bitangent.simulate import simulate
+from bitangent.scenario import builtin_scenario
+from bitangent import simulate
 
 EXAMPLES = Path(__file__).parents[1] / "examples"
 
@@ -157,11 +157,11 @@ def test_planning_failure_is_a_status_with_no_trajectory():
 
 
 def test_misuse_raises():
-    with pytest.raises(bitangent.PlannerError, match="unknown policy"):
+    with pytest.raises(bitangent.MotionError, match="unknown policy"):
         simulate(scene(), policy="fast")
     with pytest.raises(bitangent.PlannerError, match="unknown option"):
         simulate(scene(), colour="red")
-    with pytest.raises(bitangent.PlannerError, match="d_max"):
+    with pytest.raises(bitangent.MotionError, match="d_max"):
         simulate(scene(), d_max=-1)
 
 

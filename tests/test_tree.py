@@ -92,12 +92,12 @@ def test_inflated_square_lies_between_the_bare_and_the_mitre_lengths(square_scen
     # around the bare square, never longer than around the mitre square, and for a convex
     # obstacle exactly the exact planner's length (both plan on the same model)
     c = 0.5
-    s = square_scene.with_robot(radius=c * 0.6, margin=c * 0.4)
+    s = square_scene.with_robot(radius=c * 0.6, static_margin=c * 0.4)
     r = bitangent.plan(s, "pst")
     assert r.status == Status.SOLVED
     assert 2 * math.hypot(4, 1) + 2 < r.length <= 2 * math.hypot(4 - c, 1 + c) + 2 + 2 * c
     assert r.length == pytest.approx(bitangent.plan(s, "visibility").length, rel=REL)
-    assert_collision_free(r.path, s, radius=s.robot.radius + s.robot.margin)
+    assert_collision_free(r.path, s, radius=s.robot.clearance)
 
 
 def test_square_path_is_mirror_symmetric_under_reversal(square_scene):

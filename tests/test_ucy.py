@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import bitangent
-from bitangent import ucy
-from bitangent.simulate import simulate
+from bitangent.scenario import ucy
+from bitangent import simulate
 
 DATA = Path(__file__).parent / "data"
 OBSMAT, WALLS = DATA / "zara01_excerpt.obsmat.txt", DATA / "zara01.map.xml"

@@ -11,7 +11,7 @@ from shapely.geometry import LineString, Point, Polygon
 
 import bitangent
 from bitangent import PlannerError, Status
-from bitangent.circle import min_enclosing_circle
+from bitangent.geometry.circle import min_enclosing_circle
 
 from conftest import assert_collision_free, make_scenario, random_disjoint_scene, rect
 
@@ -72,7 +72,7 @@ def test_vct_is_never_shorter_than_pst_around_one_obstacle():
 
 def _circles(scene):
     """Each obstacle's enclosing circle grown by the clearance; radius checked vs shapely."""
-    c = scene.robot.radius + scene.robot.margin
+    c = scene.robot.clearance
     out = []
     for o in scene.obstacles:
         mec = min_enclosing_circle(o.polygon)

@@ -10,7 +10,7 @@ import pytest
 
 import bitangent
 from bitangent import Status
-from bitangent.freespace import free_space
+from bitangent.models import free_space
 
 from conftest import (PLANNER_NAMES, assert_collision_free, brute_force_length, make_scenario,
                       point_free_space, random_mixed_scene, rect)
@@ -108,7 +108,7 @@ def test_exact_planner_is_symmetric_under_swapping_start_and_goal():
 @pytest.mark.parametrize("fixture", ["square_scene", "nonconvex_scene", "touching_scene",
                                      "holes_scene"])
 def test_named_scenes_collision_free_with_a_disc_robot(name, fixture, request):
-    scene = request.getfixturevalue(fixture).with_robot(radius=0.3, margin=0.05)
+    scene = request.getfixturevalue(fixture).with_robot(radius=0.3, static_margin=0.05)
     r = bitangent.plan(scene, name)
     exact = bitangent.plan(scene, "visibility")
     assert exact.status == Status.SOLVED

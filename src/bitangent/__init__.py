@@ -13,20 +13,22 @@ Plan a path with `plan`, time it among moving obstacles with `simulate`.
 
 from __future__ import annotations
 
-from .errors import BitangentError, PlannerError, ScenarioError
-from .loading import load, loads
+__version__ = "0.1.0"
+
+from .errors import (BitangentError, ConfigError, GeometryError, MissingExtraError, MotionError,
+                     PlannerError, ScenarioError)
+from .motion import POLICIES
 from .planners import PLANNERS, PlanResult, Status, get_planner
-from .scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
-from .simulate import SimulationResult, simulate
+from .run import SimulationResult, execute, simulate
+from .scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace, load, loads
 
 __all__ = [
-    "load", "loads", "plan", "simulate", "SimulationResult",
+    "load", "loads", "plan", "simulate", "execute", "SimulationResult", "POLICIES",
     "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
     "PlanResult", "Status", "PLANNERS", "get_planner",
-    "BitangentError", "ScenarioError", "PlannerError",
+    "BitangentError", "ScenarioError", "PlannerError", "MotionError", "GeometryError",
+    "ConfigError", "MissingExtraError",
 ]
-
-__version__ = "0.1.0"
 
 
 def plan(scenario: Scenario, planner: str = "pst", **options) -> PlanResult:

@@ -1,6 +1,23 @@
-"""The exceptions bitangent raises for misuse; failure to find a path is a status, not one."""
+"""Every error a user can cause is a `BitangentError`; failing to find a path is a status.
 
-__all__ = ["BitangentError", "ScenarioError", "PlannerError", "ConfigError"]
+    BitangentError
+    ├── ScenarioError      a scenario value or file is malformed (names field, id, value)
+    ├── PlannerError       an unknown planner, or a planner option out of range
+    ├── MotionError        a moving obstacle, trajectory, policy or timing value is wrong
+    ├── GeometryError      a geometric routine was given nothing to work on
+    ├── ConfigError        an experiment configuration is malformed (names the key)
+    └── MissingExtraError  an optional dependency is not installed (names the extra)
+
+All but the last are also `ValueError`s; `MissingExtraError` is an `ImportError`.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+__all__ = ["BitangentError", "ScenarioError", "PlannerError", "MotionError", "GeometryError",
+           "ConfigError",
+           "MissingExtraError", "require"]
 
 
 class BitangentError(Exception):
@@ -8,12 +25,51 @@ class BitangentError(Exception):
 
 
 class ScenarioError(BitangentError, ValueError):
-    """A scenario (file or dict) is malformed; the message names the field and the value."""
+    """A scenario (value, dict or file) is malformed.
+
+    `where` says which field (`robot.radius`, `obstacles[2] (id 'crate').polygon[4]`) and
+    `problem` what is wrong with it, value included; the message is `where: problem`.
+    """
+
+    def __init__(self, problem: str, where: str = ""):
+        self.problem, self.where = problem, where
+        super().__init__(f"{where}: {problem}" if where else problem)
+
+    def within(self, outer: str, inner: str = "") -> ScenarioError:
+        """The same problem located deeper: `outer` replaces the value's own name `inner`
+        (an obstacle built in code calls itself "obstacle 'a'"; in a file it is
+        "obstacles[3] (id 'a')")."""
+        where = self.where
+        if inner and where.startswith(inner):
+            where = where[len(inner):].lstrip(".")
+        joined = f"{outer}.{where}" if outer and where else outer or where
+        return ScenarioError(self.problem, joined)
 
 
 class PlannerError(BitangentError, ValueError):
     """A planner name or option is unknown or out of range."""
 
 
+class MotionError(BitangentError, ValueError):
+    """A mover, trajectory, timing policy or schedule argument is unknown or out of range."""
+
+
+class GeometryError(BitangentError, ValueError):
+    """A geometric routine was given an empty or degenerate input."""
+
+
 class ConfigError(BitangentError, ValueError):
     """An experiment configuration is malformed; the message names the key and the value."""
+
+
+class MissingExtraError(BitangentError, ImportError):
+    """An optional dependency is missing; the message names the extra that installs it."""
+
+
+def require(module: str, extra: str, purpose: str):
+    """Import an optional dependency, or say which extra installs it."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise MissingExtraError(f"{purpose} needs {module.split('.')[0]}, which is not "
+                                f"installed: pip install 'bitangent[{extra}]'") from None

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from ..geometry import (angular_tangents, convex_halfplanes, perpendicular_tangents,
+from ..geometry.primitives import (angular_tangents, convex_halfplanes, perpendicular_tangents,
                         point_in_convex, segment_enters_halfplanes, swing_angle)
 
 __all__ = ["TangentMap"]

@@ -9,11 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..circle import Circle
 from ..errors import PlannerError
-from ..geometry import path_length
-from ..hull import chan_hull
-from ..obstacles import prepare_obstacle, regular_ngon
+from ..geometry import Circle, chan_hull, path_length
+from ..models import prepare_obstacle, regular_ngon
 from ..scenario import Scenario
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
 from .tangent_tree import TangentMap
@@ -109,8 +107,7 @@ class _TreePlanner(Planner):
         raise NotImplementedError
 
     def _prepare(self, scenario: Scenario) -> TreeMap:
-        r = scenario.robot
-        clearance = r.radius + r.margin if self.options["inflate"] else 0.0
+        clearance = scenario.robot.clearance if self.options["inflate"] else 0.0
         records: dict[int, object] = {}
         rng = np.random.default_rng(0)  # the circle is unique; the seed only orders the work
 
@@ -126,13 +123,11 @@ class _TreePlanner(Planner):
             c = record(i).mec_raw
             return (c.x, c.y)
 
-        ws = scenario.workspace
-        box = (ws.min[0] + clearance, ws.min[1] + clearance,
-               ws.max[0] - clearance, ws.max[1] - clearance)
+        box = scenario.workspace.shrunk(clearance)
         n_vertices = self._model_vertices(scenario)
         circles, boxes = self._rough(scenario, clearance)
         tmap = TangentMap(circles, shape_of, centre_of, box, self.options,
-                          eps=1e-9 * ws.diagonal, n_vertices=n_vertices, boxes=boxes)
+                          eps=scenario.tolerance, n_vertices=n_vertices, boxes=boxes)
         return TreeMap(tmap, self.options)
 
 

@@ -13,9 +13,9 @@ import math
 
 import numpy as np
 
-from ..freespace import free_space
+from ..geometry import EdgeSet
+from ..models import free_space
 from ..scenario import Scenario
-from ..segments import EdgeSet
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
 
 __all__ = ["VisibilityPlanner"]
@@ -190,8 +190,7 @@ class VisibilityPlanner(Planner):
     defaults = {"inflate": True}
 
     def _prepare(self, scenario: Scenario) -> VisibilityMap:
-        r = scenario.robot
-        clearance = r.radius + r.margin if self.options["inflate"] else 0.0
+        clearance = scenario.robot.clearance if self.options["inflate"] else 0.0
         space = free_space(scenario, clearance)
         comps = [_Component(rings, space.eps) for rings in space.component_rings]
         return VisibilityMap(space, comps, space.eps)

@@ -1,0 +1,12 @@
+"""Pure geometry on points and polygons: primitives, hulls, circles, segment tests.
+
+Nothing here knows about scenarios, robots or planners.
+"""
+
+from .circle import Circle, brute_force_circle, min_enclosing_circle
+from .hull import chan_hull, graham_scan, monotone_chain
+from .primitives import REL_EPS, extent_tolerance, path_length
+from .segments import EdgeSet
+
+__all__ = ["Circle", "min_enclosing_circle", "brute_force_circle", "chan_hull", "graham_scan",
+           "monotone_chain", "EdgeSet", "path_length", "REL_EPS", "extent_tolerance"]

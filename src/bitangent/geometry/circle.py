@@ -1,0 +1,82 @@
+"""Minimum enclosing circle by Welzl's randomized incremental method (spec §3.4).
+
+>>> c = min_enclosing_circle([(0, 0), (4, 0), (0, 3)])
+>>> [round(v, 9) for v in (c.x, c.y, c.r)]
+[2.0, 1.5, 2.5]
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from ..errors import GeometryError
+
+__all__ = ["Circle", "min_enclosing_circle", "brute_force_circle"]
+
+
+class Circle(NamedTuple):
+    x: float
+    y: float
+    r: float
+
+    def contains(self, p, eps: float = 0.0) -> bool:
+        return math.hypot(p[0] - self.x, p[1] - self.y) <= self.r + eps
+
+
+def _diameter_circle(a, b) -> Circle:
+    return Circle((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, math.dist(a, b) / 2)
+
+
+def _circumcircle(a, b, c) -> Circle:
+    bx, by = b[0] - a[0], b[1] - a[1]
+    cx, cy = c[0] - a[0], c[1] - a[1]
+    d = 2 * (bx * cy - by * cx)
+    scale = max(abs(bx), abs(by), abs(cx), abs(cy), 1e-300)
+    if abs(d) <= 1e-12 * scale * scale:
+        # (nearly) collinear: the farthest pair's diameter circle encloses all three
+        return max((_diameter_circle(p, q) for p, q in ((a, b), (a, c), (b, c))),
+                   key=lambda k: k.r)
+    ux = (cy * (bx * bx + by * by) - by * (cx * cx + cy * cy)) / d
+    uy = (bx * (cx * cx + cy * cy) - cx * (bx * bx + by * by)) / d
+    return Circle(a[0] + ux, a[1] + uy, math.hypot(ux, uy))
+
+
+def min_enclosing_circle(points, rng: np.random.Generator | None = None,
+                         eps: float | None = None) -> Circle:
+    """The smallest circle containing every point; unique, so `rng` affects only speed."""
+    pts = [tuple(map(float, p)) for p in np.asarray(points, dtype=float).reshape(-1, 2)]
+    if not pts:
+        raise GeometryError("min_enclosing_circle needs at least one point")
+    rng = rng if rng is not None else np.random.default_rng(0)
+    pts = [pts[i] for i in rng.permutation(len(pts))]
+    if eps is None:
+        span = max(max(abs(v) for p in pts for v in p), 1.0)
+        eps = 1e-12 * span
+    circle = Circle(pts[0][0], pts[0][1], 0.0)
+    for i in range(1, len(pts)):
+        if circle.contains(pts[i], eps):
+            continue
+        circle = Circle(pts[i][0], pts[i][1], 0.0)
+        for j in range(i):
+            if circle.contains(pts[j], eps):
+                continue
+            circle = _diameter_circle(pts[i], pts[j])
+            for k in range(j):
+                if not circle.contains(pts[k], eps):
+                    circle = _circumcircle(pts[i], pts[j], pts[k])
+    return circle
+
+
+def brute_force_circle(points) -> Circle:
+    """Reference for tests: the smallest enclosing circle among all pair and triple circles."""
+    pts = [tuple(map(float, p)) for p in points]
+    if len(pts) == 1:
+        return Circle(pts[0][0], pts[0][1], 0.0)
+    cands = [_diameter_circle(a, b) for a, b in itertools.combinations(pts, 2)]
+    cands += [_circumcircle(a, b, c) for a, b, c in itertools.combinations(pts, 3)]
+    tol = 1e-9 * max(max(abs(v) for p in pts for v in p), 1.0)
+    return min((c for c in cands if all(c.contains(p, tol) for p in pts)), key=lambda c: c.r)

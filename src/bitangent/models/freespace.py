@@ -1,0 +1,135 @@
+"""The robot centre's free space: the workspace box minus the inflated obstacles' union.
+
+Obstacles may be non-convex, have holes, touch or overlap; shapely (GEOS) does the buffering
+and the union. What comes out is plain numpy rings with free space on the left of every
+edge, which is what the exact planner and the segment test work on.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry import box as shapely_box
+from shapely.geometry.polygon import orient
+
+from ..scenario import Scenario
+from .obstacles import MITRE_LIMIT, prepare_obstacle
+
+__all__ = ["FreeSpace", "free_space", "inflated_obstacle", "rings_of"]
+
+
+def inflated_obstacle(obstacle, clearance: float):
+    """The obstacle grown by `clearance`: the tightest of the conservative models.
+
+    Both models here contain the exact grown shape (obstacle plus disc): the mitre offset of
+    the polygon, and PST's convex model (the mitre offset of its hull, cut by the 64-gon VCT
+    plans on by default). Their intersection contains it too and lies inside each heuristic's
+    model, so no heuristic path can be shorter than the exact one.
+    """
+    shape = Polygon(obstacle.polygon, obstacle.holes)
+    if clearance <= 0:
+        return shape
+    rec = prepare_obstacle(obstacle, clearance)
+    grown = shape.buffer(clearance, join_style="mitre", mitre_limit=MITRE_LIMIT)
+    return grown.intersection(Polygon(rec.inflated))
+
+
+class FreeSpace:
+    """The free region as rings per connected component (free space on the left of every
+    edge), its box, and the tolerance used on it. The shapely region is made on demand."""
+
+    def __init__(self, components: list[list[np.ndarray]], box, eps: float, region=None):
+        self.component_rings, self.box, self.eps = components, box, eps
+        self._region = region
+
+    @property
+    def region(self):
+        """The closed free region as a shapely (Multi)Polygon."""
+        if self._region is None:
+            polys = [Polygon(rings[0], rings[1:]) for rings in self.component_rings]
+            self._region = polys[0] if len(polys) == 1 else MultiPolygon(polys)
+        return self._region
+
+
+def _shapes_of(scenario: Scenario, clearance: float):
+    """The inflated obstacles as a shapely array; built in bulk when nothing is inflated."""
+    obstacles = scenario.obstacles
+    if clearance > 0 or any(o.holes for o in obstacles):
+        out = np.empty(len(obstacles), dtype=object)
+        out[:] = [inflated_obstacle(o, clearance) for o in obstacles]
+        return out
+    sizes = [len(o.polygon) for o in obstacles]
+    if not sizes:
+        return np.empty(0, dtype=object)
+    coords = np.concatenate([np.asarray(o.polygon, dtype=float) for o in obstacles])
+    rings = shapely.linearrings(coords, indices=np.repeat(np.arange(len(sizes)), sizes))
+    return shapely.polygons(rings)
+
+
+def _disjoint_inside(shapes, inner) -> bool:
+    """True if no two shapes meet, none has a hole, and all lie strictly inside `inner`."""
+    if len(shapes) == 0:
+        return True
+    if (shapely.get_num_interior_rings(shapes) > 0).any():
+        return False
+    if not (shapely.get_type_id(shapes) == 3).all():  # 3: Polygon
+        return False
+    if not shapely.contains_properly(inner, shapes).all():
+        return False
+    pairs = shapely.STRtree(shapes).query(shapes, predicate="intersects")
+    return bool((pairs[0] == pairs[1]).all())
+
+
+def _hole_rings(shapes, eps: float) -> list[np.ndarray]:
+    """Exterior rings of disjoint shapes, clockwise, as holes of the free region (in bulk)."""
+    if len(shapes) == 0:
+        return []
+    exteriors = shapely.get_exterior_ring(shapes)
+    coords, index = shapely.get_coordinates(exteriors, return_index=True)
+    counts = np.bincount(index, minlength=len(shapes))
+    sizes = counts - 1                                    # without the closing point
+    owner = np.repeat(np.arange(len(shapes)), sizes)
+    first = np.repeat(np.cumsum(sizes) - sizes, sizes)    # each point's ring start, output
+    k = np.arange(len(owner)) - first                     # position within its ring
+    size = np.repeat(sizes, sizes)
+    flip = np.repeat(shapely.is_ccw(exteriors), sizes)    # CCW rings are read backwards
+    pts = coords[np.repeat(np.cumsum(counts) - counts, sizes) + np.where(flip, size - 1 - k, k)]
+    prev = np.where(k == 0, first + size - 1, np.arange(len(pts)) - 1)
+    keep = np.hypot(*(pts - pts[prev]).T) > eps           # drop GEOS near-duplicates
+    kept = np.bincount(owner[keep], minlength=len(shapes))
+    rings = np.split(pts[keep], np.cumsum(kept)[:-1])
+    return [r for r in rings if len(r) >= 3]  # an obstacle below the tolerance cannot block
+
+
+def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
+    bounds = scenario.workspace.shrunk(clearance)
+    eps = scenario.tolerance
+    if bounds[0] > bounds[2] or bounds[1] > bounds[3]:
+        return FreeSpace([], bounds, eps)
+    inner = shapely_box(*bounds)
+    shapes = _shapes_of(scenario, clearance)
+    if _disjoint_inside(shapes, inner):  # the common case: holes in a box, no overlay needed
+        x0, y0, x1, y1 = bounds
+        outer = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], dtype=float)
+        return FreeSpace([[outer] + _hole_rings(shapes, eps)], bounds, eps)
+    region = inner.difference(shapely.union_all(shapes))
+    parts = [c for c in getattr(region, "geoms", [region]) if not c.is_empty]
+    return FreeSpace([rings_of(c, eps) for c in parts], bounds, eps, region)
+
+
+def _drop_repeats(ring: np.ndarray, eps: float) -> np.ndarray:
+    """Remove vertices within eps of their predecessor: GEOS can leave near-duplicates, and a
+    duplicate would hide the corner's true neighbours from the tangent tests."""
+    step = np.hypot(*(ring - np.roll(ring, 1, axis=0)).T)
+    keep = step > eps
+    return ring[keep] if keep.any() else ring[:1]
+
+
+def rings_of(polygon, eps: float = 0.0) -> list[np.ndarray]:
+    """A polygon's rings as (n, 2) arrays, oriented so that the polygon lies on their left."""
+    p = orient(polygon, sign=1.0)  # exterior CCW, interiors CW
+    rings = [np.asarray(p.exterior.coords)[:-1]]
+    rings += [np.asarray(r.coords)[:-1] for r in p.interiors]
+    rings = [_drop_repeats(r, eps) for r in rings if len(r)]
+    return [r for r in rings if len(r) >= 3]

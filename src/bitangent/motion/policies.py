@@ -1,0 +1,56 @@
+"""The timing policies by name: one registry, used by `simulate` and by the study alike.
+
+>>> from bitangent.motion import Mover
+>>> crossing = Mover.linear("p", 1.0, p0=(10.0, -10.0), velocity=(0.0, 1.0))
+>>> time_path("delay", [(0, 0), (20, 0)], 1.0, 1.0, [crossing]).delay_steps
+3
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from ..errors import MotionError
+from .delay import plan_delay
+from .movers import Mover, arc_lengths
+from .paper import plan_paper
+from .schedule import ScheduleResult, check_inputs
+from .wait import plan_wait
+
+__all__ = ["POLICIES", "POLICY_HELP", "time_path", "check_timing"]
+
+POLICY_HELP = {
+    "delay": "the smallest whole-step start delay with no conflict anywhere (default)",
+    "wait": "may stop or slow down anywhere on the path; never later than delay",
+    "paper": "the paper's literal single-instant rule, verified exactly",
+    "paper_fixed": "the paper's rule with its threshold, sign and rounding fixed",
+}
+POLICIES = tuple(POLICY_HELP)
+
+
+def check_timing(policy: str, d_max: int) -> None:
+    """Refuse an unknown policy or a delay cap that is not a whole number of steps >= 0."""
+    if policy not in POLICIES:
+        raise MotionError(f"unknown policy {policy!r}; choose one of {', '.join(POLICIES)}")
+    if isinstance(d_max, bool) or not isinstance(d_max, int) or d_max < 0:
+        raise MotionError(f"d_max must be an integer >= 0, got {d_max!r}")
+
+
+def time_path(policy: str, path, speed: float, robot_radius: float, movers: Sequence[Mover],
+              *, d_max: int = 2000, people_margin: float = 0.0,
+              by_delay: ScheduleResult | None = None) -> ScheduleResult:
+    """Time a fixed path among movers by `policy` (steps inside; see ScheduleResult).
+
+    `d_max` caps the start delay, and the wait policy's time beyond the free run;
+    `people_margin` is the clearance demanded from movers beyond touching; `by_delay` is the
+    delay policy's result for the same inputs, which `wait` starts from when given.
+    """
+    check_timing(policy, d_max)
+    args = (path, speed, robot_radius, movers)
+    if policy == "delay":
+        return plan_delay(*args, d_max=d_max, margin=people_margin)
+    if policy == "wait":  # the same time budget as the delay policy
+        pts = check_inputs(path, speed, robot_radius, d_max, "d_max")
+        free_time = float(arc_lengths(pts)[-1]) / speed
+        return plan_wait(*args, t_max=d_max + free_time, margin=people_margin, by_delay=by_delay)
+    return plan_paper(*args, d_max=d_max, margin=people_margin, dyn_check=policy)

@@ -1,0 +1,9 @@
+"""The run: plan, time among people, verify. The one path that `simulate`, the CLI and the
+study share."""
+
+from .people import movers_of
+from .simulation import SimulationResult, execute, simulate
+from .verify import StaticClearance, static_clearance
+
+__all__ = ["SimulationResult", "simulate", "execute", "movers_of", "StaticClearance",
+           "static_clearance"]

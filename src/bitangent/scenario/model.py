@@ -1,0 +1,274 @@
+"""Workspace, Robot, Obstacle, Scenario: immutable values, valid once they exist.
+
+Each value checks itself on creation, so a `Scenario` built in code is as safe as one read
+from a file; reading a document is a thin mapping onto these constructors that only adds
+where in the document a refused value stood.
+
+>>> s = Scenario.from_dict({"workspace": {"min": [0, 0], "max": [10, 10]},
+...                         "robot": {"start": [1, 1], "goal": [9, 9]},
+...                         "obstacles": [{"polygon": [[4, 4], [6, 4], [5, 6]]}]})
+>>> s.obstacles[0].id, s.robot.radius
+('obstacle-0', 0.0)
+>>> Robot((1, 1), (9, 9), radius=-5)
+Traceback (most recent call last):
+...
+bitangent.errors.ScenarioError: robot.radius: must be a finite non-negative number up to 1e+12, got -5.0
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+from ..errors import ScenarioError
+from ..geometry import REL_EPS
+from .checks import holes_inside, point, ring, size
+from .moving import MovingObstacle
+from .schema import structure_errors
+
+__all__ = ["Workspace", "Robot", "Obstacle", "MovingObstacle", "Scenario", "MAX_VERTICES",
+           "Box"]
+
+MAX_VERTICES = 200_000  # all polygons together; larger maps are refused, not left to hang
+MAX_ASPECT = 1e6        # a workspace's long side over its short side
+
+Point = tuple[float, float]
+Box = tuple[float, float, float, float]  # (xmin, ymin, xmax, ymax)
+
+
+@dataclass(frozen=True)
+class Workspace:
+    min: Point
+    max: Point
+
+    def __post_init__(self):
+        lo, hi = point(self.min, "workspace.min"), point(self.max, "workspace.max")
+        if not (hi[0] > lo[0] and hi[1] > lo[1]):
+            raise ScenarioError(f"max {list(hi)} must exceed min {list(lo)} in x and y",
+                                "workspace")
+        width, height = hi[0] - lo[0], hi[1] - lo[1]
+        if max(width, height) > MAX_ASPECT * min(width, height):
+            raise ScenarioError(f"{width:g} x {height:g} is too thin (sides more than "
+                                f"{MAX_ASPECT:g} apart): the tolerance, {REL_EPS:g} of the "
+                                f"diagonal, would swallow the short side", "workspace")
+        object.__setattr__(self, "min", lo)
+        object.__setattr__(self, "max", hi)
+
+    @property
+    def diagonal(self) -> float:
+        return math.dist(self.min, self.max)
+
+    @property
+    def tolerance(self) -> float:
+        """The scene tolerance (spec §0): REL_EPS times the diagonal, whatever the origin."""
+        return REL_EPS * self.diagonal
+
+    def shrunk(self, by: float) -> Box:
+        """The box a disc of radius `by` keeps its centre in (may be empty: min > max)."""
+        return (self.min[0] + by, self.min[1] + by, self.max[0] - by, self.max[1] - by)
+
+    def contains(self, p: Point, margin: float = 0.0) -> bool:
+        x0, y0, x1, y1 = self.shrunk(margin)
+        return x0 <= p[0] <= x1 and y0 <= p[1] <= y1
+
+
+@dataclass(frozen=True)
+class Robot:
+    """A disc robot: `speed` is distance per step, `dt` seconds per step, and
+    `static_margin` extra clearance kept from static obstacles and walls when planning."""
+    start: Point
+    goal: Point
+    radius: float = 0.0
+    speed: float = 1.0
+    dt: float = 0.1
+    static_margin: float = 0.0
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "start", point(self.start, "robot.start"))
+        set_(self, "goal", point(self.goal, "robot.goal"))
+        set_(self, "radius", size(self.radius, "robot.radius", allow_zero=True))
+        set_(self, "speed", size(self.speed, "robot.speed", allow_zero=False))
+        set_(self, "dt", size(self.dt, "robot.dt", allow_zero=False))
+        set_(self, "static_margin", size(self.static_margin, "robot.static_margin",
+                                         allow_zero=True))
+
+    @property
+    def clearance(self) -> float:
+        """How far the centre keeps from static obstacles: radius plus static margin."""
+        return self.radius + self.static_margin
+
+    @classmethod
+    def from_dict(cls, d: dict) -> Robot:
+        if "margin" in d and "static_margin" in d:
+            raise ScenarioError("give 'static_margin' or its older name 'margin', not both",
+                                "robot")
+        margin = d.get("static_margin", d.get("margin", 0.0))
+        try:
+            return cls(d["start"], d["goal"], d.get("radius", 0.0), d.get("speed", 1.0),
+                       d.get("dt", 0.1), margin)
+        except ScenarioError as e:
+            if "margin" in d and e.where == "robot.static_margin":
+                raise ScenarioError(e.problem, "robot.margin") from None
+            raise
+
+    def to_dict(self) -> dict:
+        return {"start": list(self.start), "goal": list(self.goal), "radius": self.radius,
+                "speed": self.speed, "dt": self.dt, "static_margin": self.static_margin}
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """A static simple polygon (CCW once created), optionally with holes."""
+    id: str
+    polygon: tuple[Point, ...]
+    holes: tuple[tuple[Point, ...], ...] = ()
+
+    def __post_init__(self):
+        name = str(self.id)
+        own = f"obstacle {name!r}"
+        shell = ring(self.polygon, f"{own}.polygon")
+        holes = tuple(ring(h, f"{own}.holes[{k}]") for k, h in enumerate(self.holes))
+        if holes:
+            holes_inside(shell, holes, f"{own}.holes")
+        set_ = object.__setattr__
+        set_(self, "id", name)
+        set_(self, "polygon", shell)
+        set_(self, "holes", holes)
+
+    @property
+    def n_vertices(self) -> int:
+        return len(self.polygon) + sum(map(len, self.holes))
+
+    def to_dict(self) -> dict:
+        out = {"id": self.id, "polygon": [list(p) for p in self.polygon]}
+        if self.holes:
+            out["holes"] = [[list(p) for p in h] for h in self.holes]
+        return out
+
+
+@dataclass(frozen=True)
+class Scenario:
+    workspace: Workspace
+    robot: Robot
+    obstacles: tuple[Obstacle, ...] = ()
+    moving: tuple[MovingObstacle, ...] = ()
+    name: str = "scenario"
+    source: str = field(default="", compare=False)
+
+    def __post_init__(self):
+        for key, kind in (("workspace", Workspace), ("robot", Robot)):
+            if not isinstance(getattr(self, key), kind):
+                raise ScenarioError(f"expected a {kind.__name__}, got "
+                                    f"{type(getattr(self, key)).__name__}", key)
+        for key, kind in (("obstacles", Obstacle), ("moving", MovingObstacle)):
+            items = tuple(getattr(self, key))
+            for i, item in enumerate(items):
+                if not isinstance(item, kind):
+                    raise ScenarioError(f"expected a {kind.__name__}, got "
+                                        f"{type(item).__name__}", f"{key}[{i}]")
+            _unique_ids(items, key)
+            object.__setattr__(self, key, items)
+        n = sum(o.n_vertices for o in self.obstacles) + sum(
+            len(m.times) + len(m.footprint or ()) for m in self.moving)
+        if n > MAX_VERTICES:
+            raise ScenarioError(_too_many(n))
+        object.__setattr__(self, "name", str(self.name))
+
+    @property
+    def tolerance(self) -> float:
+        """The scene tolerance: REL_EPS times the workspace diagonal."""
+        return self.workspace.tolerance
+
+    def with_robot(self, **changes) -> Scenario:
+        return replace(self, robot=replace(self.robot, **changes))
+
+    # -- documents -------------------------------------------------------------------------
+    @classmethod
+    def from_dict(cls, data, source: str = "") -> Scenario:
+        """A scenario from a parsed document; a refused value is named by its place in it."""
+        try:
+            return _from_document(data)
+        except ScenarioError as e:
+            if not source:
+                raise
+            raise ScenarioError(e.problem, f"{source}: {e.where}" if e.where else source) \
+                from None
+
+    def to_dict(self) -> dict:
+        return {"name": self.name,
+                "workspace": {"min": list(self.workspace.min), "max": list(self.workspace.max)},
+                "robot": self.robot.to_dict(),
+                "obstacles": [o.to_dict() for o in self.obstacles],
+                "moving": [m.to_dict() for m in self.moving]}
+
+
+def _unique_ids(items, key: str) -> None:
+    seen: set[str] = set()
+    for i, item in enumerate(items):
+        if item.id in seen:
+            raise ScenarioError(f"duplicate id {item.id!r}", f"{key}[{i}]")
+        seen.add(item.id)
+
+
+def _too_many(n: int) -> str:
+    return (f"{n} vertices and samples exceed the limit of {MAX_VERTICES}; "
+            f"simplify the map first")
+
+
+def _count_vertices(data) -> int:
+    """Points in all polygons and tracks; tolerant of a malformed document (counted first,
+    so that a huge file is refused before any slower check)."""
+    def count(value) -> int:
+        return len(value) if isinstance(value, list) else 0
+
+    def items(key):
+        value = data.get(key) if isinstance(data, dict) else None
+        return [x for x in value if isinstance(x, dict)] if isinstance(value, list) else []
+
+    n = 0
+    for o in items("obstacles"):
+        holes = o.get("holes")
+        n += count(o.get("polygon")) + sum(map(count, holes if isinstance(holes, list) else []))
+    for m in items("moving"):
+        n += count(m.get("polygon")) + count(m.get("track"))
+    return n
+
+
+def _from_document(data) -> Scenario:
+    n = _count_vertices(data)
+    if n > MAX_VERTICES:
+        raise ScenarioError(_too_many(n))
+    errors = structure_errors(data)
+    if errors:
+        more = f" (and {len(errors) - 3} more)" if len(errors) > 3 else ""
+        raise ScenarioError("; ".join(errors[:3]) + more)
+    robot = Robot.from_dict(data["robot"])
+    obstacles = [_located(lambda o=o, oid=oid: Obstacle(oid, o["polygon"], o.get("holes", ())),
+                          f"obstacles[{i}] (id {oid!r})", f"obstacle {oid!r}")
+                 for i, (o, oid) in enumerate(_with_ids(data, "obstacles", "obstacle"))]
+    moving = [_located(lambda m=m, oid=oid: MovingObstacle.from_dict(m, oid, robot.dt),
+                       f"moving[{i}] (id {oid!r})", f"moving obstacle {oid!r}")
+              for i, (m, oid) in enumerate(_with_ids(data, "moving", "moving"))]
+    workspace = Workspace(data["workspace"]["min"], data["workspace"]["max"])
+    return Scenario(workspace, robot, tuple(obstacles), tuple(moving),
+                    name=str(data.get("name", "scenario")))
+
+
+def _with_ids(data: dict, key: str, prefix: str):
+    """(item, id) pairs of the list `key`, the id defaulting to `<prefix>-<index>`; duplicates
+    are refused here so that the message names the document's list."""
+    pairs = [(o, str(o.get("id", f"{prefix}-{i}"))) for i, o in enumerate(data.get(key, []))]
+    seen: set[str] = set()
+    for i, (_, oid) in enumerate(pairs):
+        if oid in seen:
+            raise ScenarioError(f"duplicate id {oid!r}", f"{key}[{i}]")
+        seen.add(oid)
+    return pairs
+
+
+def _located(build, where: str, own: str):
+    try:
+        return build()
+    except ScenarioError as e:
+        raise e.within(where, own) from None

@@ -1,0 +1,103 @@
+"""The scenario file's structure, as a JSON Schema, and readable messages for its errors."""
+
+from __future__ import annotations
+
+__all__ = ["SCENARIO_SCHEMA", "structure_errors"]
+
+_POINT = {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
+# Polygon and track points are checked one by one in validation.py, which names the point:
+# a JSON Schema pass over a million points would take seconds.
+_RING = {"type": "array", "minItems": 3}
+_ID = {"type": ["string", "integer"]}
+_NOTE = {"type": "string"}
+
+_STATIC = {
+    "type": "object",
+    "properties": {"id": _ID, "polygon": _RING, "holes": {"type": "array", "items": _RING},
+                   "comment": _NOTE},
+    "required": ["polygon"],
+    "additionalProperties": False,
+}
+
+_MOVING = {
+    "type": "object",
+    "properties": {
+        "id": _ID,
+        "radius": {"type": "number"},
+        "polygon": _RING,
+        "observed": {"type": "array", "items": _POINT, "minItems": 2, "maxItems": 2},
+        "start": _POINT,
+        "velocity": _POINT,
+        "track": {"type": "array", "minItems": 2},
+        "comment": _NOTE,
+    },
+    "oneOf": [{"required": ["observed"]}, {"required": ["start", "velocity"]},
+              {"required": ["track"]}],
+    "additionalProperties": False,
+}
+
+SCENARIO_SCHEMA = {
+    "type": "object",
+    "properties": {
+        "name": _NOTE,
+        "description": _NOTE,
+        "comment": _NOTE,
+        "workspace": {
+            "type": "object",
+            "properties": {"min": _POINT, "max": _POINT, "comment": _NOTE},
+            "required": ["min", "max"],
+            "additionalProperties": False,
+        },
+        "robot": {
+            "type": "object",
+            "properties": {
+                "start": _POINT, "goal": _POINT, "radius": {"type": "number"},
+                "speed": {"type": "number"}, "dt": {"type": "number"},
+                "margin": {"type": "number"}, "static_margin": {"type": "number"},
+                "comment": _NOTE,
+            },
+            "required": ["start", "goal"],
+            "additionalProperties": False,
+        },
+        "obstacles": {"type": "array", "items": _STATIC},
+        "moving": {"type": "array", "items": _MOVING},
+    },
+    "required": ["workspace", "robot"],
+    "additionalProperties": False,
+}
+
+_FORMS = "one of 'observed', 'start' with 'velocity', or 'track'"
+
+
+def _where(error) -> str:
+    parts = []
+    for p in error.absolute_path:
+        parts.append(f"[{p}]" if isinstance(p, int) else (f".{p}" if parts else str(p)))
+    return "".join(parts) or "the top level"
+
+
+def _describe(error) -> str:
+    if error.validator == "additionalProperties":
+        allowed = sorted(error.schema.get("properties", {}))
+        extra = sorted(set(error.instance) - set(allowed))
+        return f"unknown key {', '.join(map(repr, extra))} (allowed: {', '.join(allowed)})"
+    if error.validator == "oneOf":
+        return f"a moving obstacle needs exactly {_FORMS}"
+    if error.validator == "required":
+        return error.message.replace("is a required property", "is missing")
+    if error.validator in ("minItems", "maxItems") and error.schema is not _POINT:
+        return f"needs at least {error.validator_value} points, got {len(error.instance)}"
+    if error.validator in ("minItems", "maxItems"):
+        return f"needs {error.validator_value} numbers, got {len(error.instance)}"
+    if error.validator == "type":
+        return f"expected {error.validator_value}, got {error.instance!r:.60}"
+    return error.message
+
+
+def structure_errors(data) -> list[str]:
+    """Messages naming where `data` departs from the schema, most specific first."""
+    import jsonschema  # imported lazily: it is the slowest import on the CLI's path
+
+    validator = jsonschema.Draft202012Validator(SCENARIO_SCHEMA)
+    errors = sorted(validator.iter_errors(data), key=lambda e: (-len(e.absolute_path), e.path))
+    return [f"{_where(e)}: {_describe(e)}" for e in errors]

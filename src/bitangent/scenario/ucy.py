@@ -1,0 +1,134 @@
+"""Real pedestrians: UCY "Crowds by Example" recordings as `track` moving obstacles.
+
+The trajectories are third-party data: Alon Lerner, Yiorgos Chrysanthou, Dani Lischinski,
+"Crowds by Example", Computer Graphics Forum 26(3), Eurographics 2007. Credit them in anything
+built from these files. The files use the ETH/BIWI "obsmat" layout (Pellegrini et al., ICCV
+2009): one row per observation, `frame ped_id x z y vx vz vy`, metres, 25 video frames a second,
+a sample every 10 frames (0.4 s). The wall files (`map.xml`) come from the OpenTraj repository.
+
+>>> rows = np.array([[0.0, 1, 0.0, 0.0], [0.4, 1, 1.0, 0.0], [0.8, 1, 2.0, 0.0],
+...                  [1.2, 1, 9.0, 0.0], [0.4, 2, 5.0, 5.0], [0.8, 2, 5.0, 5.5]])
+>>> [(m.id, m.times) for m in pedestrian_tracks(rows, t0=0.4, t1=2.0, region=(-1, -1, 3, 1))]
+[('ped-1', (-0.4, 0.0, 0.4, 0.8))]
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+from ..errors import ScenarioError
+from .moving import MovingObstacle
+
+__all__ = ["FPS", "CREDIT", "ZARA01_WALL_SHIFT", "read_obsmat", "read_walls", "zara01_walls",
+           "pedestrian_tracks", "wall_obstacles", "scenario_dict"]
+
+FPS = 25.0  # video frames per second: time in seconds is frame / 25
+CREDIT = ('Pedestrian trajectories: UCY "Crowds by Example" (Lerner, Chrysanthou, Lischinski, '
+          'Eurographics 2007), obsmat conversion and walls from OpenTraj (Amirian et al., '
+          'ACCV 2020).')
+# zara01.map.xml's first 4 segments are a copy of zara02's walls, in zara02's frame
+ZARA01_WALL_SHIFT = (0.013, 15.61)
+_GAP = 1.5  # a jump of more than 1.5 sample intervals splits a track (a missing sample)
+
+
+def read_obsmat(path: str | os.PathLike) -> np.ndarray:
+    """Rows (t seconds, pedestrian id, x, y) sorted by pedestrian, then time."""
+    try:
+        a = np.loadtxt(path, ndmin=2)
+    except (OSError, ValueError) as e:
+        raise ScenarioError(f"{os.fspath(path)}: cannot read an obsmat file ({e})") from None
+    if a.shape[1] != 8 or not np.all(np.isfinite(a)):
+        raise ScenarioError(f"{os.fspath(path)}: expected 8 finite columns per row "
+                            f"(frame id x z y vx vz vy), got {a.shape[1]}")
+    rows = np.column_stack([a[:, 0] / FPS, a[:, 1], a[:, 2], a[:, 4]])
+    return rows[np.lexsort((rows[:, 0], rows[:, 1]))]
+
+
+def read_walls(path: str | os.PathLike) -> list[tuple[float, float, float, float]]:
+    """The `<Line x1 y1 x2 y2>` wall segments of an OpenTraj map.xml, in file order."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise ScenarioError(f"{os.fspath(path)}: cannot read the wall file ({e})") from None
+    return [tuple(float(e.get(k)) for k in ("x1", "y1", "x2", "y2"))
+            for e in root.iter() if e.tag.split("}")[-1] == "Line"]
+
+
+def zara01_walls(path: str | os.PathLike) -> list[tuple[float, float, float, float]]:
+    """zara01's walls in zara01's frame: the shop front shifted, the parked car as it is."""
+    dx, dy = ZARA01_WALL_SHIFT
+    segments = read_walls(path)
+    return [(x1 + dx, y1 + dy, x2 + dx, y2 + dy) for x1, y1, x2, y2 in segments[:4]] + segments[4:]
+
+
+def _runs(keep: np.ndarray, t: np.ndarray, step: float) -> list[np.ndarray]:
+    """Index runs of one pedestrian's samples: kept ones, one more either side, no time gap."""
+    grown = keep.copy()
+    grown[1:] |= keep[:-1]
+    grown[:-1] |= keep[1:]
+    cut = np.flatnonzero(np.diff(t) > _GAP * step) + 1
+    runs = []
+    for block in np.split(np.arange(len(t)), cut):
+        idx = block[grown[block]]
+        runs += [r for r in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1) if len(r) >= 2]
+    return runs
+
+
+def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radius: float = 0.25,
+                      prefix: str = "ped") -> list[MovingObstacle]:
+    """People seen in [t0, t1] inside region (xmin, ymin, xmax, ymax), as `track` movers.
+
+    Time is shifted so that t0 becomes 0. Each run of samples in the window and region keeps
+    one sample either side, so people walk in and out rather than pop up; a person who leaves
+    and comes back becomes two movers (`ped-7`, `ped-7b`). They are absent outside their runs.
+    """
+    if not t1 > t0:
+        raise ScenarioError(f"pedestrian_tracks: t1 must exceed t0, got t0={t0}, t1={t1}")
+    lo_x, lo_y, hi_x, hi_y = region if region is not None else (-math.inf,) * 2 + (math.inf,) * 2
+    step = 10 / FPS
+    out = []
+    for pid in np.unique(rows[:, 1]):
+        mine = rows[rows[:, 1] == pid]
+        t, x, y = mine[:, 0], mine[:, 2], mine[:, 3]
+        keep = (t >= t0) & (t <= t1) & (x >= lo_x) & (x <= hi_x) & (y >= lo_y) & (y <= hi_y)
+        for k, run in enumerate(_runs(keep, t, step)):
+            name = f"{prefix}-{int(pid)}" + ("" if k == 0 else chr(ord("a") + k))
+            times = tuple(round(float(v - t0), 6) for v in t[run])
+            points = tuple((round(float(a), 4), round(float(b), 4)) for a, b in zip(x[run], y[run]))
+            out.append(MovingObstacle(name, radius, times, points, extrapolate=False,
+                                      form="track"))
+    return out
+
+
+def wall_obstacles(segments, thickness: float = 0.1, prefix: str = "wall") -> list[dict]:
+    """Each wall segment as a thin rectangle (scenario-file dicts), centred on the segment."""
+    out = []
+    for i, (x1, y1, x2, y2) in enumerate(segments):
+        length = math.hypot(x2 - x1, y2 - y1)
+        if length == 0:
+            continue
+        nx, ny = -(y2 - y1) / length * thickness / 2, (x2 - x1) / length * thickness / 2
+        corners = [(x1 - nx, y1 - ny), (x2 - nx, y2 - ny), (x2 + nx, y2 + ny), (x1 + nx, y1 + ny)]
+        out.append({"id": f"{prefix}-{i}",
+                    "polygon": [[round(a, 4), round(b, 4)] for a, b in corners]})
+    return out
+
+
+def scenario_dict(rows: np.ndarray, segments, t0: float, duration: float, region, robot: dict,
+                  name: str, description: str = CREDIT, radius: float = 0.25) -> dict:
+    """A scenario document: walls as thin obstacles, people of [t0, t0 + duration] as tracks."""
+    people = pedestrian_tracks(rows, t0, t0 + duration, region, radius)
+    lo, hi = (region[0], region[1]), (region[2], region[3])
+    return {
+        "name": name,
+        "description": description,
+        "workspace": {"min": list(lo), "max": list(hi)},
+        "robot": robot,
+        "obstacles": wall_obstacles(segments),
+        "moving": [{"id": m.id, "radius": m.radius,
+                    "track": [[t, *p] for t, p in zip(m.times, m.positions)]} for m in people],
+    }

@@ -1,0 +1,150 @@
+"""The study's rows (spec §7): seeded, nested scene grids -> one row per run.
+
+Each (seed, n_static) static scene is planned once per planner and variant; people never
+change a path (spec §7.6.1), so that plan is then run for every n_dynamic and policy through
+`bitangent.run.execute`, the same run-and-verify code as `bitangent simulate`: a row says what
+`simulate --json` says for that scene. Seeds are shared out in chunks over processes; rows
+are sorted, so the CSV does not depend on the number of jobs.
+
+>>> cfg = ExperimentConfig(seeds=2, n_static=(2,), n_dynamic=(2,), planners=("pst",),
+...                        policies=("delay",))
+>>> rows = run_experiment(cfg, jobs=1, progress=False)
+>>> [(r["seed"], r["planner"], r["policy"], r["static_status"]) for r in rows]
+[(0, 'pst', 'delay', 'solved'), (1, 'pst', 'delay', 'solved')]
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+
+from ..errors import require
+from ..planners import get_planner
+from ..run import SimulationResult, execute, static_clearance
+from . import scenes
+from .config import ABLATIONS, TREE_PLANNERS, ExperimentConfig
+
+__all__ = ["run_experiment", "seed_rows", "scene_for", "row_of", "COLUMNS", "CPU_COLUMNS"]
+
+COLUMNS = ("base_seed", "seed", "n_static", "n_dynamic", "planner", "variant", "policy",
+           "static_status", "path_length", "n_waypoints", "direct_blocked",
+           "min_static_clearance", "opt_gap", "delay_steps", "T_arr_steps", "T_arr_s",
+           "collided", "min_dyn_clearance", "dynamic_status", "cpu_ms_static",
+           "cpu_ms_dynamic", "nodes_expanded", "n_paper_rule_repairs")
+CPU_COLUMNS = ("cpu_ms_static", "cpu_ms_dynamic")
+
+
+def scene_for(index: int, cfg: ExperimentConfig) -> scenes.StudyScenes:
+    """Seed `index`'s nested scenes alone, equal to study_scenes(base_seed, n)[index]."""
+    return scenes.study_scene(cfg.base_seed, index, cfg.scene_config)
+
+
+def _static_runs(cfg: ExperimentConfig):
+    """(planner, variant, options) for every static plan of one scene."""
+    runs = [(p, "default", {}) for p in cfg.planners]
+    for name in cfg.ablations:
+        if ABLATIONS[name] is not None:
+            runs += [(p, name, ABLATIONS[name]) for p in cfg.planners if p in TREE_PLANNERS]
+    return runs
+
+
+def _timings(cfg: ExperimentConfig, variant: str):
+    """(policy, row variant) pairs to time a path planned under `variant`."""
+    pairs = [(policy, variant) for policy in cfg.policies]
+    if variant == "default" and "dyn_check=paper_fixed" in cfg.ablations:
+        pairs.append(("paper_fixed", "dyn_check=paper_fixed"))
+    return pairs
+
+
+def row_of(run: SimulationResult, optimum: float, cpu_ms_dynamic: float | None) -> dict:
+    """The study's columns of one run (the key columns aside), read off the run itself."""
+    plan, ok = run.plan, bool(run.plan.path)
+    static = run.static_clearance
+    out = {
+        "static_status": plan.status.value,
+        "path_length": run.length,
+        "n_waypoints": len(plan.path),
+        "direct_blocked": plan.info.get("direct_blocked", len(plan.path) > 2),
+        "min_static_clearance": static.gap if static else None,
+        "opt_gap": plan.length / optimum - 1 if ok and math.isfinite(optimum) else None,
+        "cpu_ms_static": 1e3 * plan.cpu_seconds,
+        "nodes_expanded": plan.nodes_expanded,
+        "n_paper_rule_repairs": plan.info.get("paper_rule_repairs", 0),
+    }
+    if run.schedule is None:
+        return {**out, "dynamic_status": "not_run"}
+    return {**out, "delay_steps": run.delay_steps, "T_arr_steps": run.arrival_step,
+            "T_arr_s": run.arrival_time, "collided": run.collided,
+            "min_dyn_clearance": run.people_clearance, "dynamic_status": run.status,
+            "cpu_ms_dynamic": cpu_ms_dynamic}
+
+
+def _runs_of_plan(scenario, plan, static, cfg: ExperimentConfig, variant: str):
+    """(row variant, policy, run, cpu ms) for every timing of one plan; `wait` starts from
+    the delay policy's schedule, and its CPU time includes the delay policy's."""
+    by_delay, delay_ms = None, 0.0
+    for policy, row_variant in _timings(cfg, variant):
+        t0 = time.process_time()
+        run = execute(scenario, plan, policy, d_max=cfg.d_max, people_margin=cfg.people_margin,
+                      by_delay=by_delay if policy == "wait" else None, static=static)
+        cpu_ms = 1e3 * (time.process_time() - t0) + (delay_ms if policy == "wait" else 0.0)
+        if policy == "delay":
+            by_delay, delay_ms = run.schedule, cpu_ms
+        yield row_variant, policy, run, cpu_ms
+
+
+def seed_rows(index: int, cfg: ExperimentConfig) -> list[dict]:
+    """Every row of one seed: plan each static scene once, run it for every people count."""
+    study, rows = scene_for(index, cfg), []
+    for ns in cfg.n_static:
+        static_scene = study.scenario(ns, 0)
+        plans = {(p, v): get_planner(p, **opts).plan(static_scene)
+                 for p, v, opts in _static_runs(cfg)}
+        checks = {k: static_clearance(static_scene, r.path) if r.path else None
+                  for k, r in plans.items()}
+        exact = plans.get(("visibility", "default"))
+        optimum = exact.length if exact is not None else math.nan
+        for nd in cfg.n_dynamic:
+            scenario = study.scenario(ns, nd)
+            for (planner, variant), plan in plans.items():
+                for row_variant, policy, run, cpu_ms in _runs_of_plan(
+                        scenario, plan, checks[(planner, variant)], cfg, variant):
+                    key = {"base_seed": cfg.base_seed, "seed": index, "n_static": ns,
+                           "n_dynamic": nd, "planner": planner, "variant": row_variant,
+                           "policy": "paper" if policy == "paper_fixed" else policy}
+                    rows.append({**dict.fromkeys(COLUMNS), **key,
+                                 **row_of(run, optimum, cpu_ms if run.schedule else None)})
+    return rows
+
+
+def _chunk_rows(indices, cfg):
+    return [row for i in indices for row in seed_rows(i, cfg)]
+
+
+def _sort_key(row: dict):
+    return tuple(row[k] for k in ("seed", "n_static", "n_dynamic", "planner", "variant", "policy"))
+
+
+def run_experiment(cfg: ExperimentConfig, jobs: int | None = None,
+                   progress: bool = True) -> list[dict]:
+    """All rows of the grid, sorted by seed, cell, planner, variant and policy."""
+    tqdm = require("tqdm", "study", "the study's progress bar").tqdm
+    jobs = max(1, jobs or os.cpu_count() or 1)
+    size = max(1, min(8, cfg.seeds // (4 * jobs)))  # small chunks keep both cores busy to the end
+    chunks = [range(a, min(a + size, cfg.seeds)) for a in range(0, cfg.seeds, size)]
+    rows = []
+    with tqdm(total=cfg.seeds, unit="seed", disable=not progress, desc="study") as bar:
+        if jobs == 1:
+            for chunk in chunks:
+                rows += _chunk_rows(chunk, cfg)
+                bar.update(len(chunk))
+        else:
+            with ProcessPoolExecutor(max_workers=jobs) as pool:
+                futures = {pool.submit(_chunk_rows, c, cfg): len(c) for c in chunks}
+                for done in as_completed(futures):
+                    rows += done.result()
+                    bar.update(futures[done])
+    rows.sort(key=_sort_key)
+    return rows

@@ -1,0 +1,160 @@
+"""Seeded, nested random scenes for the paper's study (spec §7.3) and for tests.
+
+For seed i, `SeedSequence(base_seed).spawn` gives one child per seed, and each child spawns
+separate streams for static obstacles and for people. Scenes are nested: the 4-obstacle
+scene holds the 2-obstacle scene's obstacles, the 6-person scene the 4-person scene's people.
+People are drawn against the largest obstacle set, so they do not depend on the static count.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from shapely.geometry import LineString, Point, Polygon, box
+from shapely.ops import unary_union
+
+from ..models import MITRE_LIMIT
+from ..scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
+
+__all__ = ["SceneConfig", "StudyScenes", "study_scene", "study_scenes", "star_polygon"]
+
+
+@dataclass(frozen=True)
+class SceneConfig:
+    width: float = 800.0
+    height: float = 600.0
+    start: tuple = (60.0, 60.0)
+    goal: tuple = (740.0, 540.0)
+    robot_radius: float = 10.0
+    step: float = 4.0
+    dt: float = 0.1
+    static_margin: float = 1.0  # the robot's extra clearance from static obstacles
+    vertices: tuple = (3, 8)
+    radius: tuple = (40.0, 80.0)
+    radius_jitter: tuple = (0.6, 1.0)
+    along: tuple = (0.2, 0.8)
+    cross: tuple = (-110.0, 110.0)
+    placement: str = "corridor"      # or "uniform"
+    gap_extra: float = 4.0
+    sg_clearance: float = 20.0
+    person_radius: float = 10.0
+    speed_factor: tuple = (0.5, 1.5)
+    cross_frac: tuple = (0.1, 0.9)
+    cross_time_factor: tuple = (0.2, 1.2)
+    people_through_static: bool = False
+    d_max: int = 2000
+    max_static: int = 4
+    max_people: int = 6
+
+
+def star_polygon(rng: np.random.Generator, centre, cfg: SceneConfig):
+    """A star-shaped polygon: k vertices at sorted random angles, jittered radii."""
+    k = int(rng.integers(cfg.vertices[0], cfg.vertices[1] + 1))
+    r_o = rng.uniform(*cfg.radius)
+    angles = np.sort(rng.uniform(0, 2 * np.pi, k)) + rng.uniform(0, 2 * np.pi)
+    radii = rng.uniform(*cfg.radius_jitter, k) * r_o
+    return [(centre[0] + r * math.cos(a), centre[1] + r * math.sin(a))
+            for a, r in zip(angles, radii)]
+
+
+def _centre(rng, cfg: SceneConfig):
+    if cfg.placement == "uniform":
+        return (rng.uniform(0, cfg.width), rng.uniform(0, cfg.height))
+    s, g = np.array(cfg.start), np.array(cfg.goal)
+    d = g - s
+    normal = np.array([-d[1], d[0]]) / np.linalg.norm(d)
+    c = s + rng.uniform(*cfg.along) * d + rng.uniform(*cfg.cross) * normal
+    return (float(c[0]), float(c[1]))
+
+
+def _static_obstacles(rng, cfg: SceneConfig, tries: int = 1000):
+    """Up to cfg.max_static obstacles, accepted one by one by the rejection rules of §7.3."""
+    clearance = cfg.robot_radius + cfg.static_margin
+    inner = box(2 * cfg.robot_radius, 2 * cfg.robot_radius,
+                cfg.width - 2 * cfg.robot_radius, cfg.height - 2 * cfg.robot_radius)
+    ends = [Point(cfg.start), Point(cfg.goal)]
+    placed, grown = [], []
+    while len(placed) < cfg.max_static:
+        for _ in range(tries):
+            poly = star_polygon(rng, _centre(rng, cfg), cfg)
+            shape = Polygon(poly)
+            if not shape.is_valid or shape.area <= 0:
+                continue
+            hull = shape.convex_hull.buffer(clearance, join_style="mitre", mitre_limit=MITRE_LIMIT)
+            if (inner.contains(hull)
+                    and all(hull.distance(e) >= cfg.robot_radius + cfg.sg_clearance for e in ends)
+                    and all(hull.distance(o) >= 2 * cfg.robot_radius + cfg.gap_extra
+                            for o in grown)):
+                placed.append(poly), grown.append(hull)
+                break
+        else:
+            placed, grown = [], []  # this draw cannot be completed: start the scene again
+    return placed, grown
+
+
+def _people(rng, cfg: SceneConfig, grown, tries: int = 200):
+    """cfg.max_people crossing the straight S-G segment; flags those that cross walls."""
+    s, g = np.array(cfg.start), np.array(cfg.goal)
+    sg = float(np.linalg.norm(g - s))
+    horizon = 3 * sg / cfg.step + cfg.d_max
+    walls = unary_union(grown) if grown else None
+    people, flagged = [], []
+    for _ in range(cfg.max_people):
+        for attempt in range(tries):
+            speed = rng.uniform(*cfg.speed_factor) * cfg.step
+            x = s + rng.uniform(*cfg.cross_frac) * (g - s)
+            t_cross = rng.uniform(*cfg.cross_time_factor) * sg / cfg.step
+            heading = rng.uniform(0, 2 * np.pi)
+            v = speed * np.array([math.cos(heading), math.sin(heading)])
+            p0 = x - v * t_cross
+            near_start = np.linalg.norm(p0 - s) < cfg.robot_radius + cfg.person_radius + 5
+            walk = LineString([p0, p0 + v * horizon])
+            through = (walls is not None and not cfg.people_through_static
+                       and walk.buffer(cfg.person_radius).intersects(walls))
+            if not near_start and (not through or attempt == tries - 1):
+                people.append((tuple(map(float, p0)), tuple(map(float, v))))
+                flagged.append(bool(through))
+                break
+    return people, flagged
+
+
+@dataclass(frozen=True)
+class StudyScenes:
+    """All nested variants of one seed's scene."""
+    seed_index: int
+    config: SceneConfig
+    polygons: tuple
+    people: tuple
+    people_through_walls: tuple = field(default=())
+
+    def scenario(self, n_static: int, n_dynamic: int) -> Scenario:
+        cfg = self.config
+        obstacles = tuple(Obstacle(f"static-{i}", tuple(p))
+                          for i, p in enumerate(self.polygons[:n_static]))
+        moving = tuple(
+            MovingObstacle(f"person-{j}", cfg.person_radius, (0.0, cfg.dt),
+                           (p0, (p0[0] + v[0], p0[1] + v[1])), True)
+            for j, (p0, v) in enumerate(self.people[:n_dynamic]))
+        robot = Robot(cfg.start, cfg.goal, cfg.robot_radius, cfg.step, cfg.dt,
+                      cfg.static_margin)
+        return Scenario(Workspace((0.0, 0.0), (cfg.width, cfg.height)), robot, obstacles,
+                        moving, name=f"seed {self.seed_index}: {n_static} static, "
+                                     f"{n_dynamic} moving")
+
+
+def study_scene(base_seed: int, index: int, cfg: SceneConfig | None = None) -> StudyScenes:
+    """Seed `index`'s nested scenes alone: equal to `study_scenes(base_seed, n)[index]`."""
+    cfg = cfg or SceneConfig()
+    child = np.random.SeedSequence(base_seed, spawn_key=(index,))
+    static_seq, people_seq = child.spawn(2)
+    polygons, grown = _static_obstacles(np.random.default_rng(static_seq), cfg)
+    people, flagged = _people(np.random.default_rng(people_seq), cfg, grown)
+    return StudyScenes(index, cfg, tuple(tuple(p) for p in polygons), tuple(people),
+                       tuple(flagged))
+
+
+def study_scenes(base_seed: int, n_seeds: int, cfg: SceneConfig | None = None):
+    """One StudyScenes per seed index, reproducible from `base_seed` alone."""
+    return [study_scene(base_seed, i, cfg) for i in range(n_seeds)]

@@ -1,0 +1,216 @@
+"""Pictures of a simulated run: an animated GIF, and a panel of instants (paper Figs. 13-14).
+
+Each drawing function takes `ax=None` (a new figure of our own is made) and returns the
+axes. Static obstacles are grey, each person is a
+coloured disc with its predicted motion over the run (dashed) and the points where that motion
+crosses the robot's path (x); the robot is the blue disc with its trail. A disc outlined in
+red overlaps another at that instant.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from matplotlib import colormaps
+from matplotlib.animation import PillowWriter
+from matplotlib.patches import Circle
+from shapely import LineString, get_coordinates
+
+from ..errors import MotionError, require
+from .canvas import aspect_of, new_figure
+from .plotting import plot_scenario
+
+__all__ = ["draw_run", "animate", "frames_figure", "frame_times"]
+
+ROBOT_COLOR = "tab:blue"
+HIT_COLOR = "red"
+
+
+def _figure(scenario, width: float, extra: float = 0.7):
+    """A new figure whose axes fit the workspace's aspect ratio."""
+    fig = new_figure(figsize=(width, min(width * aspect_of(scenario) + extra, 2.2 * width)))
+    return fig, fig.subplots()
+
+
+def _need_schedule(result, what: str) -> None:
+    if result.schedule is None:
+        raise MotionError(f"nothing to {what}: the run has no schedule "
+                             f"(status {result.status})")
+
+
+def _motion(mover, t_end: float) -> np.ndarray | None:
+    """The mover's positions over [0, t_end] at its knots, or None if it is never there."""
+    lo, hi = mover.span
+    a, b = max(0.0, lo), min(t_end, hi)
+    if not b > a:
+        return None
+    knots = mover.knots[(mover.knots > a) & (mover.knots < b)]
+    return mover.track(np.concatenate([[a], knots, [b]]))
+
+
+def _crossings(path, motion) -> np.ndarray:
+    """Points where a person's predicted motion meets the robot's path."""
+    if len(path) < 2 or motion is None or len(motion) < 2:
+        return np.empty((0, 2))
+    return get_coordinates(LineString(path).intersection(LineString(motion)))
+
+
+def _people_colors(n: int) -> list:
+    cmap = colormaps["tab10"]
+    palette = [cmap(i) for i in (1, 2, 3, 4, 5, 6, 8, 9, 7)]  # no blue: that is the robot
+    return [palette[i % len(palette)] for i in range(n)]
+
+
+class _RunArtists:
+    """The background of a run drawn once, and the artists that move, updated by `show(t)`."""
+
+    def __init__(self, result, ax, labels: bool, clock: bool = True):
+        self.result, self.ax = result, ax
+        self.traj = result.schedule.trajectory
+        self.robot_radius = result.scenario.robot.radius
+        plot_scenario(result.scenario, ax=ax, hulls=False, circles=False, inflated=False,
+                      labels=labels)
+        ax.plot(*np.asarray(result.path).T, "--", color=ROBOT_COLOR, lw=1, alpha=0.45, zorder=3)
+        colors = _people_colors(len(result.movers))
+        self.people = []
+        for m, c in zip(result.movers, colors):
+            motion = _motion(m, self.traj.arrival)
+            if motion is not None:
+                ax.plot(*motion.T, ":", color=c, lw=1.1, alpha=0.8, zorder=2)
+                cross = _crossings(result.path, motion)
+                ax.plot(*cross.T, "x", color=c, ms=7, mew=2, zorder=4)
+            disc = ax.add_patch(Circle((0, 0), max(m.radius, 1e-9), fc=c, ec=c, alpha=0.85,
+                                       lw=1.5, zorder=6))
+            name = ax.text(0, 0, m.id, fontsize=7, ha="center", va="bottom", color="0.15",
+                           zorder=7, clip_on=True) if labels else None
+            self.people.append((m, disc, name))
+        self.trail, = ax.plot([], [], "-", color=ROBOT_COLOR, lw=2.2, zorder=5)
+        self.robot = ax.add_patch(Circle(result.path[0], max(self.robot_radius, 1e-9),
+                                         fc=ROBOT_COLOR, ec="navy", lw=1.5, zorder=8))
+        self.clock = ax.text(0.02, 0.98, "", transform=ax.transAxes, ha="left", va="top",
+                             fontsize=9, family="monospace", zorder=9, visible=clock,
+                             bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.9))
+
+    def show(self, t: float) -> list:
+        """Put every moving artist at time t (steps); returns them."""
+        traj, here = self.traj, self.traj.position(t)
+        past = np.vstack([traj.positions[traj.times < t], here[None]])
+        self.trail.set_data(past[:, 0], past[:, 1])
+        self.robot.center = tuple(here)
+        hit = False
+        for m, disc, name in self.people:
+            p = m.position(t)
+            visible = bool(np.all(np.isfinite(p)))
+            disc.set_visible(visible)
+            if name is not None:
+                name.set_visible(visible)
+            if not visible:
+                continue
+            disc.center = tuple(p)
+            overlap = math.dist(p, here) < self.robot_radius + m.radius - 1e-9
+            hit |= overlap
+            disc.set_edgecolor(HIT_COLOR if overlap else disc.get_facecolor())
+            if name is not None:
+                name.set_position((p[0], p[1] + m.radius * 1.1))
+        self.robot.set_edgecolor(HIT_COLOR if hit else "navy")
+        moving = np.linalg.norm(traj.position(t + 1e-3) - here) > 1e-9
+        state = "at goal" if t >= traj.arrival else ("moving" if moving else "waiting")
+        dt = self.result.dt
+        self.clock.set_text(f"t = {t * dt:6.2f} s  step {math.floor(t + 1e-9):3d}\n{state}"
+                            + ("  COLLISION" if hit else ""))
+        return self.moving
+
+    @property
+    def moving(self) -> list:
+        """The artists `show` changes, in drawing order."""
+        found = [self.trail, self.robot, self.clock]
+        found += [a for _, disc, name in self.people for a in (disc, name) if a is not None]
+        return sorted(found, key=lambda a: a.get_zorder())
+
+
+def _headline(result) -> str:
+    gap = "none" if result.min_clearance is None else f"{result.min_clearance:.2f}"
+    return (f"{result.planner} + {result.policy}: {result.status}, delay "
+            f"{result.delay_time:.3g} s, arrival {result.arrival_time:.2f} s, "
+            f"min clearance {gap}{', COLLIDED' if result.collided else ''}")
+
+
+def draw_run(result, t: float, ax=None, labels: bool = True):
+    """The run at time t (seconds): obstacles, people, predictions, robot and trail."""
+    _need_schedule(result, "draw")
+    if ax is None:
+        _, ax = _figure(result.scenario, 7)
+    _RunArtists(result, ax, labels).show(t / result.dt)
+    return ax
+
+
+def frame_times(arrival_s: float, fps: float, max_frames: int, hold_s: float = 1.0):
+    """Frame instants (seconds) covering [0, arrival] in real time if they fit, sped up if not,
+    then a short hold at the end. Returns (times, playback speed-up)."""
+    moving = max(2, min(max_frames - math.ceil(hold_s * fps), math.ceil(arrival_s * fps) + 1))
+    times = np.linspace(0.0, arrival_s, moving)
+    speedup = max(1.0, arrival_s * fps / max(moving - 1, 1))
+    hold = np.full(math.ceil(hold_s * fps), arrival_s)
+    return np.concatenate([times, hold]), speedup
+
+
+def animate(result, path: str, fps: float = 12.0, max_frames: int = 300, width: float = 6.4,
+            dpi: int = 80) -> str:
+    """Write the run as an animated GIF with matplotlib's PillowWriter; returns `path`.
+
+    The background is drawn once and only the moving artists are drawn per frame (blitting),
+    which is about five times faster than redrawing the whole figure.
+    """
+    _need_schedule(result, "animate")
+    require("PIL", "plot", "writing a GIF")
+    fig, ax = _figure(result.scenario, width)
+    fig.set_dpi(dpi)
+    artists = _RunArtists(result, ax, labels=True)
+    times, speedup = frame_times(result.arrival_time, fps, max_frames)
+    ax.set_title(_headline(result) + (f"\n(played {speedup:.1f}x faster)" if speedup > 1.05
+                                      else ""), fontsize=8)
+    fig.tight_layout()
+    for a in artists.moving:
+        a.set_animated(True)
+    canvas = fig.canvas
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    screen, image = _screen(np.asarray(canvas.buffer_rgba()), dpi)
+    writer = PillowWriter(fps=fps)
+    with writer.saving(screen, path, dpi=dpi):
+        for t in times:
+            canvas.restore_region(background)
+            for a in artists.show(t / result.dt):
+                ax.draw_artist(a)
+            image.set_data(np.array(canvas.buffer_rgba()))
+            writer.grab_frame()
+    return path
+
+
+def _screen(first_frame: np.ndarray, dpi: int):
+    """A figure that is exactly one frame's pixels, for the writer to grab."""
+    h, w = first_frame.shape[:2]
+    screen = new_figure(figsize=(w / dpi, h / dpi), dpi=dpi)
+    image = screen.figimage(first_frame, resize=False)
+    image.set_interpolation("none")  # pixels 1:1, nothing to resample
+    return screen, image
+
+
+def frames_figure(result, path: str, n: int = 6, ncols: int = 3, width: float = 12.0,
+                  dpi: int = 110) -> str:
+    """A panel of n instants evenly spaced from 0 to arrival, like the paper's Figs. 13-14."""
+    _need_schedule(result, "draw")
+    nrows = math.ceil(n / ncols)
+    aspect = aspect_of(result.scenario)
+    fig = new_figure(figsize=(width, width / ncols * aspect * nrows + 1.0), layout="constrained")
+    axes = fig.subplots(nrows, ncols, squeeze=False)
+    for ax, t in zip(axes.flat, np.linspace(0.0, result.arrival_time, n)):
+        _RunArtists(result, ax, labels=False, clock=False).show(t / result.dt)
+        ax.set_title(f"t = {t:.1f} s", fontsize=10)
+        ax.tick_params(labelsize=7)
+    for ax in list(axes.flat)[n:]:
+        ax.set_visible(False)
+    fig.suptitle(f"{result.scenario.name}\n{_headline(result)}", fontsize=10)
+    fig.savefig(path, dpi=dpi)
+    return path
