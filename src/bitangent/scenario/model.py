@@ -21,7 +21,7 @@ import math
 from dataclasses import dataclass, field, replace
 
 from ..errors import ScenarioError
-from ..geometry import REL_EPS
+from ..geometry import REL_EPS, extent_tolerance
 from .checks import holes_inside, point, ring, size
 from .moving import MovingObstacle
 from .schema import structure_errors
@@ -61,7 +61,7 @@ class Workspace:
     @property
     def tolerance(self) -> float:
         """The scene tolerance (spec §0): REL_EPS times the diagonal, whatever the origin."""
-        return REL_EPS * self.diagonal
+        return extent_tolerance((self.min, self.max))
 
     def shrunk(self, by: float) -> Box:
         """The box a disc of radius `by` keeps its centre in (may be empty: min > max)."""
