@@ -17,6 +17,7 @@ import sys
 import time
 
 import bitangent
+from bitangent.errors import require
 from bitangent.study.scenes import study_scenes
 
 POLICIES = ("delay", "wait", "paper", "paper_fixed")
@@ -30,7 +31,7 @@ def main(argv=None) -> int:
     ap.add_argument("--people", type=int, default=6)
     ap.add_argument("--planner", default="pst")
     args = ap.parse_args(argv)
-    from tqdm import tqdm
+    tqdm = require("tqdm", "study", "the progress bar").tqdm
 
     runs = {p: [] for p in POLICIES}
     cpu = {p: [] for p in POLICIES}

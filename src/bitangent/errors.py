@@ -67,9 +67,22 @@ class MissingExtraError(BitangentError, ImportError):
 
 
 def require(module: str, extra: str, purpose: str):
-    """Import an optional dependency, or say which extra installs it."""
+    """Import an optional dependency, or say which extra installs it.
+
+    The message names the package that is missing, which may be one the dependency needs
+    (matplotlib without pillow).
+
+    >>> try:
+    ...     require("no_such_module", "plot", "drawing")
+    ... except MissingExtraError as e:
+    ...     print(e)
+    drawing needs no_such_module, which is not installed: pip install 'bitangent[plot]'
+    """
     try:
         return importlib.import_module(module)
-    except ImportError:
-        raise MissingExtraError(f"{purpose} needs {module.split('.')[0]}, which is not "
-                                f"installed: pip install 'bitangent[{extra}]'") from None
+    except ImportError as e:
+        wanted = module.split(".")[0]
+        missing = (e.name or wanted).split(".")[0]
+        why = "which" if missing == wanted else f"whose dependency {missing}"
+        raise MissingExtraError(f"{purpose} needs {wanted}, {why} is not installed: "
+                                f"pip install 'bitangent[{extra}]'") from None

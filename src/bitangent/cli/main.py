@@ -45,7 +45,16 @@ def _summary(result) -> str:
             f"{result.cpu_seconds * 1e3:.2f} ms")
 
 
+def _viz():
+    """`bitangent.viz`, imported only when a picture is asked for, and before any work: its
+    import is what checks for the plot extra."""
+    from .. import viz
+
+    return viz
+
+
 def cmd_plan(args) -> int:
+    viz = _viz() if args.plot else None
     scenario = load(args.scenario)
     result = plan(scenario, planner=args.planner, **_planner_options(args.option))
     if args.json:
@@ -54,10 +63,8 @@ def cmd_plan(args) -> int:
         print(_summary(result))
         if result.path:
             print("path:", " -> ".join(f"({x:.3f}, {y:.3f})" for x, y in result.path))
-    if args.plot:
-        from ..viz import compare_figure  # the plot extra, only when a picture is asked for
-
-        compare_figure(scenario, [result], args.plot, tree=args.tree)
+    if viz:
+        viz.compare_figure(scenario, [result], args.plot, tree=args.tree)
         if not args.json:
             print(f"picture: {args.plot}")
     return EXIT_OK if result.path else EXIT_FAILED
@@ -66,14 +73,13 @@ def cmd_plan(args) -> int:
 def cmd_simulate(args) -> int:
     if args.d_max < 0:
         raise MotionError(f"--d-max must be >= 0, got {args.d_max}")
+    viz = _viz() if args.gif or args.frames else None
     result = simulate(load(args.scenario), args.planner, args.policy, d_max=args.d_max,
                       **_planner_options(args.option))
     pictures = []
-    if result.schedule is not None and (args.gif or args.frames):
-        from ..viz import animate, frames_figure  # the plot extra
-
-        pictures += [animate(result, args.gif)] if args.gif else []
-        pictures += [frames_figure(result, args.frames)] if args.frames else []
+    if viz and result.schedule is not None:
+        pictures += [viz.animate(result, args.gif)] if args.gif else []
+        pictures += [viz.frames_figure(result, args.frames)] if args.frames else []
     if args.json:
         print(json.dumps(result.to_json()))
     else:

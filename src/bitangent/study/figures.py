@@ -10,11 +10,10 @@ from __future__ import annotations
 import os
 
 import numpy as np
-from matplotlib.patches import Circle
 
 from ..planners import get_planner
 from ..run import execute
-from ..viz.canvas import new_figure
+from ..viz.canvas import new_figure  # bitangent.viz first checks for the plot extra
 from ..viz.plotting import plot_result, plot_scenario
 from .runner import scene_for
 
@@ -130,6 +129,8 @@ def example_panels(cfg, seed: int, path, moments: int = 4):
 
 
 def _draw_people(ax, scenario, result, cfg, moments: int):
+    from matplotlib.patches import Circle  # here, not on top: after viz checked for matplotlib
+
     run = execute(scenario, result, POLICY, d_max=cfg.d_max, people_margin=cfg.people_margin)
     movers, robot, s = run.movers, scenario.robot, run.schedule
     for m in movers:  # each person's straight walk while the robot is on its way

@@ -6,6 +6,7 @@ import os
 import time
 from dataclasses import asdict
 
+from ..errors import require
 from .config import ABLATIONS, ExperimentConfig
 from .outputs import write_outputs
 from .runner import run_experiment
@@ -17,8 +18,17 @@ __all__ = ["run_study", "main_experiment"]
 def run_study(cfg: ExperimentConfig, out_dir, jobs: int | None = None,
               progress: bool = True) -> tuple[list[dict], dict]:
     """Run the grid and write every output into `out_dir`; returns (rows, summary)."""
+    _require_study_extra(cfg)
     rows = run_experiment(cfg, jobs, progress)
     return rows, write_outputs(rows, cfg, out_dir)
+
+
+def _require_study_extra(cfg: ExperimentConfig) -> None:
+    """Say which extra is missing before the grid runs, not after it (which can take hours)."""
+    require("tqdm", "study", "the study's progress bar")
+    require("scipy.stats", "study", "the study's statistics")
+    if cfg.figures:
+        require("matplotlib", "study", "the study's figures (or figures: false in the config)")
 
 
 def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_results",

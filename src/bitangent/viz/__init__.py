@@ -1,7 +1,15 @@
-"""Pictures and animations (the `plot` extra). Nothing below this layer imports it."""
+"""Pictures and animations (the `plot` extra). Nothing below this layer imports it.
 
-from .animation import animate, draw_run, frames_figure
-from .plotting import PLANNER_COLORS, compare_figure, plot_result, plot_scenario
+Every module here imports matplotlib; importing any of them without the extra raises
+`MissingExtraError` naming it, because this package's own import checks first.
+"""
+
+from ..errors import require
+
+require("matplotlib", "plot", "drawing")
+
+from .animation import animate, draw_run, frames_figure  # noqa: E402
+from .plotting import PLANNER_COLORS, compare_figure, plot_result, plot_scenario  # noqa: E402
 
 __all__ = ["plot_scenario", "plot_result", "compare_figure", "draw_run", "animate",
            "frames_figure", "PLANNER_COLORS"]

@@ -17,7 +17,7 @@ from matplotlib.animation import PillowWriter
 from matplotlib.patches import Circle
 from shapely import LineString, get_coordinates
 
-from ..errors import MotionError, require
+from ..errors import MotionError
 from .canvas import aspect_of, new_figure
 from .plotting import plot_scenario
 
@@ -163,7 +163,6 @@ def animate(result, path: str, fps: float = 12.0, max_frames: int = 300, width: 
     which is about five times faster than redrawing the whole figure.
     """
     _need_schedule(result, "animate")
-    require("PIL", "plot", "writing a GIF")
     fig, ax = _figure(result.scenario, width)
     fig.set_dpi(dpi)
     artists = _RunArtists(result, ax, labels=True)

@@ -1,16 +1,12 @@
 """Figures of our own: drawn by Agg, never registered with pyplot, no global backend switch.
 
-Importing this module needs the `plot` extra (matplotlib); the error says so.
+Needs the `plot` extra (matplotlib); `bitangent.viz` checks for it before this is imported.
 """
 
 from __future__ import annotations
 
-from ..errors import require
-
-require("matplotlib", "plot", "drawing")
-
-from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
 __all__ = ["new_figure", "axes_or_new", "aspect_of"]
 
