@@ -1,15 +1,12 @@
-"""The run's pictures: a GIF with several frames, a panel of instants (Agg, no display)."""
+"""The run's pictures: a GIF with several frames, a panel of instants (no display needed:
+the library draws on an Agg canvas of its own)."""
 
-import matplotlib
+import pytest
+from PIL import Image
 
-matplotlib.use("Agg")
-
-import pytest  # noqa: E402
-from PIL import Image  # noqa: E402
-
-import bitangent  # noqa: E402
-from bitangent.viz.animation import animate, draw_run, frame_times, frames_figure  # noqa: E402
-from bitangent import simulate  # noqa: E402
+import bitangent
+from bitangent import simulate
+from bitangent.viz.animation import animate, draw_run, frame_times, frames_figure
 
 
 @pytest.fixture(scope="module")
