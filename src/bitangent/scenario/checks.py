@@ -10,7 +10,8 @@ from shapely.validation import explain_validity
 
 from ..errors import ScenarioError
 
-__all__ = ["MAX_MAGNITUDE", "is_number", "point", "ring", "size", "holes_inside", "show"]
+__all__ = ["MAX_MAGNITUDE", "is_number", "point", "sequence", "ring", "size", "holes_inside",
+           "show"]
 
 MAX_MAGNITUDE = 1e12  # beyond this, squared distances lose all precision (or overflow)
 
@@ -40,7 +41,8 @@ def point(value, where: str) -> Point:
     except TypeError:
         pair = None
     if pair is None or len(pair) != 2 or not all(map(is_number, pair)):
-        raise ScenarioError(f"expected a point [x, y] of two numbers, got {value!r:.60}", where)
+        shown = list(value) if isinstance(value, tuple) else value  # as a file spells it
+        raise ScenarioError(f"expected a point [x, y] of two numbers, got {shown!r:.60}", where)
     x, y = (float(v) for v in pair)
     if not (math.isfinite(x) and math.isfinite(y)):
         raise ScenarioError(f"coordinates must be finite, got [{show(x)}, {show(y)}]", where)
@@ -50,10 +52,16 @@ def point(value, where: str) -> Point:
     return (x, y)
 
 
+def sequence(value, where: str, what: str) -> list:
+    """The items of a list-like value (a list, tuple or array; not a string or mapping)."""
+    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
+        raise ScenarioError(f"expected a list of {what}, got {value!r:.60}", where)
+    return list(value)
+
+
 def ring(value, where: str) -> tuple[Point, ...]:
     """A simple polygon ring of non-zero area, counter-clockwise, closing repeat dropped."""
-    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
-        raise ScenarioError(f"expected a list of points, got {value!r:.60}", where)
+    value = sequence(value, where, "points")
     pts = [point(p, f"{where}[{i}]") for i, p in enumerate(value)]
     while len(pts) > 1 and pts[0] == pts[-1]:
         pts.pop()  # a closing repeat of the first point is common and harmless

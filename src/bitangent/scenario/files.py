@@ -19,29 +19,25 @@ def _parse(text: str, source: str, yaml_first: bool):
             return json.loads(text)  # NaN and Infinity parse; validation names the field
         except json.JSONDecodeError as e:
             if source.lower().endswith(".json"):
-                raise ScenarioError(f"{source}: not valid JSON: {e}") from None
+                raise ScenarioError(f"not valid JSON: {e}", source) from None
     import yaml
 
     try:
         return yaml.safe_load(text)
     except yaml.YAMLError as e:
-        raise ScenarioError(f"{source}: not valid YAML or JSON: {e}") from None
+        raise ScenarioError(f"not valid YAML or JSON: {e}", source) from None
 
 
 def loads(text: str, source: str = "<string>") -> Scenario:
     """Parse a scenario from JSON or YAML text."""
     if len(text) > MAX_FILE_BYTES:
-        raise ScenarioError(f"{source}: {len(text)} characters is over the "
-                            f"{MAX_FILE_BYTES}-byte limit")
+        raise ScenarioError(f"{len(text)} characters is over the {MAX_FILE_BYTES}-byte limit",
+                            source)
     data = _parse(text, source, yaml_first=source.lower().endswith((".yaml", ".yml")))
     if not isinstance(data, dict):
-        raise ScenarioError(f"{source}: expected a mapping at the top level, "
-                            f"got {type(data).__name__}")
-    try:
-        return Scenario.from_dict(data, source)
-    except ScenarioError as e:
-        msg = str(e)
-        raise ScenarioError(msg if msg.startswith(source) else f"{source}: {msg}") from None
+        raise ScenarioError(f"expected a mapping at the top level, got {type(data).__name__}",
+                            source)
+    return Scenario.from_dict(data, source)  # a refused value is located in `source`
 
 
 def load(path: str | os.PathLike) -> Scenario:
@@ -50,15 +46,11 @@ def load(path: str | os.PathLike) -> Scenario:
     try:
         size = os.path.getsize(path)
         if size > MAX_FILE_BYTES:
-            raise ScenarioError(f"{path}: {size} bytes is over the {MAX_FILE_BYTES}-byte limit")
+            raise ScenarioError(f"{size} bytes is over the {MAX_FILE_BYTES}-byte limit", path)
         with open(path, encoding="utf-8") as f:
             text = f.read()
     except OSError as e:
-        raise ScenarioError(f"{path}: cannot read the file ({e.strerror or e})") from None
+        raise ScenarioError(f"cannot read the file ({e.strerror or e})", path) from None
     except UnicodeDecodeError:
-        raise ScenarioError(f"{path}: not a text file (UTF-8 expected)") from None
-    try:
-        return loads(text, path)
-    except ScenarioError as e:
-        msg = str(e)
-        raise ScenarioError(msg if msg.startswith(path) else f"{path}: {msg}") from None
+        raise ScenarioError("not a text file (UTF-8 expected)", path) from None
+    return loads(text, path)

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field, replace
 
 from ..errors import ScenarioError
 from ..geometry import REL_EPS
-from .checks import holes_inside, point, ring, size
+from .checks import holes_inside, point, ring, sequence, show, size
 from .moving import MovingObstacle
 from .schema import structure_errors
 
@@ -128,7 +128,8 @@ class Obstacle:
         name = str(self.id)
         own = f"obstacle {name!r}"
         shell = ring(self.polygon, f"{own}.polygon")
-        holes = tuple(ring(h, f"{own}.holes[{k}]") for k, h in enumerate(self.holes))
+        holes = tuple(ring(h, f"{own}.holes[{k}]")
+                      for k, h in enumerate(sequence(self.holes, f"{own}.holes", "rings")))
         if holes:
             holes_inside(shell, holes, f"{own}.holes")
         set_ = object.__setattr__
@@ -162,13 +163,15 @@ class Scenario:
                 raise ScenarioError(f"expected a {kind.__name__}, got "
                                     f"{type(getattr(self, key)).__name__}", key)
         for key, kind in (("obstacles", Obstacle), ("moving", MovingObstacle)):
-            items = tuple(getattr(self, key))
+            items = tuple(sequence(getattr(self, key), key, f"{kind.__name__} values"))
             for i, item in enumerate(items):
                 if not isinstance(item, kind):
                     raise ScenarioError(f"expected a {kind.__name__}, got "
                                         f"{type(item).__name__}", f"{key}[{i}]")
             _unique_ids(items, key)
             object.__setattr__(self, key, items)
+        for i, m in enumerate(self.moving):
+            _one_step(m, self.robot.dt, f"moving[{i}] (id {m.id!r})")
         n = sum(o.n_vertices for o in self.obstacles) + sum(
             len(m.times) + len(m.footprint or ()) for m in self.moving)
         if n > MAX_VERTICES:
@@ -211,6 +214,15 @@ def _unique_ids(items, key: str) -> None:
         seen.add(item.id)
 
 
+def _one_step(m: MovingObstacle, dt: float, where: str) -> None:
+    """The 'velocity' and 'observed' forms are two samples one robot step apart (that is
+    what a file's `velocity` and `observed` mean), so that to_dict writes this motion."""
+    k = 1 if m.form == "velocity" else 0
+    if m.form != "track" and m.times[1] - m.times[0] != dt:
+        raise ScenarioError(f"form {m.form!r} takes samples one step (robot.dt = {show(dt)}) "
+                            f"apart, got times {list(m.times)}", f"{where}.times[{k}]")
+
+
 def _too_many(n: int) -> str:
     return (f"{n} vertices and samples exceed the limit of {MAX_VERTICES}; "
             f"simplify the map first")
@@ -219,8 +231,11 @@ def _too_many(n: int) -> str:
 def _count_vertices(data) -> int:
     """Points in all polygons and tracks; tolerant of a malformed document (counted first,
     so that a huge file is refused before any slower check)."""
-    def count(value) -> int:
-        return len(value) if isinstance(value, list) else 0
+    def count(value) -> int:  # as the values count: a ring's closing repeats dropped
+        n = len(value) if isinstance(value, list) else 0
+        while n > 1 and value[0] == value[n - 1]:
+            n -= 1
+        return n
 
     def items(key):
         value = data.get(key) if isinstance(data, dict) else None
@@ -231,7 +246,8 @@ def _count_vertices(data) -> int:
         holes = o.get("holes")
         n += count(o.get("polygon")) + sum(map(count, holes if isinstance(holes, list) else []))
     for m in items("moving"):
-        n += count(m.get("polygon")) + count(m.get("track"))
+        n += count(m.get("polygon")) + (len(m["track"]) if isinstance(m.get("track"), list)
+                                        else 2)
     return n
 
 

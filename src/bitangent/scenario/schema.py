@@ -4,17 +4,17 @@ from __future__ import annotations
 
 __all__ = ["SCENARIO_SCHEMA", "structure_errors"]
 
-_POINT = {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
-# Polygon and track points are checked one by one in validation.py, which names the point:
-# a JSON Schema pass over a million points would take seconds.
-_RING = {"type": "array", "minItems": 3}
+# The document's structure only: which keys, and which are lists or mappings. Values (points,
+# numbers, rings, times) are checked by the constructors the document is mapped onto, so that
+# a value built in code is refused with the same words; the mapper adds where it stood.
+_ANY: dict = {}
+_LIST = {"type": "array"}
 _ID = {"type": ["string", "integer"]}
 _NOTE = {"type": "string"}
 
 _STATIC = {
     "type": "object",
-    "properties": {"id": _ID, "polygon": _RING, "holes": {"type": "array", "items": _RING},
-                   "comment": _NOTE},
+    "properties": {"id": _ID, "polygon": _ANY, "holes": _ANY, "comment": _NOTE},
     "required": ["polygon"],
     "additionalProperties": False,
 }
@@ -23,12 +23,12 @@ _MOVING = {
     "type": "object",
     "properties": {
         "id": _ID,
-        "radius": {"type": "number"},
-        "polygon": _RING,
-        "observed": {"type": "array", "items": _POINT, "minItems": 2, "maxItems": 2},
-        "start": _POINT,
-        "velocity": _POINT,
-        "track": {"type": "array", "minItems": 2},
+        "radius": _ANY,
+        "polygon": _ANY,
+        "observed": {"type": "array", "minItems": 2, "maxItems": 2},
+        "start": _ANY,
+        "velocity": _ANY,
+        "track": _LIST,
         "comment": _NOTE,
     },
     "oneOf": [{"required": ["observed"]}, {"required": ["start", "velocity"]},
@@ -44,16 +44,15 @@ SCENARIO_SCHEMA = {
         "comment": _NOTE,
         "workspace": {
             "type": "object",
-            "properties": {"min": _POINT, "max": _POINT, "comment": _NOTE},
+            "properties": {"min": _ANY, "max": _ANY, "comment": _NOTE},
             "required": ["min", "max"],
             "additionalProperties": False,
         },
         "robot": {
             "type": "object",
             "properties": {
-                "start": _POINT, "goal": _POINT, "radius": {"type": "number"},
-                "speed": {"type": "number"}, "dt": {"type": "number"},
-                "margin": {"type": "number"}, "static_margin": {"type": "number"},
+                "start": _ANY, "goal": _ANY, "radius": _ANY, "speed": _ANY, "dt": _ANY,
+                "margin": _ANY, "static_margin": _ANY,
                 "comment": _NOTE,
             },
             "required": ["start", "goal"],
@@ -85,10 +84,9 @@ def _describe(error) -> str:
         return f"a moving obstacle needs exactly {_FORMS}"
     if error.validator == "required":
         return error.message.replace("is a required property", "is missing")
-    if error.validator in ("minItems", "maxItems") and error.schema is not _POINT:
-        return f"needs at least {error.validator_value} points, got {len(error.instance)}"
     if error.validator in ("minItems", "maxItems"):
-        return f"needs {error.validator_value} numbers, got {len(error.instance)}"
+        most = "at least" if error.validator == "minItems" else "at most"
+        return f"needs {most} {error.validator_value} points, got {len(error.instance)}"
     if error.validator == "type":
         return f"expected {error.validator_value}, got {error.instance!r:.60}"
     return error.message
