@@ -2,9 +2,9 @@
 
     python benchmarks/peer_smoke.py --sizes 2 16 64 --seeds 0 1 2 --ompl-time 0.5
 
-Prints one line per (scene, peer): prepare/query seconds, path length, whether
-``validity.path_is_valid`` accepts the path, and for the exact peers the
-relative difference to the best exact length of that scene.  Exits non-zero if
+Prints one line per (scene, peer): prepare/query seconds, path length, whether the
+collision oracle (``bitangent.testing.path_violations``) accepts the path, and for the exact
+peers the relative difference to the best exact length of that scene.  Exits non-zero if
 the exact peers disagree by more than ``--rtol`` or return an invalid path.
 """
 
@@ -18,8 +18,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from peers import EXACT_PEERS, PEER_MODULES, available_peers, peer_import_error, run_peer  # noqa: E402
-from scenes import random_scene  # noqa: E402
-from validity import path_violations  # noqa: E402
+
+from bitangent.testing import benchmark_scene, path_violations  # noqa: E402
 
 
 def parse_args(argv=None):
@@ -52,7 +52,7 @@ def fastest_of(repeats, name, *scene, **kw):
 
 
 def run_scene(n, seed, names, ompl_time, rtol, repeats):
-    box, holes, start, goal = random_scene(n, seed)
+    box, holes, start, goal = benchmark_scene(n, seed)
     results = [fastest_of(repeats, name, box, holes, start, goal, time_limit=ompl_time, seed=seed) for name in names]
     exact = [r.length for r in results if r.name in EXACT_PEERS and r.error is None]
     best = min(exact, default=math.inf)

@@ -39,10 +39,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 
-try:  # imported as part of a package (benchmarks.peers) or as a plain script module
-    from .validity import eroded_obstacle_union, polyline_length
-except ImportError:
-    from validity import eroded_obstacle_union, polyline_length
+from bitangent.testing import obstacle_core, polyline_length
 
 PEER_MODULES = {
     "extremitypathfinder": "extremitypathfinder",
@@ -166,7 +163,8 @@ def run_pyvisgraph(box, holes, start, goal, **_) -> PeerResult:
 
     pyvisgraph has no workspace boundary: it plans in the plane minus the holes.
     That gives the same optimum only while every obstacle lies strictly inside
-    the box (true for ``scenes.random_scene``); ``info['left_box']`` flags it.
+    the box (true for ``bitangent.testing.benchmark_scene``); ``info['left_box']``
+    flags it.
     It also hard-codes a sweep ray to x = 10000, so coordinates must stay below.
     """
     name = "pyvisgraph"
@@ -251,9 +249,10 @@ def run_visilibity(box, holes, start, goal, epsilon=None, **_) -> PeerResult:
 def _ompl_planner(box, holes, start, goal, planner_name, time_limit, seed):
     """Build an OMPL problem whose collision model is the exact obstacle union.
 
-    States are valid outside the (tol-eroded) obstacles; a motion is valid if the
-    whole straight segment misses them, tested by shapely instead of OMPL's
-    default discretised checker, so no returned edge can cut a corner.
+    States are valid outside the obstacles eroded by tol (the oracle's
+    ``obstacle_core``, so OMPL and the oracle agree on what is inside); a motion
+    is valid if the whole straight segment misses them, tested by shapely instead
+    of OMPL's default discretised checker, so no returned edge can cut a corner.
     """
     from ompl import base as ob, geometric as og, util as ou
     from shapely.geometry import LineString, Point
@@ -265,7 +264,7 @@ def _ompl_planner(box, holes, start, goal, planner_name, time_limit, seed):
         ou.RNG.setSeed(int(seed) or 1)
         _warmed_up.add("ompl_seeded")
     xmin, ymin, xmax, ymax = map(float, box)
-    obstacles = eroded_obstacle_union(holes, 1e-9 * math.hypot(xmax - xmin, ymax - ymin))
+    obstacles = obstacle_core(holes, 1e-9 * math.hypot(xmax - xmin, ymax - ymin))
 
     class SegmentValidator(ob.MotionValidator):
         calls = 0  # OMPL's own counters stay 0 for a Python override, so count here

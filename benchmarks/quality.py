@@ -3,10 +3,10 @@
     python benchmarks/quality.py --scenes 100
 
 Two families: the paper-like study scenes (800 x 600 px, 2-4 obstacles, robot radius 10,
-bitangent.study.scenes) and the benchmark scenes (N random convex and non-convex polygons, point
-robot, benchmarks/scenes.py). Prints, per family and planner, the success rate, the median
-and worst length ratio to the exact optimum, the share of exactly optimal paths and the
-median planning time (CPU, preparation included).
+bitangent.study.scenes) and the benchmark scenes (N random convex and non-convex polygons,
+point robot, bitangent.testing.benchmark_scene). Prints, per family and planner, the success
+rate, the median and worst length ratio to the exact optimum, the share of exactly optimal
+paths and the median planning time (CPU, preparation included).
 """
 
 from __future__ import annotations
@@ -18,17 +18,17 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from scenes import random_scene  # noqa: E402
 from static import scenario_of  # noqa: E402
 
 import bitangent  # noqa: E402
 from bitangent.study.scenes import study_scenes  # noqa: E402
+from bitangent.testing import benchmark_scene  # noqa: E402
 
 
 def families(n_scenes: int, seed: int):
     rng_sizes = [2, 4, 8, 16, 32]
     study = [s.scenario(2 + 2 * (i % 2), 0) for i, s in enumerate(study_scenes(seed, n_scenes))]
-    bench = [scenario_of(*random_scene(rng_sizes[i % len(rng_sizes)], seed + i))
+    bench = [scenario_of(*benchmark_scene(rng_sizes[i % len(rng_sizes)], seed + i))
              for i in range(n_scenes)]
     return {"paper-like (2-4 obstacles, r=10)": study, "random polygons (N=2..32, r=0)": bench}
 

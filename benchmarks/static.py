@@ -3,11 +3,11 @@
     python benchmarks/static.py                      # N = 2 .. 512, every peer installed
     python benchmarks/static.py --n 16 64 --repeats 3 --out results/bench
 
-For each N and seed it builds one scene (benchmarks/scenes.py), runs every planner on it,
-times preparation and one query separately (medians over repetitions), checks each path
-with an independent shapely test, and compares its length with the exact optimum. It
-prints a table with the ratios ours/peer, writes a CSV and a log-log plot of one-shot time
-against N with each planner's fitted growth exponent.
+For each N and seed it builds one scene (bitangent.testing.benchmark_scene), runs every
+planner on it, times preparation and one query separately (medians over repetitions), checks
+each path with the independent collision oracle (bitangent.testing), and compares its
+length with the exact optimum. It prints a table with the ratios ours/peer, writes a CSV and
+a log-log plot of one-shot time against N with each planner's fitted growth exponent.
 """
 
 from __future__ import annotations
@@ -24,22 +24,19 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 from peers import EXACT_PEERS, available_peers, peer_import_error, run_peer  # noqa: E402
-from scenes import random_scene  # noqa: E402
-from validity import path_is_valid  # noqa: E402
 
 import bitangent  # noqa: E402
+from bitangent.testing import (benchmark_scene, make_scenario, path_violations,  # noqa: E402
+                               polyline_length)
 
 OURS = ("visibility", "pst", "vct")
 DEFAULT_N = (2, 4, 8, 16, 32, 64, 128, 256, 512)
 
 
 def scenario_of(box, holes, start, goal) -> bitangent.Scenario:
-    return bitangent.Scenario.from_dict({
-        "workspace": {"min": list(box[:2]), "max": list(box[2:])},
-        "robot": {"start": list(start), "goal": list(goal), "radius": 0.0},
-        "obstacles": [{"id": f"h{i}", "polygon": [list(map(float, p)) for p in h]}
-                      for i, h in enumerate(holes)],
-    })
+    """A benchmark scene as a point robot's Scenario."""
+    return make_scenario([{"id": f"h{i}", "polygon": h} for i, h in enumerate(holes)],
+                         start, goal, lo=box[:2], hi=box[2:])
 
 
 def run_ours(name, scenario, repeats):
@@ -63,12 +60,8 @@ def run_peer_median(name, scene, repeats, ompl_time):
             ok[0].path, ok[0].error)
 
 
-def length(path) -> float:
-    return sum(math.dist(a, b) for a, b in zip(path, path[1:])) if path else math.inf
-
-
 def bench_scene(n, seed, peers, args):
-    scene = random_scene(n, seed)
+    scene = benchmark_scene(n, seed)
     scenario = scenario_of(*scene)
     rows = []
     for name in OURS:
@@ -80,12 +73,13 @@ def bench_scene(n, seed, peers, args):
                                                    args.ompl_time)
         rows.append(dict(planner=name, ours=False, prepare_s=prep, query_s=query, path=path,
                          error=error))
-    optimum = next(length(r["path"]) for r in rows if r["planner"] == "visibility")
-    exact_peer = [length(r["path"]) for r in rows if r["planner"] in EXACT_PEERS and r["path"]]
+    optimum = next(polyline_length(r["path"]) for r in rows if r["planner"] == "visibility")
+    exact_peer = [polyline_length(r["path"]) for r in rows
+                  if r["planner"] in EXACT_PEERS and r["path"]]
     for r in rows:
         r.update(n=n, seed=seed, vertices=sum(len(h) for h in scene[1]),
-                 total_s=r["prepare_s"] + r["query_s"], length=length(r["path"]),
-                 valid=bool(r["path"]) and path_is_valid(r["path"], scene[0], scene[1]))
+                 total_s=r["prepare_s"] + r["query_s"], length=polyline_length(r["path"]),
+                 valid=bool(r["path"]) and not path_violations(r["path"], scene[0], scene[1]))
         r["ratio_to_optimum"] = r["length"] / optimum
         r["exact_agrees"] = all(abs(x / optimum - 1) <= 1e-9 for x in exact_peer)
     return rows

@@ -14,8 +14,7 @@ import bitangent
 from bitangent.geometry.primitives import (angular_tangents, path_length, perpendicular_tangents,
                                 point_in_convex, segment_enters_convex, signed_distance)
 from bitangent.geometry.hull import chan_hull
-
-from conftest import make_scenario, rect
+from bitangent.testing import make_scenario, rect
 
 SQUARE = [(4.0, -1.0), (6.0, -1.0), (6.0, 1.0), (4.0, 1.0)]
 COUNTER = [(2.0, -1.0), (8.0, -1.0), (8.0, 1.5), (2.0, 1.0)]  # the §4.5 counterexample

@@ -9,8 +9,7 @@ import pytest
 
 import bitangent
 from bitangent import PlannerError, Status
-
-from conftest import assert_collision_free, make_scenario, random_disjoint_scene, rect
+from bitangent.testing import assert_collision_free, make_scenario, random_disjoint_scene, rect
 
 REL = 1e-9
 

@@ -12,8 +12,7 @@ from shapely.geometry import LineString, Point, Polygon
 import bitangent
 from bitangent import PlannerError, Status
 from bitangent.geometry.circle import min_enclosing_circle
-
-from conftest import assert_collision_free, make_scenario, random_disjoint_scene, rect
+from bitangent.testing import assert_collision_free, make_scenario, random_disjoint_scene, rect
 
 
 def around_disc(d: float, radius: float) -> float:

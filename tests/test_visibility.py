@@ -11,9 +11,10 @@ import pytest
 import bitangent
 from bitangent import Status
 from bitangent.models import free_space
+from bitangent.testing import (assert_collision_free, brute_force_length, make_scenario,
+                               point_free_space, random_mixed_scene, rect)
 
-from conftest import (PLANNER_NAMES, assert_collision_free, brute_force_length, make_scenario,
-                      point_free_space, random_mixed_scene, rect)
+from conftest import PLANNER_NAMES
 
 REL = 1e-9
 
