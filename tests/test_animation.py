@@ -50,3 +50,25 @@ def test_a_failed_plan_has_nothing_to_draw(tmp_path):
         "obstacles": [{"polygon": [[4, 4], [6, 4], [6, 6], [4, 6]]}]})
     with pytest.raises(ValueError, match="no schedule"):
         animate(simulate(s), str(tmp_path / "x.gif"))
+
+
+def test_a_polygon_mover_is_drawn_inside_the_disc_it_is_checked_as():
+    import numpy as np
+    from matplotlib.patches import Circle, Polygon
+
+    s = bitangent.Scenario.from_dict({
+        "workspace": {"min": [-2, -6], "max": [12, 6]},
+        "robot": {"start": [0, 0], "goal": [10, 0], "radius": 0.5, "speed": 1.0, "dt": 0.5},
+        "moving": [{"id": "cart", "polygon": [[0, 0], [1.6, 0], [1.6, 0.8], [0, 0.8]],
+                    "start": [8, -5], "velocity": [0, 0.5]},
+                   {"id": "p", "radius": 0.3, "start": [2, 5], "velocity": [0, -0.5]}]})
+    ax = draw_run(simulate(s, policy="delay"), 2.0)  # step 4: the cart's point at (8, -3)
+    discs = {round(p.radius, 9): p for p in ax.patches if isinstance(p, Circle)}
+    cart = discs[round(float(np.hypot(0.8, 0.4)), 9)]  # the enclosing disc, dashed
+    assert cart.center == pytest.approx((8.8, -2.6)) and not cart.fill
+    assert cart.get_linestyle() == "--"
+    assert discs[0.3].fill  # a disc mover is drawn as its disc
+    footprints = [p.get_xy()[:4] for p in ax.patches if isinstance(p, Polygon)
+                  and p.get_fill() and np.isclose(p.get_xy()[:, 0].min(), 8)]
+    assert len(footprints) == 1
+    assert np.allclose(footprints[0], [[8, -3], [9.6, -3], [9.6, -2.2], [8, -2.2]])

@@ -1,7 +1,12 @@
 """The command line, thin over the API.
 
-Exit codes: 0 a path was found, 1 planning failed (no path, invalid start or goal),
-2 the input was malformed (the message names what and where), 3 an internal error.
+Exit codes: 0 a path was found (and, for `simulate`, the run arrived without collision),
+1 planning failed (no path, invalid start or goal, or a budget ran out before any path; the
+printed reason says why) or the run did not arrive safely, 2 the input was malformed (the
+message names what and where), 3 an internal error, 4 a path was found but a PST/VCT search
+budget ran out first (status `budget_exhausted`): the path is collision-free, but may not be
+the tree's best. 4 rather than 0 so that a script checking for success does not take a
+possibly longer path for the tree's answer unawares; rather than 1 because the path is usable.
 """
 
 from __future__ import annotations
@@ -14,13 +19,17 @@ import sys
 from .. import __version__, plan
 from ..errors import BitangentError, MotionError
 from ..motion import POLICIES, POLICY_HELP
-from ..planners import PLANNERS
+from ..planners import PLANNERS, Status, budget_help
 from ..run import simulate
 from ..scenario import load
 
 __all__ = ["main"]
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_BUDGET = 0, 1, 2, 3, 4
+EXIT_HELP = ("Exit codes: 0 a path was found (simulate: and the run arrived safely); "
+             "1 planning failed, with its reason, or the run did not arrive safely; "
+             "2 malformed input; 3 an internal error; 4 a path was found but a search budget "
+             "ran out first (it may not be the tree's best).")
 
 
 def _planner_options(pairs: list[str]) -> dict:
@@ -38,11 +47,21 @@ def _planner_options(pairs: list[str]) -> dict:
 
 
 def _summary(result) -> str:
+    reason = result.info.get("reason")
     if not result.path:
-        return f"{result.planner}: {result.status.value} ({result.cpu_seconds * 1e3:.2f} ms)"
-    return (f"{result.planner}: {result.status.value}, length {result.length:.4f}, "
+        head = f"{result.planner}: {result.status.value} ({result.cpu_seconds * 1e3:.2f} ms)"
+        return f"{head}: {reason}" if reason else head
+    line = (f"{result.planner}: {result.status.value}, length {result.length:.4f}, "
             f"{len(result.path)} waypoints, {result.nodes_expanded} nodes, "
             f"{result.cpu_seconds * 1e3:.2f} ms")
+    return f"{line}\nwarning: {reason}" if reason else line
+
+
+def _exit_code(plan_result, ok: bool = True) -> int:
+    """0 solved, 4 a path found before a budget ran out, 1 no path (or the run failed)."""
+    if not plan_result.path or not ok:
+        return EXIT_FAILED
+    return EXIT_BUDGET if plan_result.status is Status.BUDGET_EXHAUSTED else EXIT_OK
 
 
 def _viz():
@@ -67,7 +86,7 @@ def cmd_plan(args) -> int:
         viz.compare_figure(scenario, [result], args.plot, tree=args.tree)
         if not args.json:
             print(f"picture: {args.plot}")
-    return EXIT_OK if result.path else EXIT_FAILED
+    return _exit_code(result)
 
 
 def cmd_simulate(args) -> int:
@@ -86,7 +105,7 @@ def cmd_simulate(args) -> int:
         print(result.summary())
         for picture in pictures:
             print(f"picture: {picture}")
-    return EXIT_OK if result.ok else EXIT_FAILED
+    return _exit_code(result.plan, result.ok)
 
 
 def cmd_demo(args) -> int:
@@ -103,13 +122,16 @@ def cmd_experiment(args) -> int:
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="bitangent", description="Tangent-based path planning among polygon obstacles.")
+        prog="bitangent", description="Tangent-based path planning among polygon obstacles.",
+        epilog=EXIT_HELP)
     parser.add_argument("--version", action="version", version=f"bitangent {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
 
     def with_scenario(name, help_text, func):
         """A subcommand on a scenario file, with the planner choice, options and --json."""
-        p = sub.add_parser(name, help=help_text)
+        p = sub.add_parser(name, help=help_text, epilog=f"PST and VCT search budgets "
+                           f"(-o KEY=VALUE): {budget_help()}; a path found before one ran "
+                           f"out is returned as budget_exhausted. {EXIT_HELP}")
         p.add_argument("scenario", help="scenario file (.json, .yaml)")
         p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
         p.add_argument("--json", action="store_true", help="print one JSON object on stdout")

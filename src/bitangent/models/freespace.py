@@ -37,17 +37,25 @@ def inflated_obstacle(obstacle, clearance: float):
 
 class FreeSpace:
     """The free region as rings per connected component (free space on the left of every
-    edge), its box, and the tolerance used on it. The shapely region is made on demand."""
+    edge), its box, and the tolerance used on it. The shapely region is made on demand;
+    `shapes` are the inflated obstacles it was cut from, one per obstacle (for diagnosis)."""
 
-    def __init__(self, components: list[list[np.ndarray]], box, eps: float, region=None):
+    def __init__(self, components: list[list[np.ndarray]], box, eps: float, region=None,
+                 shapes=()):
         self.component_rings, self.box, self.eps = components, box, eps
         self._region = region
+        self.shapes = shapes
+
+    @property
+    def parts(self) -> list:
+        """Each connected component as a shapely Polygon, in the order of the rings."""
+        return [Polygon(rings[0], rings[1:]) for rings in self.component_rings]
 
     @property
     def region(self):
         """The closed free region as a shapely (Multi)Polygon."""
         if self._region is None:
-            polys = [Polygon(rings[0], rings[1:]) for rings in self.component_rings]
+            polys = self.parts
             self._region = polys[0] if len(polys) == 1 else MultiPolygon(polys)
         return self._region
 
@@ -112,10 +120,10 @@ def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
     if _disjoint_inside(shapes, inner):  # the common case: holes in a box, no overlay needed
         x0, y0, x1, y1 = bounds
         outer = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], dtype=float)
-        return FreeSpace([[outer] + _hole_rings(shapes, eps)], bounds, eps)
+        return FreeSpace([[outer] + _hole_rings(shapes, eps)], bounds, eps, shapes=shapes)
     region = inner.difference(shapely.union_all(shapes))
     parts = [c for c in getattr(region, "geoms", [region]) if not c.is_empty]
-    return FreeSpace([rings_of(c, eps) for c in parts], bounds, eps, region)
+    return FreeSpace([rings_of(c, eps) for c in parts], bounds, eps, region, shapes=shapes)
 
 
 def _drop_repeats(ring: np.ndarray, eps: float) -> np.ndarray:

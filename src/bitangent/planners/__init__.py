@@ -10,11 +10,11 @@ from __future__ import annotations
 
 from ..errors import PlannerError
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
-from .tree_planners import PSTPlanner, VCTPlanner
+from .tree_planners import PSTPlanner, VCTPlanner, budget_help
 from .visibility import VisibilityPlanner
 
 __all__ = ["PLANNERS", "get_planner", "Planner", "PlanResult", "PreparedMap", "Status",
-           "Capabilities", "PSTPlanner", "VCTPlanner", "VisibilityPlanner"]
+           "Capabilities", "PSTPlanner", "VCTPlanner", "VisibilityPlanner", "budget_help"]
 
 PLANNERS: dict[str, type[Planner]] = {
     p.name: p for p in (PSTPlanner, VCTPlanner, VisibilityPlanner)

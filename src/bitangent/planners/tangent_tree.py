@@ -177,9 +177,9 @@ class TangentMap:
     def is_free(self, p: Point, q: Point) -> bool:
         return not self.blockers(p, q)
 
-    def inside_any(self, v: Point) -> bool:
-        """v strictly inside some polygon (touching a boundary is allowed)."""
-        return any(point_in_convex(v, self.polygon(i), self.eps) for i in self._broad(v, v))
+    def containing(self, v: Point) -> list[int]:
+        """Every polygon v lies strictly inside (touching a boundary is allowed)."""
+        return [i for i in self._broad(v, v) if point_in_convex(v, self.polygon(i), self.eps)]
 
     def in_box(self, v: Point) -> bool:
         e = self.eps

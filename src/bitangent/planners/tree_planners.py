@@ -11,13 +11,14 @@ import numpy as np
 
 from ..errors import PlannerError
 from ..geometry import Circle, chan_hull, path_length
-from ..models import prepare_obstacle, regular_ngon
+from ..models import as_shapes, free_parts, part_of, prepare_obstacle, regular_ngon, separation
 from ..scenario import Scenario
+from . import reasons
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
 from .tangent_tree import TangentMap
 from .tree_search import search_tree, shortcut
 
-__all__ = ["PSTPlanner", "VCTPlanner"]
+__all__ = ["PSTPlanner", "VCTPlanner", "budget_help"]
 
 _TREE_DEFAULTS = {
     "tangent_rule": "angular",   # or "paper_perpendicular" (§4.5)
@@ -31,6 +32,16 @@ _TREE_DEFAULTS = {
     "max_depth": None,           # default: total vertices + 2
     "time_limit_s": 2.0,
 }
+
+
+def budget_help() -> str:
+    """PST's and VCT's search budgets and their defaults, in words (for --help)."""
+    d = _TREE_DEFAULTS
+    return (f"max_nodes={d['max_nodes']} nodes expanded, max_depth=the model's vertices + 2 "
+            f"tree levels, time_limit_s={d['time_limit_s']:g} seconds of tree search (wall "
+            f"clock)")
+
+
 _CHOICES = {
     "tangent_rule": ("angular", "paper_perpendicular"),
     "order": ("first_hit", "paper_center"),
@@ -40,18 +51,23 @@ _CHOICES = {
 
 
 class TreeMap(PreparedMap):
-    def __init__(self, tmap: TangentMap, options: dict):
-        self.tmap, self.opt = tmap, options
+    def __init__(self, tmap: TangentMap, options: dict, model: reasons.Model):
+        self.tmap, self.opt, self.model = tmap, options, model
 
-    def _invalid(self, p) -> bool:
-        return not self.tmap.in_box(p) or self.tmap.inside_any(p)
+    def _why_invalid(self, which: str, p) -> dict | None:
+        """None if p is a valid start or goal, else the reason it is not."""
+        if not self.tmap.in_box(p):
+            return reasons.outside_workspace(self.model, which, p)
+        inside = self.tmap.containing(p)
+        return reasons.inside_obstacles(self.model, which, p, inside) if inside else None
 
     def _query(self, start, goal) -> PlanResult:
         name = self.planner_name
-        if self._invalid(start):
-            return PlanResult(Status.INVALID_START, name)
-        if self._invalid(goal):
-            return PlanResult(Status.INVALID_GOAL, name)
+        for which, p, status in (("start", start, Status.INVALID_START),
+                                 ("goal", goal, Status.INVALID_GOAL)):
+            why = self._why_invalid(which, p)
+            if why:
+                return PlanResult(status, name, info=why)
         self.tmap.repairs = 0
         found = search_tree(self.tmap, start, goal, self.opt)
         path = found.path
@@ -64,10 +80,26 @@ class TreeMap(PreparedMap):
                 raise RuntimeError(f"{name} produced a blocked segment {a} -> {b}")
         if found.exhausted:
             status = Status.BUDGET_EXHAUSTED
+            info |= reasons.budget_ran_out(self.model, found.budgets, bool(path))
+        elif path:
+            status = Status.SOLVED
         else:
-            status = Status.SOLVED if path else Status.NO_PATH
+            status = Status.NO_PATH
+            info |= self._why_no_path(start, goal)
         return PlanResult(status, name, tuple(path), nodes_expanded=found.nodes_expanded,
                           tree=tuple(found.edges), info=info)
+
+    def _why_no_path(self, start, goal) -> dict:
+        """The model's free space cut in two, or the tree's own incompleteness."""
+        tmap, tol = self.tmap, self.model.scenario.tolerance
+        shapes = as_shapes([tmap.polygon(i) for i in range(tmap.n)])
+        parts = free_parts(tmap.box, shapes)
+        where = [part_of(parts, p, max(tmap.eps, tol)) for p in (start, goal)]
+        if None in where or where[0] == where[1]:
+            return reasons.tree_incomplete(self.model, self.opt)
+        return reasons.separated(self.model, separation(self.model.scenario,
+                                                        self.model.clearance, shapes, parts,
+                                                        *where))
 
 
 def _length(path) -> float | None:
@@ -128,7 +160,7 @@ class _TreePlanner(Planner):
         circles, boxes = self._rough(scenario, clearance)
         tmap = TangentMap(circles, shape_of, centre_of, box, self.options,
                           eps=scenario.tolerance, n_vertices=n_vertices, boxes=boxes)
-        return TreeMap(tmap, self.options)
+        return TreeMap(tmap, self.options, reasons.Model(self.name, scenario, clearance))
 
 
 class PSTPlanner(_TreePlanner):

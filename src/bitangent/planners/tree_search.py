@@ -24,28 +24,61 @@ class SearchOutcome:
     exhausted: bool = False           # a budget stopped the search early
     nodes_expanded: int = 0
     edges: list[tuple[Point, Point]] = field(default_factory=list)  # the explored tree
+    budgets: list[dict] = field(default_factory=list)  # each budget that ran out, and how
 
 
 class _Budget:
-    def __init__(self, max_nodes: int, time_limit: float):
-        self.max_nodes, self.deadline = max_nodes, time.perf_counter() + time_limit
-        self.nodes, self.over = 0, False
+    """The node and time budgets of one search, and the branches the depth budget cut."""
+
+    def __init__(self, max_nodes: int, time_limit: float, max_depth: int):
+        self.max_nodes, self.time_limit, self.max_depth = max_nodes, time_limit, max_depth
+        self.started = time.perf_counter()
+        self.nodes, self.depth_cuts = 0, 0
+        self.ran_out: str | None = None  # "nodes" or "time", once one is used up
+        self.elapsed = 0.0
 
     def spent(self) -> bool:
         """Count one expansion; True (and from then on) once a budget is used up."""
+        if self.ran_out:
+            return True
         self.nodes += 1
-        if self.nodes > self.max_nodes or (self.nodes % 64 == 0
-                                           and time.perf_counter() > self.deadline):
-            self.over = True
-        return self.over
+        if self.nodes > self.max_nodes:
+            self.ran_out = "nodes"
+        elif self.nodes % 64 == 0:
+            elapsed = time.perf_counter() - self.started
+            if elapsed > self.time_limit:
+                self.ran_out, self.elapsed = "time", elapsed
+        return self.ran_out is not None
+
+    def cut(self) -> None:
+        """A branch reached the depth budget and was not expanded."""
+        self.depth_cuts += 1
+
+    def report(self, expanded: int, default_depth: bool) -> list[dict]:
+        """Each budget that ran out: its option, its limit, and the count that reached it."""
+        out = []
+        if self.ran_out == "nodes":
+            out.append({"budget": "nodes", "option": "max_nodes", "limit": self.max_nodes,
+                        "count": expanded})
+        if self.ran_out == "time":
+            out.append({"budget": "time", "option": "time_limit_s", "limit": self.time_limit,
+                        "count": round(self.elapsed, 6), "nodes": expanded})
+        if self.depth_cuts:
+            out.append({"budget": "depth", "option": "max_depth", "limit": self.max_depth,
+                        "count": self.depth_cuts, "default": default_depth})
+        return out
 
 
 def search_tree(tmap, start: Point, goal: Point, opt: dict) -> SearchOutcome:
-    budget = _Budget(opt["max_nodes"], opt["time_limit_s"])
     max_depth = opt["max_depth"] or tmap.n_vertices + 2
+    budget = _Budget(opt["max_nodes"], opt["time_limit_s"], max_depth)
     if opt["search"] == "exhaustive":
-        return _exhaustive(tmap, start, goal, budget, max_depth)
-    return _best_first(tmap, start, goal, budget, max_depth, opt["closed_set"])
+        out = _exhaustive(tmap, start, goal, budget, max_depth)
+    else:
+        out = _best_first(tmap, start, goal, budget, max_depth, opt["closed_set"])
+    out.budgets = budget.report(out.nodes_expanded, default_depth=not opt["max_depth"])
+    out.exhausted = bool(out.budgets)
+    return out
 
 
 def _path(parents: list, k: int) -> list[Point]:
@@ -72,12 +105,11 @@ def _best_first(tmap, start, goal, budget, max_depth, closed_set) -> SearchOutco
         if closed_set and point in closed:
             continue
         if budget.spent():
-            out.exhausted = True
             break
         closed.add(point)
         out.nodes_expanded += 1
         if depth[k] >= max_depth:
-            out.exhausted = True  # the depth budget cut this branch
+            budget.cut()
             continue
         on_branch = None if closed_set else set(_path(nodes, k))
         for child in tmap.children(point, goal):
@@ -108,10 +140,9 @@ def _exhaustive(tmap, start, goal, budget, max_depth) -> SearchOutcome:
                 best[:] = [g, list(branch)]
             return
         if len(branch) > max_depth:
-            out.exhausted = True
+            budget.cut()
             return
         if budget.spent():
-            out.exhausted = True
             return
         out.nodes_expanded += 1
         if point not in children_of:

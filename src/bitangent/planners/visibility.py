@@ -14,8 +14,9 @@ import math
 import numpy as np
 
 from ..geometry import EdgeSet
-from ..models import free_space
+from ..models import free_space, holding, separation
 from ..scenario import Scenario
+from . import reasons
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
 
 __all__ = ["VisibilityPlanner"]
@@ -44,34 +45,53 @@ def _side(o, tol):
 
 
 class VisibilityMap(PreparedMap):
-    def __init__(self, space, components, eps):
-        self.space, self.components, self.eps = space, components, eps
+    def __init__(self, space, components, eps, model: reasons.Model):
+        self.space, self.components, self.eps, self.model = space, components, eps, model
+
+    def _in_box(self, p) -> bool:
+        box, e = self.space.box, self.eps
+        return box[0] - e <= p[0] <= box[2] + e and box[1] - e <= p[1] <= box[3] + e
 
     def _locate(self, p):
-        """(component holding p or None, whether p lies on its boundary)."""
-        box, e = self.space.box, self.eps
-        if not (box[0] - e <= p[0] <= box[2] + e and box[1] - e <= p[1] <= box[3] + e):
+        """(index of the component holding p or None, whether p lies on its boundary)."""
+        if not self._in_box(p):
             return None, False
-        for comp in self.components:
+        for k, comp in enumerate(self.components):
             where = comp.edges.locate(p)
             if where != "outside":
-                return comp, where == "boundary"
+                return k, where == "boundary"
         return None, False
 
     def _query(self, start, goal) -> PlanResult:
         name = self.planner_name
-        (comp, start_edge), (goal_comp, goal_edge) = self._locate(start), self._locate(goal)
-        if comp is None:
-            return PlanResult(Status.INVALID_START, name)
-        if goal_comp is None:
-            return PlanResult(Status.INVALID_GOAL, name)
-        if goal_comp is not comp:
-            return PlanResult(Status.NO_PATH, name, info={"reason": "goal in another component"})
+        (k, start_edge), (goal_k, goal_edge) = self._locate(start), self._locate(goal)
+        if k is None:
+            return PlanResult(Status.INVALID_START, name, info=self._why_invalid("start", start))
+        if goal_k is None:
+            return PlanResult(Status.INVALID_GOAL, name, info=self._why_invalid("goal", goal))
+        if goal_k != k:
+            return PlanResult(Status.NO_PATH, name, info=self._why_apart(k, goal_k))
         interior = not (start_edge or goal_edge)
-        path, expanded, validated = _lazy_astar(comp, start, goal, self.eps, interior)
+        path, expanded, validated = _lazy_astar(self.components[k], start, goal, self.eps,
+                                                interior)
+        info = {"edges_validated": validated}
+        if not path:
+            info |= reasons.search_failed(self.model)
         status = Status.SOLVED if path else Status.NO_PATH
-        return PlanResult(status, name, tuple(path), nodes_expanded=expanded,
-                          info={"edges_validated": validated})
+        return PlanResult(status, name, tuple(path), nodes_expanded=expanded, info=info)
+
+    def _why_invalid(self, which: str, p) -> dict:
+        if not self._in_box(p):
+            return reasons.outside_workspace(self.model, which, p)
+        inside = holding(self.space.shapes, p, self.eps)
+        if not inside:  # within the tolerance of free space, yet outside it: say where
+            return reasons.outside_free_space(self.model, which)
+        return reasons.inside_obstacles(self.model, which, p, inside)
+
+    def _why_apart(self, start_k: int, goal_k: int) -> dict:
+        sep = separation(self.model.scenario, self.model.clearance, self.space.shapes,
+                         self.space.parts, start_k, goal_k)
+        return reasons.separated(self.model, sep)
 
 
 def _candidates(comp, u, parent, u_index, eps):
@@ -193,4 +213,5 @@ class VisibilityPlanner(Planner):
         clearance = scenario.robot.clearance if self.options["inflate"] else 0.0
         space = free_space(scenario, clearance)
         comps = [_Component(rings, space.eps) for rings in space.component_rings]
-        return VisibilityMap(space, comps, space.eps)
+        return VisibilityMap(space, comps, space.eps,
+                             reasons.Model(self.name, scenario, clearance))

@@ -1,4 +1,9 @@
-"""The scenario's moving obstacles as the motion layer's movers, timed in robot steps."""
+"""The scenario's moving obstacles as the motion layer's movers, timed in robot steps.
+
+A mover is a disc. A moving obstacle given as a polygon footprint is timed and verified as
+its enclosing disc (conservative: every overlap with the polygon is an overlap with the disc,
+not the other way round); `discs_for_footprints` says which, and `disc_note` says so in words.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +12,9 @@ import numpy as np
 from ..motion import Mover
 from ..scenario import Scenario
 
-__all__ = ["movers_of"]
+__all__ = ["movers_of", "discs_for_footprints", "disc_note"]
+
+_SHOWN = 6  # a note names this many movers, then counts the rest
 
 
 def movers_of(scenario: Scenario) -> tuple[Mover, ...]:
@@ -18,3 +25,24 @@ def movers_of(scenario: Scenario) -> tuple[Mover, ...]:
                        np.asarray(m.positions, float) + np.asarray(m.offset, float),
                        m.extrapolate)
                  for m in scenario.moving)
+
+
+def discs_for_footprints(scenario: Scenario) -> list[dict]:
+    """The moving obstacles given as polygons: the disc each is checked as (its radius, and
+    its centre relative to the tracked point)."""
+    return [{"id": m.id, "radius": m.radius, "offset": list(m.offset)}
+            for m in scenario.moving if m.footprint is not None]
+
+
+def disc_note(scenario: Scenario) -> str | None:
+    """One sentence naming the polygon movers checked as discs, or None if there are none."""
+    discs = discs_for_footprints(scenario)
+    if not discs:
+        return None
+    named = ", ".join(f"{d['id']!r} (radius {d['radius']:.4g})" for d in discs[:_SHOWN])
+    more = f" and {len(discs) - _SHOWN} more" if len(discs) > _SHOWN else ""
+    one = len(discs) == 1
+    return (f"moving obstacle{'' if one else 's'} {named}{more}: "
+            f"{'its polygon footprint is' if one else 'their polygon footprints are'} planned "
+            f"and verified as {'its' if one else 'their'} enclosing disc{'' if one else 's'}, "
+            f"which may report a collision or a wait the polygon itself would not need")

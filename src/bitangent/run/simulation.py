@@ -28,7 +28,7 @@ import numpy as np
 from ..motion import Mover, ScheduleResult, check_timing, time_path
 from ..planners import PlanResult, get_planner
 from ..scenario import Scenario
-from .people import movers_of
+from .people import disc_note, discs_for_footprints, movers_of
 from .verify import StaticClearance, static_clearance
 
 __all__ = ["SimulationResult", "simulate", "execute"]
@@ -127,6 +127,14 @@ class SimulationResult:
     def ok(self) -> bool:
         return self.status == "arrived" and not self.collided
 
+    @property
+    def info(self) -> dict:
+        """What to know beside the numbers: `movers_as_discs`, the polygon movers checked as
+        their enclosing discs, and `notes`, sentences saying so and why planning failed or
+        a budget ran out (the planner's own fields are in `plan.info`)."""
+        notes = [n for n in (self.plan.info.get("reason"), disc_note(self.scenario)) if n]
+        return {"movers_as_discs": discs_for_footprints(self.scenario), "notes": notes}
+
     def rows(self) -> list[list[float]]:
         """[[t_seconds, x, y], ...] at every step and every turn between steps, to arrival."""
         return self.schedule.to_rows(self.dt) if self.schedule else []
@@ -145,16 +153,27 @@ class SimulationResult:
             "min_static_clearance": static.gap if static else None,
             "static_clearance_to": static.to if static else None,
             "trajectory": self.rows(),
+            "plan_info": self.plan.info, "info": self.info,
         }
 
     def summary(self) -> str:
-        head = f"{self.planner} + {self.policy}: {self.status}"
+        """One line for the run; then a line for a budget that ran out and for each note."""
+        reason, note = self.plan.info.get("reason"), disc_note(self.scenario)
         if self.schedule is None:
-            return head
+            line = f"{self._head}: {reason}" if reason else self._head
+        else:
+            line = self._run_line() + (f"\nwarning: {reason}" if reason else "")
+        return line + (f"\nnote: {note}" if note else "")
+
+    @property
+    def _head(self) -> str:
+        return f"{self.planner} + {self.policy}: {self.status}"
+
+    def _run_line(self) -> str:
         gap = ("no people" if self.people_clearance is None else
                f"min clearance {self.people_clearance:.3f} ({self.clearance_mover} "
                f"at {self.clearance_time:.2f} s)")
-        return (f"{head} at step {self.arrival_step} ({self.arrival_time:.2f} s), "
+        return (f"{self._head} at step {self.arrival_step} ({self.arrival_time:.2f} s), "
                 f"path {self.length:.3f}, delay {self.delay_time:.4g} s, {gap}, "
                 f"{'COLLIDED' if self.collided else 'no collision'}")
 

@@ -13,11 +13,10 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
+from ..models import BORDER  # the one name for the border, in every output
 from ..scenario import Scenario
 
 __all__ = ["StaticClearance", "static_clearance"]
-
-BORDER = "workspace border"
 
 
 class StaticClearance(NamedTuple):

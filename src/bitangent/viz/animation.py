@@ -3,8 +3,10 @@
 Each drawing function takes `ax=None` (a new figure of our own is made) and returns the
 axes. Static obstacles are grey, each person is a
 coloured disc with its predicted motion over the run (dashed) and the points where that motion
-crosses the robot's path (x); the robot is the blue disc with its trail. A disc outlined in
-red overlaps another at that instant.
+crosses the robot's path (x); the robot is the blue disc with its trail. A moving obstacle
+given as a polygon is drawn as that polygon inside a dashed circle: its enclosing disc, which
+is what the run is timed and checked with. A disc outlined in red overlaps another at that
+instant.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import numpy as np
 from matplotlib import colormaps
 from matplotlib.animation import PillowWriter
 from matplotlib.patches import Circle
+from matplotlib.patches import Polygon as PolygonPatch
 from shapely import LineString, get_coordinates
 
 from ..errors import MotionError
@@ -62,6 +65,47 @@ def _people_colors(n: int) -> list:
     return [palette[i % len(palette)] for i in range(n)]
 
 
+class _Person:
+    """One mover's artists: its disc (filled), or for a polygon footprint the polygon with
+    its enclosing disc dashed round it (the disc is what the run is checked with)."""
+
+    def __init__(self, mover, ax, color, moving_obstacle, labels: bool):
+        self.mover, self.color = mover, color
+        polygon = moving_obstacle is not None
+        self.disc = ax.add_patch(Circle((0, 0), max(mover.radius, 1e-9), fc=color, ec=color,
+                                        alpha=0.85, lw=1.5, zorder=6, fill=not polygon,
+                                        ls="--" if polygon else "-"))
+        self.outline = self.footprint = None
+        if polygon:
+            self.footprint = (np.asarray(moving_obstacle.footprint, float)
+                              - np.asarray(moving_obstacle.offset, float))  # about the disc
+            self.outline = ax.add_patch(PolygonPatch(self.footprint, closed=True, fc=color,
+                                                     ec=color, alpha=0.85, lw=1, zorder=6))
+        self.name = ax.text(0, 0, mover.id, fontsize=7, ha="center", va="bottom",
+                            color="0.15", zorder=7, clip_on=True) if labels else None
+
+    @property
+    def artists(self) -> list:
+        return [a for a in (self.disc, self.outline, self.name) if a is not None]
+
+    def show(self, t: float, robot_at, robot_radius: float) -> bool:
+        """Put the artists at time t (steps); True if the disc overlaps the robot's."""
+        p = self.mover.position(t)
+        visible = bool(np.all(np.isfinite(p)))
+        for a in self.artists:
+            a.set_visible(visible)
+        if not visible:
+            return False
+        self.disc.center = tuple(p)
+        if self.outline is not None:
+            self.outline.set_xy(self.footprint + p)
+        overlap = math.dist(p, robot_at) < robot_radius + self.mover.radius - 1e-9
+        self.disc.set_edgecolor(HIT_COLOR if overlap else self.color)
+        if self.name is not None:
+            self.name.set_position((p[0], p[1] + self.mover.radius * 1.1))
+        return overlap
+
+
 class _RunArtists:
     """The background of a run drawn once, and the artists that move, updated by `show(t)`."""
 
@@ -73,6 +117,7 @@ class _RunArtists:
                       labels=labels)
         ax.plot(*np.asarray(result.path).T, "--", color=ROBOT_COLOR, lw=1, alpha=0.45, zorder=3)
         colors = _people_colors(len(result.movers))
+        footprints = {m.id: m for m in result.scenario.moving if m.footprint is not None}
         self.people = []
         for m, c in zip(result.movers, colors):
             motion = _motion(m, self.traj.arrival)
@@ -80,11 +125,7 @@ class _RunArtists:
                 ax.plot(*motion.T, ":", color=c, lw=1.1, alpha=0.8, zorder=2)
                 cross = _crossings(result.path, motion)
                 ax.plot(*cross.T, "x", color=c, ms=7, mew=2, zorder=4)
-            disc = ax.add_patch(Circle((0, 0), max(m.radius, 1e-9), fc=c, ec=c, alpha=0.85,
-                                       lw=1.5, zorder=6))
-            name = ax.text(0, 0, m.id, fontsize=7, ha="center", va="bottom", color="0.15",
-                           zorder=7, clip_on=True) if labels else None
-            self.people.append((m, disc, name))
+            self.people.append(_Person(m, ax, c, footprints.get(m.id), labels))
         self.trail, = ax.plot([], [], "-", color=ROBOT_COLOR, lw=2.2, zorder=5)
         self.robot = ax.add_patch(Circle(result.path[0], max(self.robot_radius, 1e-9),
                                          fc=ROBOT_COLOR, ec="navy", lw=1.5, zorder=8))
@@ -99,20 +140,8 @@ class _RunArtists:
         self.trail.set_data(past[:, 0], past[:, 1])
         self.robot.center = tuple(here)
         hit = False
-        for m, disc, name in self.people:
-            p = m.position(t)
-            visible = bool(np.all(np.isfinite(p)))
-            disc.set_visible(visible)
-            if name is not None:
-                name.set_visible(visible)
-            if not visible:
-                continue
-            disc.center = tuple(p)
-            overlap = math.dist(p, here) < self.robot_radius + m.radius - 1e-9
-            hit |= overlap
-            disc.set_edgecolor(HIT_COLOR if overlap else disc.get_facecolor())
-            if name is not None:
-                name.set_position((p[0], p[1] + m.radius * 1.1))
+        for person in self.people:
+            hit |= person.show(t, here, self.robot_radius)
         self.robot.set_edgecolor(HIT_COLOR if hit else "navy")
         moving = np.linalg.norm(traj.position(t + 1e-3) - here) > 1e-9
         state = "at goal" if t >= traj.arrival else ("moving" if moving else "waiting")
@@ -125,7 +154,7 @@ class _RunArtists:
     def moving(self) -> list:
         """The artists `show` changes, in drawing order."""
         found = [self.trail, self.robot, self.clock]
-        found += [a for _, disc, name in self.people for a in (disc, name) if a is not None]
+        found += [a for person in self.people for a in person.artists]
         return sorted(found, key=lambda a: a.get_zorder())
 
 
