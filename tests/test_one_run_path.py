@@ -96,8 +96,11 @@ def _cli_args(combo, path) -> list[str]:
 def _run_cli(combo, path, capsys) -> tuple[int, dict]:
     code = cli_main(_cli_args(combo, path))
     out = capsys.readouterr()
-    assert out.err == ""
-    return code, json.loads(out.out)
+    js = json.loads(out.out)
+    # stderr holds only the warnings the JSON gives too: a point robot under inflate=false
+    assert bool(js.get("warnings")) == (combo[-1] == "inflate=false")
+    assert out.err.splitlines() == [f"bitangent: warning: {w}" for w in js.get("warnings", [])]
+    return code, js
 
 
 def assert_row_agrees(row: dict, js: dict) -> None:

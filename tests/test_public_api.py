@@ -14,7 +14,7 @@ PUBLIC = {
     "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
     "PlanResult", "Status", "PLANNERS", "get_planner",
     "BitangentError", "ScenarioError", "PlannerError", "MotionError", "GeometryError",
-    "ConfigError", "MissingExtraError",
+    "ConfigError", "OutputError", "MissingExtraError",
 }
 
 
@@ -31,7 +31,7 @@ def test_every_public_name_is_importable(name):
 
 
 @pytest.mark.parametrize("name", ["ScenarioError", "PlannerError", "MotionError",
-                                  "GeometryError", "ConfigError"])
+                                  "GeometryError", "ConfigError", "OutputError"])
 def test_exception_tree(name):
     error = getattr(bitangent, name)
     assert issubclass(error, bitangent.BitangentError) and issubclass(error, ValueError)

@@ -16,7 +16,7 @@ from __future__ import annotations
 __version__ = "0.1.0"
 
 from .errors import (BitangentError, ConfigError, GeometryError, MissingExtraError, MotionError,
-                     PlannerError, ScenarioError)
+                     OutputError, PlannerError, ScenarioError)
 from .motion import POLICIES
 from .planners import PLANNERS, PlanResult, Status, get_planner
 from .run import SimulationResult, execute, simulate
@@ -27,7 +27,7 @@ __all__ = [
     "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
     "PlanResult", "Status", "PLANNERS", "get_planner",
     "BitangentError", "ScenarioError", "PlannerError", "MotionError", "GeometryError",
-    "ConfigError", "MissingExtraError",
+    "ConfigError", "OutputError", "MissingExtraError",
 ]
 
 

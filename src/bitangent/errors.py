@@ -6,6 +6,7 @@
     ├── MotionError        a moving obstacle, trajectory, policy or timing value is wrong
     ├── GeometryError      a geometric routine was given nothing to work on
     ├── ConfigError        an experiment configuration is malformed (names the key)
+    ├── OutputError        an output path cannot be written (missing folder, unknown format)
     └── MissingExtraError  an optional dependency is not installed (names the extra)
 
 All but the last are also `ValueError`s; `MissingExtraError` is an `ImportError`.
@@ -16,8 +17,7 @@ from __future__ import annotations
 import importlib
 
 __all__ = ["BitangentError", "ScenarioError", "PlannerError", "MotionError", "GeometryError",
-           "ConfigError",
-           "MissingExtraError", "require"]
+           "ConfigError", "OutputError", "MissingExtraError", "require"]
 
 
 class BitangentError(Exception):
@@ -60,6 +60,11 @@ class GeometryError(BitangentError, ValueError):
 
 class ConfigError(BitangentError, ValueError):
     """An experiment configuration is malformed; the message names the key and the value."""
+
+
+class OutputError(BitangentError, ValueError):
+    """An output path is refused before any work: its folder is missing, it names a folder
+    (or a file where a folder goes), or its format cannot be written."""
 
 
 class MissingExtraError(BitangentError, ImportError):

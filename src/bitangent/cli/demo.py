@@ -16,6 +16,9 @@ CROSSING_POLICIES = ("delay", "wait")
 
 
 def run_demo(out_dir: str, quiet: bool = False) -> int:
+    """Plan, time and draw the built-in scenes into `out_dir` (made if missing, and said so:
+    `created folder: ...`, or `"created": true` in the JSON)."""
+    created = not os.path.isdir(out_dir)
     os.makedirs(out_dir, exist_ok=True)
     scenario = builtin_scenario("demo")
     results = [get_planner(name).plan(scenario) for name in ("pst", "vct", "visibility")]
@@ -23,10 +26,13 @@ def run_demo(out_dir: str, quiet: bool = False) -> int:
                              title=f"{scenario.name}: PST vs VCT vs exact")
     crossing, pictures = run_crossing(out_dir)
     if quiet:
-        print(json.dumps({"picture": picture, "results": [r.to_json() for r in results],
+        print(json.dumps({"folder": out_dir, "created": created,
+                          "picture": picture, "results": [r.to_json() for r in results],
                           "crossing": {"pictures": pictures,
                                        "runs": [_brief(r) for r in crossing]}}))
         return 0
+    if created:
+        print(f"created folder: {out_dir}")
     best = min(r.length for r in results if PLANNERS[r.planner].capabilities.exact)
     print(f"scenario: {scenario.name} ({len(scenario.obstacles)} obstacles, "
           f"robot radius {scenario.robot.radius})")

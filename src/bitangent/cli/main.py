@@ -2,19 +2,28 @@
 
 Exit codes: 0 a path was found, 1 planning failed (no path, invalid start or goal),
 2 the input was malformed (the message names what and where), 3 an internal error.
+
+Every value is checked before any work: each flag, each planner option (`-o`, read and
+checked by the planner's own option specs, as `get_planner` checks them), and each output
+path (its folder and its format). An error is one line on stderr, `bitangent: error: ...`;
+with --json, stdout holds exactly one object, `{"status": "error", "message": ...}`. Never a
+traceback. A result the status does not fully describe (a point robot planned with
+inflate=false) is warned about on stderr, `bitangent: warning: ...`, and in the JSON.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
+import textwrap
 
-from .. import __version__, plan
-from ..errors import BitangentError, MotionError
+from .. import __version__
+from ..errors import BitangentError, OutputError
 from ..motion import POLICIES, POLICY_HELP
-from ..planners import PLANNERS
+from ..planners import PLANNERS, Planner, get_planner
 from ..run import simulate
 from ..scenario import load
 
@@ -23,18 +32,48 @@ __all__ = ["main"]
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
 
-def _planner_options(pairs: list[str]) -> dict:
-    """`--option key=value` pairs; values are read as JSON where they parse, else strings."""
-    out = {}
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is a BitangentError: one line naming the flag, exit 2,
+    and a JSON error object with --json."""
+
+    def error(self, message):
+        raise BitangentError(message)
+
+
+def _number(low: float, whole: bool = False):
+    """An argparse type: a finite number (a whole one if `whole`) >= low."""
+    what = "an integer" if whole else "a finite number"
+
+    def read(text: str):
+        try:
+            value = int(text) if whole else float(text)
+        except ValueError:
+            value = math.nan
+        if not (math.isfinite(value) and value >= low):
+            raise argparse.ArgumentTypeError(f"expected {what} >= {low:g}, got {text!r}")
+        return value
+
+    return read
+
+
+def _planner(name: str, pairs: list[str] | None) -> tuple[Planner, dict]:
+    """The planner configured by `-o KEY=VALUE` pairs, each value read and checked by the
+    planner's option specs (before any work), and the options it was given."""
+    texts: dict[str, str] = {}
     for pair in pairs or []:
         key, sep, value = pair.partition("=")
         if not sep or not key:
-            raise BitangentError(f"--option expects key=value, got {pair!r}")
-        try:
-            out[key] = json.loads(value)
-        except json.JSONDecodeError:
-            out[key] = value
-    return out
+            raise BitangentError(f"--option expects KEY=VALUE, got {pair!r}")
+        if key in texts:
+            raise BitangentError(f"--option {key} is given twice")
+        texts[key] = value
+    options = PLANNERS[name].read_options(texts)
+    return get_planner(name, **options), options
+
+
+def _warn(warnings) -> None:
+    for warning in warnings:
+        print(f"bitangent: warning: {warning}", file=sys.stderr)
 
 
 def _summary(result) -> str:
@@ -54,9 +93,16 @@ def _viz():
 
 
 def cmd_plan(args) -> int:
+    if args.tree and not args.plot:
+        raise BitangentError("--tree draws the explored tree on the --plot picture; "
+                             "give --plot FILE too")
     viz = _viz() if args.plot else None
+    if viz:
+        viz.picture_path(args.plot, "--plot")
+    planner, _ = _planner(args.planner, args.option)
     scenario = load(args.scenario)
-    result = plan(scenario, planner=args.planner, **_planner_options(args.option))
+    result = planner.plan(scenario)
+    _warn(result.info.get("warnings", ()))
     if args.json:
         print(json.dumps(result.to_json()))
     else:
@@ -71,13 +117,19 @@ def cmd_plan(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    if args.d_max < 0:
-        raise MotionError(f"--d-max must be >= 0, got {args.d_max}")
     viz = _viz() if args.gif or args.frames else None
+    if args.gif:
+        viz.animation_path(args.gif, "--gif")
+    if args.frames:
+        viz.picture_path(args.frames, "--frames")
+    _, options = _planner(args.planner, args.option)
     result = simulate(load(args.scenario), args.planner, args.policy, d_max=args.d_max,
-                      **_planner_options(args.option))
+                      max_delay=args.max_delay, people_margin=args.people_margin, **options)
+    _warn(result.plan.info.get("warnings", ()))
     pictures = []
-    if viz and result.schedule is not None:
+    if viz and result.schedule is None:
+        _warn([f"no picture written: there is no run to draw (status {result.status})"])
+    elif viz:
         pictures += [viz.animate(result, args.gif)] if args.gif else []
         pictures += [viz.frames_figure(result, args.frames)] if args.frames else []
     if args.json:
@@ -90,9 +142,15 @@ def cmd_simulate(args) -> int:
 
 
 def cmd_demo(args) -> int:
+    out = args.out
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise OutputError(f"--out {out}: is a file, not a folder")
+    parent = os.path.dirname(os.path.abspath(out))
+    if not os.path.isdir(parent):
+        raise OutputError(f"--out {out}: its parent folder {parent} does not exist")
     from .demo import run_demo  # draws pictures: the plot extra
 
-    return run_demo(args.out, quiet=args.json)
+    return run_demo(out, quiet=args.json)
 
 
 def cmd_experiment(args) -> int:
@@ -101,65 +159,110 @@ def cmd_experiment(args) -> int:
     return main_experiment(args.config, args.seeds, args.jobs, args.out, args.ablations)
 
 
+def _options_help() -> str:
+    """Every planner's options with their defaults, for --help: an option that several
+    planners share is listed once, under all their names."""
+    owners: dict = {}
+    for name, cls in PLANNERS.items():
+        for spec in cls.option_specs:
+            owners.setdefault(spec, []).append(name)
+    groups: dict = {}
+    for spec, names in owners.items():
+        groups.setdefault(", ".join(names), []).append(spec)
+    lines = textwrap.wrap("planner options (-o KEY=VALUE, shown with their defaults; a "
+                          "boolean is true/false, yes/no, on/off or 1/0, in any case):", 88)
+    for names, specs in groups.items():
+        lines.append(f"  {names}:")
+        lines += [textwrap.fill(spec.describe(), 88, initial_indent="    ",
+                                subsequent_indent="        ") for spec in specs]
+    return "\n".join(lines)
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="bitangent", description="Tangent-based path planning among polygon obstacles.")
+    parser = _Parser(prog="bitangent", allow_abbrev=False,
+                     description="Tangent-based path planning among polygon obstacles.")
     parser.add_argument("--version", action="version", version=f"bitangent {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
 
+    def command(name, help_text, func, **kwargs):
+        p = sub.add_parser(name, help=help_text, allow_abbrev=False, **kwargs)
+        p.set_defaults(func=func)
+        return p
+
     def with_scenario(name, help_text, func):
         """A subcommand on a scenario file, with the planner choice, options and --json."""
-        p = sub.add_parser(name, help=help_text)
+        p = command(name, help_text, func, epilog=_options_help(),
+                    formatter_class=argparse.RawDescriptionHelpFormatter)
         p.add_argument("scenario", help="scenario file (.json, .yaml)")
         p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
         p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
         p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
-                       help="planner option, e.g. -o tangent_rule=paper_perpendicular")
-        p.set_defaults(func=func)
+                       help="planner option (listed below), e.g. -o shortcut=false")
         return p
 
     p = with_scenario("plan", "plan a path around a scenario's static obstacles", cmd_plan)
-    p.add_argument("--plot", metavar="PNG", help="draw the workspace and the path")
+    p.add_argument("--plot", metavar="PNG", help="draw the workspace and the path (.png, .pdf, "
+                                                 ".svg, ...)")
     p.add_argument("--tree", action="store_true", help="with --plot, draw the explored tree")
 
     s = with_scenario("simulate", "plan a path and time it among moving people", cmd_simulate)
     s.add_argument("--policy", choices=POLICIES, default="delay",
                    help="; ".join(f"{k}: {v}" for k, v in POLICY_HELP.items()))
-    s.add_argument("--d-max", type=int, default=2000, help="largest start delay, in steps")
-    s.add_argument("--gif", metavar="GIF", help="write an animation of the run")
+    horizon = s.add_mutually_exclusive_group()
+    horizon.add_argument("--d-max", type=_number(0, whole=True), metavar="STEPS",
+                         help="largest start delay, in steps (default 2000)")
+    horizon.add_argument("--max-delay", type=_number(0), metavar="SECONDS",
+                         help="largest start delay, in seconds (rounded down to a step)")
+    s.add_argument("--people-margin", type=_number(0), metavar="DISTANCE",
+                   help="clearance kept from people beyond touching (default: the file's "
+                        "robot.people_margin, else 0)")
+    s.add_argument("--gif", metavar="GIF", help="write an animation of the run (.gif; .mp4 "
+                                                "with ffmpeg on PATH)")
     s.add_argument("--frames", metavar="PNG", help="write a panel of six instants of the run")
 
-    d = sub.add_parser("demo", help="plan a built-in scenario with every planner and draw it")
-    d.add_argument("--out", default="bitangent_demo", help="folder for the pictures")
+    d = command("demo", "plan a built-in scenario with every planner and draw it", cmd_demo)
+    d.add_argument("--out", default="bitangent_demo",
+                   help="folder for the pictures (made if missing; its parent must exist)")
     d.add_argument("--json", action="store_true", help="print the results as JSON")
-    d.set_defaults(func=cmd_demo)
 
-    e = sub.add_parser("experiment", help="the paper's study: PST vs VCT over seeded scenes")
+    e = command("experiment", "the paper's study: PST vs VCT over seeded scenes",
+                cmd_experiment)
     e.add_argument("--config", metavar="FILE", help="YAML or JSON experiment configuration")
-    e.add_argument("--seeds", type=int, help="scenes per cell (default 200)")
-    e.add_argument("--jobs", type=int, help="worker processes (default: all cores)")
-    e.add_argument("--out", default="study_results", help="folder for rows, stats, figures")
+    e.add_argument("--seeds", type=_number(1, whole=True), help="scenes per cell (default 200)")
+    e.add_argument("--jobs", type=_number(1, whole=True),
+                   help="worker processes (default: all cores)")
+    e.add_argument("--out", default="study_results",
+                   help="folder for rows, stats, figures (made if missing; its parent must "
+                        "exist)")
     e.add_argument("--ablations", action="store_true", help="also run the ablations")
-    e.set_defaults(func=cmd_experiment)
     return parser
 
 
+def _fail(message: str, as_json: bool, code: int) -> int:
+    """One line on stderr; with --json, also exactly one error object on stdout."""
+    line = " ".join(message.split())
+    if as_json:
+        print(json.dumps({"status": "error", "message": line}))
+    print(f"bitangent: error: {line}", file=sys.stderr)
+    return code
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else [str(a) for a in argv]
+    as_json = "--json" in argv[:argv.index("--")] if "--" in argv else "--json" in argv
     try:
+        args = _parser().parse_args(argv)
         return args.func(args)
     except BitangentError as e:
-        print(f"bitangent: error: {e}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        return _fail(str(e), as_json, EXIT_BAD_INPUT)
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:  # `bitangent ... | head`: the reader left, which is fine
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return EXIT_OK
     except Exception as e:  # a bug: say so plainly rather than dump a traceback on users
-        print(f"bitangent: internal error ({type(e).__name__}: {e}); "
-              "please report it with the input file", file=sys.stderr)
-        return EXIT_INTERNAL
+        return _fail(f"internal error ({type(e).__name__}: {e}); please report it with the "
+                     f"input file", as_json, EXIT_INTERNAL)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,9 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
+from numbers import Real
 
 from ..errors import MotionError
 from .delay import plan_delay
@@ -28,12 +30,16 @@ POLICY_HELP = {
 POLICIES = tuple(POLICY_HELP)
 
 
-def check_timing(policy: str, d_max: int) -> None:
-    """Refuse an unknown policy or a delay cap that is not a whole number of steps >= 0."""
+def check_timing(policy: str, d_max: int, people_margin: float = 0.0) -> None:
+    """Refuse an unknown policy, a delay cap that is not a whole number of steps >= 0, or a
+    people margin that is not a finite number >= 0."""
     if policy not in POLICIES:
         raise MotionError(f"unknown policy {policy!r}; choose one of {', '.join(POLICIES)}")
     if isinstance(d_max, bool) or not isinstance(d_max, int) or d_max < 0:
         raise MotionError(f"d_max must be an integer >= 0, got {d_max!r}")
+    if (isinstance(people_margin, bool) or not isinstance(people_margin, Real)
+            or not math.isfinite(people_margin) or people_margin < 0):
+        raise MotionError(f"people_margin must be a finite number >= 0, got {people_margin!r}")
 
 
 def time_path(policy: str, path, speed: float, robot_radius: float, movers: Sequence[Mover],
@@ -45,7 +51,7 @@ def time_path(policy: str, path, speed: float, robot_radius: float, movers: Sequ
     `people_margin` is the clearance demanded from movers beyond touching; `by_delay` is the
     delay policy's result for the same inputs, which `wait` starts from when given.
     """
-    check_timing(policy, d_max)
+    check_timing(policy, d_max, people_margin)
     args = (path, speed, robot_radius, movers)
     if policy == "delay":
         return plan_delay(*args, d_max=d_max, margin=people_margin)

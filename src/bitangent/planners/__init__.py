@@ -10,11 +10,12 @@ from __future__ import annotations
 
 from ..errors import PlannerError
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
+from .options import Option
 from .tree_planners import PSTPlanner, VCTPlanner
 from .visibility import VisibilityPlanner
 
 __all__ = ["PLANNERS", "get_planner", "Planner", "PlanResult", "PreparedMap", "Status",
-           "Capabilities", "PSTPlanner", "VCTPlanner", "VisibilityPlanner"]
+           "Capabilities", "Option", "PSTPlanner", "VCTPlanner", "VisibilityPlanner"]
 
 PLANNERS: dict[str, type[Planner]] = {
     p.name: p for p in (PSTPlanner, VCTPlanner, VisibilityPlanner)

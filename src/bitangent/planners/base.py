@@ -15,6 +15,7 @@ from enum import Enum
 from ..errors import PlannerError
 from ..geometry import path_length
 from ..scenario import Scenario
+from .options import Option
 
 __all__ = ["Status", "PlanResult", "Planner", "PreparedMap", "Capabilities"]
 
@@ -84,32 +85,51 @@ class PreparedMap(ABC):
         return PlanResult(result.status, self.planner_name, result.path, cpu,
                           result.nodes_expanded, result.tree,
                           {**result.info, "prepare_seconds": self.prepare_seconds,
-                           "query_seconds": cpu})
+                           "query_seconds": cpu,
+                           **({"warnings": list(self.warnings)} if self.warnings else {})})
 
     prepare_seconds: float = 0.0
+    warnings: tuple[str, ...] = ()
 
 
 class Planner(ABC):
+    """A planner: its name, what it can do (`capabilities`) and the options it takes
+    (`option_specs`: each with a type, a range or choices, a default and a line of help)."""
+
     name: str
     capabilities: Capabilities
-    defaults: dict = {}
+    option_specs: tuple[Option, ...] = ()
 
     def __init__(self, **options):
-        unknown = set(options) - set(self.defaults)
+        specs = self.specs()
+        unknown = sorted(set(options) - set(specs))
         if unknown:
-            raise PlannerError(f"planner {self.name!r}: unknown option(s) "
-                               f"{', '.join(sorted(unknown))}; known: "
-                               f"{', '.join(sorted(self.defaults)) or 'none'}")
-        self.options = {**self.defaults, **options}
-        self._check_options()
+            raise PlannerError(f"planner {self.name!r}: unknown option "
+                               f"{', '.join(map(repr, unknown))}; valid: "
+                               f"{', '.join(sorted(specs)) or 'none'}")
+        self.options = {key: spec.check(options[key], self.name) if key in options
+                        else spec.default for key, spec in specs.items()}
 
-    def _check_options(self) -> None:
-        """Subclasses raise PlannerError for out-of-range option values."""
+    @classmethod
+    def specs(cls) -> dict[str, Option]:
+        return {spec.name: spec for spec in cls.option_specs}
 
-    def _choice(self, key: str, allowed: tuple) -> None:
-        if self.options[key] not in allowed:
-            raise PlannerError(f"planner {self.name!r}: option {key}={self.options[key]!r} "
-                               f"is not one of {', '.join(map(repr, allowed))}")
+    @classmethod
+    def read_options(cls, texts: dict[str, str]) -> dict:
+        """Options as typed on a command line (`{"max_nodes": "500"}`), each read by its
+        option's type; the constructor then checks them as it checks values from code."""
+        specs = cls.specs()
+        return {key: specs[key].read(text) if key in specs else text
+                for key, text in texts.items()}
+
+    def _warnings(self, scenario: Scenario) -> tuple[str, ...]:
+        """What the caller must know about a result that the status does not say."""
+        clearance = scenario.robot.clearance
+        if self.options.get("inflate", True) or clearance == 0:
+            return ()
+        return (f"inflate=false plans for a point robot: the path may pass within the "
+                f"robot's clearance ({clearance:g}: radius plus static margin) of obstacles "
+                f"and walls, so it is not safe for the robot's disc",)
 
     @abstractmethod
     def _prepare(self, scenario: Scenario) -> PreparedMap: ...
@@ -118,6 +138,7 @@ class Planner(ABC):
         t0 = time.process_time()
         prepared = self._prepare(scenario)
         prepared.planner_name = self.name
+        prepared.warnings = self._warnings(scenario)
         prepared.prepare_seconds = time.process_time() - t0
         return prepared
 

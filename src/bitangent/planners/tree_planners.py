@@ -9,34 +9,36 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import PlannerError
 from ..geometry import Circle, chan_hull, path_length
 from ..models import prepare_obstacle, regular_ngon
 from ..scenario import Scenario
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
+from .options import INFLATE, Option
 from .tangent_tree import TangentMap
 from .tree_search import search_tree, shortcut
 
 __all__ = ["PSTPlanner", "VCTPlanner"]
 
-_TREE_DEFAULTS = {
-    "tangent_rule": "angular",   # or "paper_perpendicular" (§4.5)
-    "order": "first_hit",        # or "paper_center" (eq. 5)
-    "blocked": "branch",         # or "wrap_cluster" (§4.6), "drop"
-    "search": "best_first",      # or "exhaustive"
-    "closed_set": True,          # errata E1; False is the literal tree
-    "shortcut": True,            # errata E5 string pulling
-    "inflate": True,             # §3.3; False plans for a point robot
-    "max_nodes": 50_000,
-    "max_depth": None,           # default: total vertices + 2
-    "time_limit_s": 2.0,
-}
-_CHOICES = {
-    "tangent_rule": ("angular", "paper_perpendicular"),
-    "order": ("first_hit", "paper_center"),
-    "blocked": ("branch", "wrap_cluster", "drop"),
-    "search": ("best_first", "exhaustive"),
-}
+_TREE_OPTIONS = (
+    Option("tangent_rule", str, "angular", "which tangent points a branch aims at (§4.5)",
+           choices=("angular", "paper_perpendicular")),
+    Option("order", str, "first_hit", "which blocking obstacle is turned around (eq. 5)",
+           choices=("first_hit", "paper_center")),
+    Option("blocked", str, "branch", "what a blocked tangent does (§4.6)",
+           choices=("branch", "wrap_cluster", "drop")),
+    Option("search", str, "best_first", "how the tree is searched",
+           choices=("best_first", "exhaustive")),
+    Option("closed_set", bool, True, "expand each point once (errata E1); false is the "
+                                     "literal tree"),
+    Option("shortcut", bool, True, "pull the path taut afterwards (errata E5)"),
+    INFLATE,
+    Option("max_nodes", int, 50_000, "node budget: expansions before the search stops",
+           low=1, high=10**9),
+    Option("max_depth", int, None, "depth budget: the most nodes on one branch", low=1,
+           high=10**9, none="the model's vertices + 2"),
+    Option("time_limit_s", float, 2.0, "time budget, in seconds of wall clock",
+           low=0, high=86_400, low_open=True),
+)
 
 
 class TreeMap(PreparedMap):
@@ -92,11 +94,7 @@ def _rough_bounds(scenario: Scenario, grow: float, scale: float = 1.0):
 
 
 class _TreePlanner(Planner):
-    defaults = _TREE_DEFAULTS
-
-    def _check_options(self) -> None:
-        for key, allowed in _CHOICES.items():
-            self._choice(key, allowed)
+    option_specs = _TREE_OPTIONS
 
     def _shape_of(self, obstacle, clearance, record):
         """(convex polygon planned on, a circle enclosing it or None) for one obstacle;
@@ -156,13 +154,9 @@ class VCTPlanner(_TreePlanner):
 
     name = "vct"
     capabilities = Capabilities(exact=False, obstacle_model="enclosing circles")
-    defaults = {**_TREE_DEFAULTS, "sides": 64}
-
-    def _check_options(self) -> None:
-        super()._check_options()
-        if not isinstance(self.options["sides"], int) or self.options["sides"] < 8:
-            raise PlannerError(f"planner 'vct': sides must be an integer >= 8, "
-                               f"got {self.options['sides']!r}")
+    option_specs = _TREE_OPTIONS + (
+        Option("sides", int, 64, "sides of the n-gon each grown circle is planned as",
+               low=8, high=1024),)
 
     def _model_vertices(self, scenario) -> int:
         return self.options["sides"] * len(scenario.obstacles)

@@ -17,6 +17,7 @@ from ..geometry import EdgeSet
 from ..models import free_space
 from ..scenario import Scenario
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
+from .options import INFLATE
 
 __all__ = ["VisibilityPlanner"]
 
@@ -187,7 +188,7 @@ class VisibilityPlanner(Planner):
 
     name = "visibility"
     capabilities = Capabilities(exact=True, obstacle_model="polygons")
-    defaults = {"inflate": True}
+    option_specs = (INFLATE,)
 
     def _prepare(self, scenario: Scenario) -> VisibilityMap:
         clearance = scenario.robot.clearance if self.options["inflate"] else 0.0

@@ -22,16 +22,20 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field
+from numbers import Real
 
 import numpy as np
 
+from ..errors import MotionError
 from ..motion import Mover, ScheduleResult, check_timing, time_path
 from ..planners import PlanResult, get_planner
 from ..scenario import Scenario
 from .people import movers_of
 from .verify import StaticClearance, static_clearance
 
-__all__ = ["SimulationResult", "simulate", "execute"]
+__all__ = ["SimulationResult", "simulate", "execute", "delay_cap", "DEFAULT_D_MAX"]
+
+DEFAULT_D_MAX = 2000  # the default cap on the start delay, in steps
 
 
 @dataclass(frozen=True, eq=False)
@@ -145,6 +149,8 @@ class SimulationResult:
             "min_static_clearance": static.gap if static else None,
             "static_clearance_to": static.to if static else None,
             "trajectory": self.rows(),
+            **({"warnings": self.plan.info["warnings"]} if self.plan.info.get("warnings")
+               else {}),
         }
 
     def summary(self) -> str:
@@ -159,16 +165,19 @@ class SimulationResult:
                 f"{'COLLIDED' if self.collided else 'no collision'}")
 
 
-def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *, d_max: int = 2000,
-            people_margin: float = 0.0, by_delay: ScheduleResult | None = None,
+def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
+            d_max: int | None = None, max_delay: float | None = None,
+            people_margin: float | None = None, by_delay: ScheduleResult | None = None,
             static: StaticClearance | None = None) -> SimulationResult:
     """Time a planned path among the scenario's people by `policy`, and verify the run.
 
-    `plan` must come from a planner run on this scenario's static obstacles. `by_delay` (the
+    `plan` must come from a planner run on this scenario's static obstacles. The start delay
+    is capped by `d_max` steps or `max_delay` seconds (not both; default 2000 steps);
+    `people_margin` defaults to the scenario's `robot.people_margin`. `by_delay` (the
     delay policy's schedule for the same inputs) lets `wait` start from it; `static` is the
     path's static clearance when the caller has it already (it depends on the path only).
     """
-    check_timing(policy, d_max)
+    d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     movers = movers_of(scenario)
     if not plan.path:
         return SimulationResult(plan.status.value, plan.planner, policy, plan, None, movers,
@@ -182,18 +191,48 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *, d_ma
 
 
 def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
-             d_max: int = 2000, people_margin: float = 0.0, margin: float | None = None,
+             d_max: int | None = None, max_delay: float | None = None,
+             people_margin: float | None = None, margin: float | None = None,
              **planner_options) -> SimulationResult:
     """Plan `scenario` with `planner`, time the path among its people by `policy`, verify it.
 
-    `d_max` caps the start delay in steps (and the wait policy's time budget beyond the free
-    run); `people_margin` is extra clearance demanded from people; other options go to the
-    planner. `margin` is the deprecated name of `people_margin`.
+    `d_max` caps the start delay in steps, or `max_delay` in seconds (not both; default
+    2000 steps; the wait policy gets the same time budget beyond the free run);
+    `people_margin` is extra clearance demanded from people (default: the scenario's
+    `robot.people_margin`); other options go to the planner. `margin` is the deprecated
+    name of `people_margin`.
     """
     if margin is not None:
         warnings.warn("simulate(margin=...) is deprecated; use people_margin=...",
                       DeprecationWarning, stacklevel=2)
         people_margin = margin
-    check_timing(policy, d_max)
+    d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     plan = get_planner(planner, **planner_options).plan(scenario)
     return execute(scenario, plan, policy, d_max=d_max, people_margin=people_margin)
+
+
+def _timing(scenario, policy, d_max, max_delay, people_margin) -> tuple[int, float]:
+    """(delay cap in steps, people margin), checked: the defaults filled in from the
+    scenario, refused before any work."""
+    d_max = delay_cap(scenario.robot.dt, d_max, max_delay)
+    people_margin = scenario.robot.people_margin if people_margin is None else people_margin
+    check_timing(policy, d_max, people_margin)
+    return d_max, people_margin
+
+
+def delay_cap(dt: float, d_max: int | None = None, max_delay: float | None = None) -> int:
+    """The largest start delay in whole steps: `d_max` steps, or `max_delay` seconds rounded
+    down to a whole step (not both); DEFAULT_D_MAX steps when neither is given.
+
+    >>> delay_cap(0.1, max_delay=0.3), delay_cap(0.1, d_max=7), delay_cap(0.1)
+    (3, 7, 2000)
+    """
+    if d_max is not None and max_delay is not None:
+        raise MotionError("give d_max (steps) or max_delay (seconds), not both")
+    if max_delay is None:
+        return DEFAULT_D_MAX if d_max is None else d_max
+    if (isinstance(max_delay, bool) or not isinstance(max_delay, Real)
+            or not math.isfinite(max_delay) or max_delay < 0):
+        raise MotionError(f"max_delay must be a finite number of seconds >= 0, "
+                          f"got {max_delay!r}")
+    return math.floor(max_delay / dt * (1 + 1e-12))  # 0.3 s of 0.1 s steps is 3, not 2

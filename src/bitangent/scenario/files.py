@@ -1,11 +1,12 @@
-"""Reading scenario files: JSON or YAML (safe loader only), with a size cap."""
+"""Reading scenario files: JSON or YAML (a strict safe loader, see `documents`), with a
+size cap."""
 
 from __future__ import annotations
 
-import json
 import os
 
 from ..errors import ScenarioError
+from .documents import DocumentError, RepeatedKeyError, parse_json, parse_yaml
 from .model import Scenario
 
 __all__ = ["load", "loads", "MAX_FILE_BYTES"]
@@ -14,18 +15,20 @@ MAX_FILE_BYTES = 50 * 1024 * 1024
 
 
 def _parse(text: str, source: str, yaml_first: bool):
+    """JSON, else YAML (a .json file is JSON only); strict about repeated keys."""
     if not yaml_first:
         try:
-            return json.loads(text)  # NaN and Infinity parse; validation names the field
-        except json.JSONDecodeError as e:
+            return parse_json(text)
+        except RepeatedKeyError as e:  # valid JSON: reading it as YAML would not help
+            raise ScenarioError(str(e), source) from None
+        except DocumentError as e:
             if source.lower().endswith(".json"):
-                raise ScenarioError(f"not valid JSON: {e}", source) from None
-    import yaml
-
+                raise ScenarioError(str(e), source) from None
     try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        raise ScenarioError(f"not valid YAML or JSON: {e}", source) from None
+        return parse_yaml(text)
+    except DocumentError as e:
+        raise ScenarioError(str(e) if yaml_first else f"not valid YAML or JSON: {e.problem}",
+                            source) from None
 
 
 def loads(text: str, source: str = "<string>") -> Scenario:

@@ -74,47 +74,71 @@ class Workspace:
 
 @dataclass(frozen=True)
 class Robot:
-    """A disc robot: `speed` is distance per step, `dt` seconds per step, and
-    `static_margin` extra clearance kept from static obstacles and walls when planning."""
+    """A disc robot: `speed` is distance per step and `dt` seconds per step (so its top
+    speed is `max_speed` = speed / dt per second); `static_margin` is extra clearance kept
+    from static obstacles and walls when planning, `people_margin` extra clearance kept from
+    moving people when timing.
+
+    A file may give `max_speed` (distance per second) instead of `speed`; the value keeps
+    one representation, the speed per step, and writes it back as `speed`.
+    """
     start: Point
     goal: Point
     radius: float = 0.0
     speed: float = 1.0
     dt: float = 0.1
     static_margin: float = 0.0
+    people_margin: float = 0.0
 
     def __post_init__(self):
         set_ = object.__setattr__
         set_(self, "start", point(self.start, "robot.start"))
         set_(self, "goal", point(self.goal, "robot.goal"))
-        set_(self, "radius", size(self.radius, "robot.radius", allow_zero=True))
-        set_(self, "speed", size(self.speed, "robot.speed", allow_zero=False))
-        set_(self, "dt", size(self.dt, "robot.dt", allow_zero=False))
-        set_(self, "static_margin", size(self.static_margin, "robot.static_margin",
-                                         allow_zero=True))
+        for key, allow_zero in (("radius", True), ("speed", False), ("dt", False),
+                                ("static_margin", True), ("people_margin", True)):
+            set_(self, key, size(getattr(self, key), f"robot.{key}", allow_zero))
 
     @property
     def clearance(self) -> float:
         """How far the centre keeps from static obstacles: radius plus static margin."""
         return self.radius + self.static_margin
 
+    @property
+    def max_speed(self) -> float:
+        """Top speed in distance per second."""
+        return self.speed / self.dt
+
     @classmethod
     def from_dict(cls, d: dict) -> Robot:
         if "margin" in d and "static_margin" in d:
             raise ScenarioError("give 'static_margin' or its older name 'margin', not both",
                                 "robot")
+        if "speed" in d and "max_speed" in d:
+            raise ScenarioError("give 'speed' (distance per step) or 'max_speed' (distance "
+                                "per second), not both", "robot")
         margin = d.get("static_margin", d.get("margin", 0.0))
+        dt = d.get("dt", 0.1)
         try:
-            return cls(d["start"], d["goal"], d.get("radius", 0.0), d.get("speed", 1.0),
-                       d.get("dt", 0.1), margin)
+            speed = _per_step(d["max_speed"], dt) if "max_speed" in d else d.get("speed", 1.0)
+            return cls(d["start"], d["goal"], d.get("radius", 0.0), speed, dt, margin,
+                       d.get("people_margin", 0.0))
         except ScenarioError as e:
-            if "margin" in d and e.where == "robot.static_margin":
-                raise ScenarioError(e.problem, "robot.margin") from None
+            renamed = {"robot.static_margin": "robot.margin" if "margin" in d else None,
+                       "robot.speed": "robot.max_speed" if "max_speed" in d else None}
+            if renamed.get(e.where):  # named as the file names it
+                raise ScenarioError(e.problem, renamed[e.where]) from None
             raise
 
     def to_dict(self) -> dict:
         return {"start": list(self.start), "goal": list(self.goal), "radius": self.radius,
-                "speed": self.speed, "dt": self.dt, "static_margin": self.static_margin}
+                "speed": self.speed, "dt": self.dt, "static_margin": self.static_margin,
+                "people_margin": self.people_margin}
+
+
+def _per_step(max_speed, dt) -> float:
+    """A speed per second as distance per step; both checked first, by their own names."""
+    per_second = size(max_speed, "robot.max_speed", allow_zero=False)
+    return per_second * size(dt, "robot.dt", allow_zero=False)
 
 
 @dataclass(frozen=True)

@@ -51,8 +51,9 @@ SCENARIO_SCHEMA = {
         "robot": {
             "type": "object",
             "properties": {
-                "start": _ANY, "goal": _ANY, "radius": _ANY, "speed": _ANY, "dt": _ANY,
-                "margin": _ANY, "static_margin": _ANY,
+                "start": _ANY, "goal": _ANY, "radius": _ANY, "speed": _ANY,
+                "max_speed": _ANY, "dt": _ANY, "margin": _ANY, "static_margin": _ANY,
+                "people_margin": _ANY,
                 "comment": _NOTE,
             },
             "required": ["start", "goal"],

@@ -10,13 +10,15 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field, fields
 
-import yaml
-
-from ..errors import ConfigError
+from ..errors import ConfigError, ScenarioError
 from ..motion import POLICIES
-from .scenes import SceneConfig
+from ..planners import PLANNERS
+from ..scenario.checks import size
+from ..scenario.documents import DocumentError, parse_yaml
+from .scenes import SceneConfig, count
 
 __all__ = ["ExperimentConfig", "ABLATIONS", "TREE_PLANNERS"]
+
 
 # Ablations of §7.3: name -> planner options (static) or the paper policy's dyn_check.
 ABLATIONS = {
@@ -48,7 +50,26 @@ class ExperimentConfig:
 
     def __post_init__(self):
         for name in ("n_static", "n_dynamic", "planners", "policies", "ablations"):
-            object.__setattr__(self, name, tuple(getattr(self, name)))
+            object.__setattr__(self, name, _items(getattr(self, name), name))
+        for name in ("n_static", "n_dynamic"):
+            if not getattr(self, name):
+                raise ConfigError(f"{name}: expected at least one count, got []")
+            for i, n in enumerate(getattr(self, name)):
+                count(n, f"{name}[{i}]", 0)
+        for name, low in (("seeds", 1), ("base_seed", 0), ("bootstrap", 1), ("d_max", 0)):
+            count(getattr(self, name), name, low)
+        try:
+            size(self.people_margin, "people_margin", allow_zero=True)
+        except ScenarioError as e:
+            raise ConfigError(str(e)) from None
+        if not isinstance(self.figures, bool):
+            raise ConfigError(f"figures: expected true or false, got {self.figures!r}")
+        if not isinstance(self.scene, dict):
+            raise ConfigError(f"scene: expected a mapping of scene keys, got {self.scene!r}")
+        unknown_planners = set(self.planners) - set(PLANNERS)
+        if unknown_planners:
+            raise ConfigError(f"unknown planner(s) {sorted(unknown_planners)}; known: "
+                              f"{', '.join(PLANNERS)}")
         unknown = set(self.ablations) - set(ABLATIONS)
         if unknown:
             raise ConfigError(f"unknown ablation(s) {sorted(unknown)}; known: {list(ABLATIONS)}")
@@ -74,7 +95,10 @@ class ExperimentConfig:
     @classmethod
     def from_dict(cls, data: dict) -> ExperimentConfig:
         """Flat fields, or the spec §9 layout with an `experiment:` section."""
-        data = {**data, **data.get("experiment", {})}
+        section = data.get("experiment", {})
+        if not isinstance(section, dict):
+            raise ConfigError(f"experiment: expected a mapping, got {section!r}")
+        data = {**data, **section}
         data.pop("experiment", None)
         data.pop("scene_resolved", None)  # written by to_dict for the record; scene rules
         known = {f.name for f in fields(cls)}
@@ -86,18 +110,21 @@ class ExperimentConfig:
 
     @classmethod
     def from_file(cls, path) -> ExperimentConfig:
+        """A YAML or JSON file, read by the strict safe loader (a repeated key is refused)."""
         try:
             with open(path, encoding="utf-8") as f:
-                data = yaml.safe_load(f) or {}
+                data = parse_yaml(f.read()) or {}
         except OSError as e:
             raise ConfigError(f"{path}: cannot read the file ({e.strerror or e})") from None
-        except yaml.YAMLError as e:
-            raise ConfigError(f"{path}: not valid YAML or JSON: {e}") from None
+        except UnicodeDecodeError:
+            raise ConfigError(f"{path}: not a text file (UTF-8 expected)") from None
+        except DocumentError as e:
+            raise ConfigError(f"{path}: {e}") from None
         if not isinstance(data, dict):
             raise ConfigError(f"{path}: expected a mapping at the top level")
         try:
             return cls.from_dict(data)
-        except TypeError as e:
+        except (ConfigError, TypeError) as e:  # named with the file it came from
             raise ConfigError(f"{path}: {e}") from None
 
     def to_dict(self) -> dict:
@@ -105,3 +132,10 @@ class ExperimentConfig:
         out["scene_resolved"] = {k: list(v) if isinstance(v, tuple) else v
                                  for k, v in asdict(self.scene_config).items()}
         return out
+
+
+def _items(value, key: str) -> tuple:
+    """A list of the config (a list or tuple; a lone string or number is refused)."""
+    if not isinstance(value, (list, tuple)):
+        raise ConfigError(f"{key}: expected a list, got {value!r}")
+    return tuple(value)

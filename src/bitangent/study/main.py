@@ -6,21 +6,38 @@ import os
 import time
 from dataclasses import asdict
 
-from ..errors import require
+from ..errors import OutputError, require
 from .config import ABLATIONS, ExperimentConfig
 from .outputs import write_outputs
 from .runner import run_experiment
+from .scenes import count
 from .stats import headline
 
-__all__ = ["run_study", "main_experiment"]
+__all__ = ["run_study", "main_experiment", "check_run"]
 
 
 def run_study(cfg: ExperimentConfig, out_dir, jobs: int | None = None,
               progress: bool = True) -> tuple[list[dict], dict]:
-    """Run the grid and write every output into `out_dir`; returns (rows, summary)."""
+    """Run the grid and write every output into `out_dir`; returns (rows, summary).
+
+    `jobs` (None: all cores) and `out_dir` are checked before any work."""
+    check_run(jobs, out_dir)
     _require_study_extra(cfg)
     rows = run_experiment(cfg, jobs, progress)
     return rows, write_outputs(rows, cfg, out_dir)
+
+
+def check_run(jobs, out_dir, flags: tuple[str, str] = ("jobs", "out_dir")) -> None:
+    """Refuse a number of worker processes below 1, and an output folder that is a file or
+    whose parent folder is missing (the folder itself is made if missing)."""
+    if jobs is not None:
+        count(jobs, flags[0], 1)
+    out_dir = os.fspath(out_dir)
+    parent = os.path.dirname(os.path.abspath(out_dir))
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
+        raise OutputError(f"{flags[1]} {out_dir}: is a file, not a folder")
+    if not os.path.isdir(parent):
+        raise OutputError(f"{flags[1]} {out_dir}: its parent folder {parent} does not exist")
 
 
 def _require_study_extra(cfg: ExperimentConfig) -> None:
@@ -33,9 +50,13 @@ def _require_study_extra(cfg: ExperimentConfig) -> None:
 
 def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_results",
                     ablations: bool = False) -> int:
-    """The `bitangent experiment` command: run, write, print a short summary; exit code 0/1."""
+    """The `bitangent experiment` command: run, write, print a short summary; exit code 0/1.
+    Every argument is checked, named by its flag, before any work."""
+    if seeds is not None:
+        count(seeds, "--seeds", 1)
+    check_run(jobs, out_dir, ("--jobs", "--out"))
     cfg = ExperimentConfig.from_file(config_path) if config_path else ExperimentConfig()
-    changes = {**asdict(cfg), **({"seeds": seeds} if seeds else {}),
+    changes = {**asdict(cfg), **({"seeds": seeds} if seeds is not None else {}),
                **({"ablations": tuple(ABLATIONS)} if ablations else {})}
     cfg = ExperimentConfig(**changes)
     t0 = time.perf_counter()

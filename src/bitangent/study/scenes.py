@@ -9,14 +9,17 @@ People are drawn against the largest obstacle set, so they do not depend on the 
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, field
 
 import numpy as np
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import unary_union
 
+from ..errors import ConfigError, ScenarioError
 from ..models import MITRE_LIMIT
 from ..scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
+from ..scenario.checks import point, size
 
 __all__ = ["SceneConfig", "StudyScenes", "study_scene", "study_scenes", "star_polygon"]
 
@@ -47,6 +50,55 @@ class SceneConfig:
     d_max: int = 2000
     max_static: int = 4
     max_people: int = 6
+
+    def __post_init__(self):
+        """Checked on creation, as the scenario values are: the error names `scene.<key>`."""
+        try:
+            for key, allow_zero in _SIZES.items():
+                size(getattr(self, key), f"scene.{key}", allow_zero)
+            for key in ("start", "goal"):
+                point(getattr(self, key), f"scene.{key}")
+        except ScenarioError as e:
+            raise ConfigError(str(e)) from None
+        for key, (low, high) in _SPANS.items():
+            _span(getattr(self, key), f"scene.{key}", low, high)
+        for key, low in _COUNTS.items():
+            count(getattr(self, key), f"scene.{key}", low)
+        _span(self.vertices, "scene.vertices", 3, 1000, whole=True)
+        if self.placement not in ("corridor", "uniform"):
+            raise ConfigError(f"scene.placement: expected 'corridor' or 'uniform', "
+                              f"got {self.placement!r}")
+        if not isinstance(self.people_through_static, bool):
+            raise ConfigError(f"scene.people_through_static: expected true or false, "
+                              f"got {self.people_through_static!r}")
+
+
+# the checks of SceneConfig: sizes (True: zero allowed), [low, high] pairs, counts (least)
+_SIZES = {"width": False, "height": False, "robot_radius": True, "step": False, "dt": False,
+          "static_margin": True, "gap_extra": True, "sg_clearance": True,
+          "person_radius": True}
+_SPANS = {"radius": (0, math.inf), "radius_jitter": (0, math.inf), "along": (0, 1),
+          "cross": (-math.inf, math.inf), "speed_factor": (0, math.inf),
+          "cross_frac": (0, 1), "cross_time_factor": (0, math.inf)}
+_COUNTS = {"d_max": 0, "max_static": 0, "max_people": 0}
+
+
+def count(value, key: str, low: int) -> int:
+    """A whole number >= low (not a bool), or a ConfigError naming `key`."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < low:
+        raise ConfigError(f"{key}: expected an integer >= {low}, got {value!r}")
+    return int(value)
+
+
+def _span(value, key: str, low: float, high: float, whole: bool = False) -> None:
+    """A pair [a, b] with low <= a <= b <= high (integers if `whole`)."""
+    kind = numbers.Integral if whole else numbers.Real
+    ok = (isinstance(value, (tuple, list)) and len(value) == 2
+          and all(isinstance(v, kind) and not isinstance(v, bool) for v in value)
+          and all(math.isfinite(v) for v in value) and low <= value[0] <= value[1] <= high)
+    if not ok:
+        raise ConfigError(f"{key}: expected [a, b] with {low:g} <= a <= b <= {high:g}, "
+                          f"got {value!r}")
 
 
 def star_polygon(rng: np.random.Generator, centre, cfg: SceneConfig):

@@ -13,12 +13,13 @@ import math
 
 import numpy as np
 from matplotlib import colormaps
-from matplotlib.animation import PillowWriter
+from matplotlib.animation import FFMpegWriter, PillowWriter
 from matplotlib.patches import Circle
 from shapely import LineString, get_coordinates
 
 from ..errors import MotionError
 from .canvas import aspect_of, new_figure
+from .outputs import animation_path, picture_path
 from .plotting import plot_scenario
 
 __all__ = ["draw_run", "animate", "frames_figure", "frame_times"]
@@ -157,12 +158,14 @@ def frame_times(arrival_s: float, fps: float, max_frames: int, hold_s: float = 1
 
 def animate(result, path: str, fps: float = 12.0, max_frames: int = 300, width: float = 6.4,
             dpi: int = 80) -> str:
-    """Write the run as an animated GIF with matplotlib's PillowWriter; returns `path`.
+    """Write the run as an animated GIF (matplotlib's PillowWriter), or as an .mp4 when
+    ffmpeg is on PATH (FFMpegWriter); returns `path`.
 
     The background is drawn once and only the moving artists are drawn per frame (blitting),
     which is about five times faster than redrawing the whole figure.
     """
     _need_schedule(result, "animate")
+    path = animation_path(path)
     fig, ax = _figure(result.scenario, width)
     fig.set_dpi(dpi)
     artists = _RunArtists(result, ax, labels=True)
@@ -176,7 +179,7 @@ def animate(result, path: str, fps: float = 12.0, max_frames: int = 300, width: 
     canvas.draw()
     background = canvas.copy_from_bbox(fig.bbox)
     screen, image = _screen(np.asarray(canvas.buffer_rgba()), dpi)
-    writer = PillowWriter(fps=fps)
+    writer = FFMpegWriter(fps=fps) if path.lower().endswith(".mp4") else PillowWriter(fps=fps)
     with writer.saving(screen, path, dpi=dpi):
         for t in times:
             canvas.restore_region(background)
@@ -200,6 +203,7 @@ def frames_figure(result, path: str, n: int = 6, ncols: int = 3, width: float = 
                   dpi: int = 110) -> str:
     """A panel of n instants evenly spaced from 0 to arrival, like the paper's Figs. 13-14."""
     _need_schedule(result, "draw")
+    path = picture_path(path)
     nrows = math.ceil(n / ncols)
     aspect = aspect_of(result.scenario)
     fig = new_figure(figsize=(width, width / ncols * aspect * nrows + 1.0), layout="constrained")

@@ -12,6 +12,7 @@ from matplotlib.patches import Rectangle
 
 from ..models import prepare_obstacle
 from .canvas import axes_or_new
+from .outputs import picture_path
 
 __all__ = ["plot_scenario", "plot_result", "compare_figure", "PLANNER_COLORS"]
 
@@ -70,6 +71,7 @@ def plot_result(result, ax=None, color=None, tree: bool = False, label: str | No
 
 def compare_figure(scenario, results, path, tree: bool = False, title: str | None = None):
     """One picture of the scenario with every result's path; saved to `path`."""
+    path = picture_path(path)
     ax = plot_scenario(scenario)
     for r in results:
         plot_result(r, ax=ax, tree=tree)
