@@ -243,7 +243,7 @@ def test_help_gives_the_default_budgets_and_the_exit_codes(capsys):
     with pytest.raises(SystemExit):
         main(["plan", "--help"])
     text = " ".join(capsys.readouterr().out.split())
-    assert "time_limit_s=2 seconds" in text and "max_nodes=50000" in text
+    assert "time_limit_s=2.0: time budget, in seconds" in text and "max_nodes=50000" in text
     assert "4 a path was found but a search budget ran out first" in text
 
 

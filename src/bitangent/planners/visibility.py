@@ -18,6 +18,7 @@ from ..models import free_space, holding, separation
 from ..scenario import Scenario
 from . import reasons
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
+from .options import INFLATE
 
 __all__ = ["VisibilityPlanner"]
 
@@ -207,7 +208,7 @@ class VisibilityPlanner(Planner):
 
     name = "visibility"
     capabilities = Capabilities(exact=True, obstacle_model="polygons")
-    defaults = {"inflate": True}
+    option_specs = (INFLATE,)
 
     def _prepare(self, scenario: Scenario) -> VisibilityMap:
         clearance = scenario.robot.clearance if self.options["inflate"] else 0.0
