@@ -69,6 +69,32 @@ def test_invariant_checks_catch_violations(small_rows):
     assert not broken["tree_not_shorter_than_optimum"]["holds"]
 
 
+def test_exact_planner_gap_to_itself_is_zero(small_rows):
+    exact = [r for r in small_rows if r["planner"] == "visibility"]
+    assert exact and all(r["opt_gap"] == 0.0 for r in exact)
+
+
+def test_opt_gap_is_the_length_over_the_exact_length(small_rows):
+    """Recomputed from the rows: Λ / Λ_opt − 1, Λ_opt from the exact planner's row."""
+    optimum = {(r["seed"], r["n_static"], r["n_dynamic"]): r["path_length"]
+               for r in small_rows if r["planner"] == "visibility"}
+    trees = [r for r in small_rows if r["planner"] != "visibility"]
+    for r in trees:
+        expected = r["path_length"] / optimum[r["seed"], r["n_static"], r["n_dynamic"]] - 1
+        assert r["opt_gap"] == pytest.approx(expected, abs=1e-12)
+    assert any(r["opt_gap"] > 1e-6 for r in trees)  # VCT is longer somewhere
+
+
+def test_collided_says_what_the_clearances_say(small_rows):
+    """A run collided exactly when the robot's disc overlapped a person or a static obstacle
+    (touching, within the tolerance, is allowed); the grid has some of each."""
+    ran = [r for r in small_rows if r["dynamic_status"] != "not_run"]
+    for r in ran:
+        people = r["min_dyn_clearance"] is not None and r["min_dyn_clearance"] < -TOL
+        assert r["collided"] == (people or r["min_static_clearance"] < -TOL), r
+    assert 0 < sum(r["collided"] for r in ran) < len(ran)
+
+
 def test_csv_is_deterministic_across_jobs(small_rows, tmp_path):
     write_csv(small_rows, tmp_path / "one.csv")
     write_csv(run_experiment(SMALL, jobs=2, progress=False), tmp_path / "two.csv")

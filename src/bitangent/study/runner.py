@@ -1,10 +1,11 @@
 """The study's rows (spec §7): seeded, nested scene grids -> one row per run.
 
-Each (seed, n_static) static scene is planned once per planner and variant; people never
-change a path (spec §7.6.1), so that plan is then run for every n_dynamic and policy through
-`bitangent.run.execute`, the same run-and-verify code as `bitangent simulate`: a row says what
-`simulate --json` says for that scene. Seeds are shared out in chunks over processes; rows
-are sorted, so the CSV does not depend on the number of jobs.
+Each (seed, n_static) static scene is planned per planner and variant among the fewest
+people of the grid, and again among the most; people never change a path (spec §7.6.1), so
+those plans are run for every n_dynamic and policy through `bitangent.run.execute`, the
+same run-and-verify code as `bitangent simulate`: a row says what `simulate --json` says for
+that scene. Seeds are shared out in chunks over processes; rows are sorted, so the CSV does
+not depend on the number of jobs.
 
 >>> cfg = ExperimentConfig(seeds=2, n_static=(2,), n_dynamic=(2,), planners=("pst",),
 ...                        policies=("delay",))
@@ -95,22 +96,35 @@ def _runs_of_plan(scenario, plan, static, cfg: ExperimentConfig, variant: str):
         yield row_variant, policy, run, cpu_ms
 
 
+def _plans(scenario, cfg: ExperimentConfig, checked: dict) -> dict:
+    """{(planner, variant): (plan, its static clearance)} for one scene; `checked` caches the
+    clearance by path (it depends on the path and the static obstacles only)."""
+    out = {}
+    for planner, variant, options in _static_runs(cfg):
+        plan = get_planner(planner, **options).plan(scenario)
+        if plan.path and plan.path not in checked:
+            checked[plan.path] = static_clearance(scenario, plan.path)
+        out[(planner, variant)] = plan, checked.get(plan.path)
+    return out
+
+
 def seed_rows(index: int, cfg: ExperimentConfig) -> list[dict]:
-    """Every row of one seed: plan each static scene once, run it for every people count."""
+    """Every row of one seed. Each static scene is planned among the fewest people of the grid
+    and again among the most; the most-people rows use the second plan, every other count
+    the first. Planners ignore people, so the two must agree: the length invariant checks it."""
     study, rows = scene_for(index, cfg), []
+    fewest, most = min(cfg.n_dynamic), max(cfg.n_dynamic)
     for ns in cfg.n_static:
-        static_scene = study.scenario(ns, 0)
-        plans = {(p, v): get_planner(p, **opts).plan(static_scene)
-                 for p, v, opts in _static_runs(cfg)}
-        checks = {k: static_clearance(static_scene, r.path) if r.path else None
-                  for k, r in plans.items()}
-        exact = plans.get(("visibility", "default"))
-        optimum = exact.length if exact is not None else math.nan
+        checked = {}  # static clearance by path, shared by both plannings
+        planned = {nd: _plans(study.scenario(ns, nd), cfg, checked)
+                   for nd in sorted({fewest, most})}
         for nd in cfg.n_dynamic:
-            scenario = study.scenario(ns, nd)
-            for (planner, variant), plan in plans.items():
+            scenario, plans = study.scenario(ns, nd), planned[most if nd == most else fewest]
+            exact = plans.get(("visibility", "default"))
+            optimum = exact[0].length if exact is not None else math.nan
+            for (planner, variant), (plan, static) in plans.items():
                 for row_variant, policy, run, cpu_ms in _runs_of_plan(
-                        scenario, plan, checks[(planner, variant)], cfg, variant):
+                        scenario, plan, static, cfg, variant):
                     key = {"base_seed": cfg.base_seed, "seed": index, "n_static": ns,
                            "n_dynamic": nd, "planner": planner, "variant": row_variant,
                            "policy": "paper" if policy == "paper_fixed" else policy}

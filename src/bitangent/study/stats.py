@@ -1,7 +1,10 @@
-"""Statistics of the study (spec §7.5) and its invariant checks (§7.6), from CSV rows.
+"""Statistics of the study (spec §7.5), from its rows; the invariant checks (§7.6) are in
+`invariants`. Paired differences are always VCT − PST: positive means PST is shorter/quicker.
 
 Every bootstrap draws from a generator seeded by (bootstrap seed, a checksum of the cell's
-name), so a cell's interval does not depend on which other cells were computed.
+name), so a cell's interval does not depend on which other cells were computed. The tests
+check each statistic against scipy's: `bootstrap(method="percentile")`, `binomtest(k,
+n).proportion_ci(method="wilson")` and `wilcoxon`.
 
 >>> wilson(0, 200)[1] < 0.02
 True
@@ -11,7 +14,6 @@ True
 
 from __future__ import annotations
 
-import warnings
 import zlib
 from collections import defaultdict
 
@@ -19,6 +21,7 @@ import numpy as np
 
 from ..errors import require
 from ..geometry import extent_tolerance
+from .invariants import check_invariants
 
 __all__ = ["bootstrap_ci", "wilson", "describe", "paired", "summarise", "check_invariants",
            "summary_markdown", "headline"]
@@ -31,7 +34,9 @@ def _rng(seed: int, label: str) -> np.random.Generator:
 
 
 def bootstrap_ci(values, rng: np.random.Generator, resamples: int, level: float = 0.95):
-    """Percentile bootstrap interval of the mean; a single value is its own interval."""
+    """Percentile bootstrap interval of the mean at `level`; all-equal values are their own
+    interval. As scipy's `bootstrap(method="percentile")`, but drawing int32 indices (half
+    the memory), so the same generator gives other resamples than scipy's."""
     x = np.asarray(values, dtype=float)
     if len(x) == 0:
         return [None, None]
@@ -63,23 +68,39 @@ def describe(values, rng, resamples: int) -> dict:
             "ci95": bootstrap_ci(x, rng, resamples)}
 
 
-def _wilcoxon_p(diff: np.ndarray):
-    """Two-sided signed-rank p; 1.0 when every difference is zero (nothing to rank)."""
-    if not np.any(diff):
+def _wilcoxon_p(diff: np.ndarray, tol: float) -> float:
+    """Two-sided Wilcoxon signed-rank p of paired differences; 1.0 when all are zero.
+
+    Differences within `tol` are zeros (the planners tie) and are dropped, Wilcoxon's own
+    rule (`zero_method="wilcox"`); tied |differences| share their average rank. With a zero
+    or a tie, or more than 50 pairs, p is the normal approximation with the tie-corrected
+    variance and no continuity correction; otherwise it is exact. The method is chosen here,
+    so scipy never switches methods with a warning, and no warning is silenced.
+    """
+    diff = np.where(np.abs(diff) <= tol, 0.0, diff)
+    nonzero = diff[diff != 0]
+    if len(nonzero) == 0:
         return 1.0
+    ties = len(np.unique(np.abs(nonzero))) < len(nonzero)
+    exact = len(diff) <= 50 and len(nonzero) == len(diff) and not ties
     wilcoxon = require("scipy.stats", "study", "the study's statistics").wilcoxon
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # ties and zeros make scipy switch to the normal approx
-        return float(wilcoxon(diff).pvalue)
+    return float(wilcoxon(diff, zero_method="wilcox", correction=False,
+                          method="exact" if exact else "asymptotic").pvalue)
 
 
 def paired(vct, pst, rng, resamples: int, tol: float = 1e-9) -> dict:
-    """VCT - PST on the same seeds: mean with CI, Wilcoxon p, shares where PST is better."""
+    """VCT − PST on the same seeds: mean with a 95 % CI, Wilcoxon p, and the shares of pairs
+    where PST is better (VCT − PST > tol: PST shorter or quicker), equal, or worse.
+
+    >>> d = paired([12.0, 10.0, 9.0, 10.0], [10.0, 10.0, 10.0, 9.0], np.random.default_rng(0), 100)
+    >>> d["mean_diff"], d["pst_better"], d["equal"], d["pst_worse"]
+    (0.5, 0.5, 0.25, 0.25)
+    """
     diff = np.asarray(vct, float) - np.asarray(pst, float)
     if len(diff) == 0:
         return {"n": 0}
     return {"n": len(diff), "mean_diff": float(diff.mean()), "median_diff": float(np.median(diff)),
-            "ci95": bootstrap_ci(diff, rng, resamples), "wilcoxon_p": _wilcoxon_p(diff),
+            "ci95": bootstrap_ci(diff, rng, resamples), "wilcoxon_p": _wilcoxon_p(diff, tol),
             "pst_better": float(np.mean(diff > tol)), "equal": float(np.mean(abs(diff) <= tol)),
             "pst_worse": float(np.mean(diff < -tol))}
 
@@ -137,61 +158,6 @@ def _paired_summaries(rows, seed: int, resamples: int, step: float, tol: float) 
                                                          for p, v in both]))
                 out.append({**dict(zip(keys, key)), "subset": subset, "metric": metric, **stats})
     return out
-
-
-# --- invariants (§7.6) -------------------------------------------------------------------------
-
-def _check(name, violations, checked, asserted=True) -> dict:
-    return {"holds": not violations or not asserted, "asserted": asserted, "checked": checked,
-            "violations": len(violations), "examples": violations[:5], "name": name}
-
-
-def check_invariants(rows, tol: float) -> dict:
-    """The §7.6 checks; `tol` is the scenes' tolerance (lengths within it are equal)."""
-    out = {"length_independent_of_people": _length_invariant(rows)}
-    for policy in ("delay", "wait", "paper"):  # asserted for delay; reported for the others
-        out[f"T_arr_monotone_{policy}"] = _monotone_invariant(rows, policy)
-    # a point-robot plan (inflate=false) grazes the walls by design: its collisions are real
-    # and reported in its cells, but say nothing about the timing policies
-    exact = [r for r in rows if r["policy"] in ("delay", "wait") and r["dynamic_status"] == "arrived"
-             and r["variant"] != "inflate=false"]
-    out["no_collision_when_arrived"] = _check("no collision when arrived (delay, wait)",
-                                              [_where(r) for r in exact if r["collided"]], len(exact))
-    out["tree_not_shorter_than_optimum"] = _optimum_invariant(rows, tol)
-    return out
-
-
-def _length_invariant(rows) -> dict:
-    groups = _groups(rows, ("seed", "n_static", "planner", "variant"))
-    bad = [list(k) for k, g in groups.items() if len({r["path_length"] for r in g}) > 1]
-    return _check("Λ identical across n_dynamic", bad, len(groups))
-
-
-def _monotone_invariant(rows, policy: str) -> dict:
-    bad, checked = [], 0
-    groups = _groups([r for r in rows if r["policy"] == policy],
-                     ("seed", "n_static", "planner", "variant"))
-    for key, g in groups.items():
-        arrived = sorted((r["n_dynamic"], r["T_arr_steps"]) for r in g
-                         if r["dynamic_status"] == "arrived")
-        for (n0, t0), (n1, t1) in zip(arrived, arrived[1:]):
-            checked += 1
-            if t1 < t0:
-                bad.append([*key, n0, t0, n1, t1])
-    return _check(f"T_arr non-decreasing in n_dynamic ({policy})", bad, checked, policy == "delay")
-
-
-def _optimum_invariant(rows, tol: float) -> dict:
-    trees = [r for r in rows if r["planner"] != "visibility" and r["variant"] != "inflate=false"
-             and r["opt_gap"] is not None]
-    # Λ − Λ_opt, recovered from the row's gap Λ/Λ_opt − 1
-    bad = [_where(r) for r in trees
-           if r["path_length"] - r["path_length"] / (1 + r["opt_gap"]) < -tol]
-    return _check("Λ_PST, Λ_VCT ≥ Λ_opt − eps", bad, len(trees))
-
-
-def _where(r) -> list:
-    return [r["seed"], r["n_static"], r["n_dynamic"], r["planner"], r["variant"], r["policy"]]
 
 
 # --- everything --------------------------------------------------------------------------------

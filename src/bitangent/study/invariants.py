@@ -1,0 +1,88 @@
+"""The study's invariant checks (spec §7.6), from its rows; each one can fail.
+
+A check that is *asserted* makes `bitangent experiment` exit 1 when it is violated; the others
+are reported with their counts. Every check says how many cases it looked at, so one that
+looked at nothing is visible as "0 of 0".
+
+>>> rows = [{"seed": 0, "n_static": 2, "n_dynamic": nd, "planner": "pst", "variant": "default",
+...          "policy": "delay", "path_length": length, "n_waypoints": 3}
+...         for nd, length in ((2, 10.0), (6, 10.5))]
+>>> check = length_invariant(rows)
+>>> check["holds"], check["violations"], check["checked"]
+(False, 1, 1)
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+__all__ = ["check_invariants", "length_invariant", "monotone_invariant", "optimum_invariant"]
+
+SCENE = ("seed", "n_static", "planner", "variant")  # one static plan, every people count
+
+
+def _groups(rows, keys):
+    out = defaultdict(list)
+    for r in rows:
+        out[tuple(r[k] for k in keys)].append(r)
+    return dict(sorted(out.items()))
+
+
+def _check(name, violations, checked, asserted=True) -> dict:
+    return {"holds": not violations or not asserted, "asserted": asserted, "checked": checked,
+            "violations": len(violations), "examples": violations[:5], "name": name}
+
+
+def check_invariants(rows, tol: float) -> dict:
+    """The §7.6 checks; `tol` is the scenes' tolerance (lengths within it are equal)."""
+    out = {"length_independent_of_people": length_invariant(rows)}
+    for policy in ("delay", "wait", "paper"):  # asserted for delay; reported for the others
+        out[f"T_arr_monotone_{policy}"] = monotone_invariant(rows, policy)
+    # a point-robot plan (inflate=false) grazes the walls by design: its collisions are real
+    # and reported in its cells, but say nothing about the timing policies
+    exact = [r for r in rows if r["policy"] in ("delay", "wait")
+             and r["dynamic_status"] == "arrived" and r["variant"] != "inflate=false"]
+    out["no_collision_when_arrived"] = _check(
+        "no collision when arrived (delay, wait)", [_where(r) for r in exact if r["collided"]],
+        len(exact))
+    out["tree_not_shorter_than_optimum"] = optimum_invariant(rows, tol)
+    return out
+
+
+def length_invariant(rows) -> dict:
+    """The path does not depend on the people: the runner plans every static scene among the
+    fewest and again among the most people of the grid, so rows of different people counts
+    come from different plans, which must agree in length and waypoints exactly."""
+    groups = {k: g for k, g in _groups(rows, SCENE).items()
+              if len({r["n_dynamic"] for r in g}) > 1}
+    bad = [list(k) for k, g in groups.items()
+           if len({(r["path_length"], r["n_waypoints"]) for r in g}) > 1]
+    return _check("Λ identical across n_dynamic (planned among the fewest and the most people)",
+                  bad, len(groups))
+
+
+def monotone_invariant(rows, policy: str) -> dict:
+    """T_arr never falls as people are added (the scenes are nested); asserted for delay."""
+    bad, checked = [], 0
+    for key, g in _groups([r for r in rows if r["policy"] == policy], SCENE).items():
+        arrived = sorted((r["n_dynamic"], r["T_arr_steps"]) for r in g
+                         if r["dynamic_status"] == "arrived")
+        for (n0, t0), (n1, t1) in zip(arrived, arrived[1:]):
+            checked += 1
+            if t1 < t0:
+                bad.append([*key, n0, t0, n1, t1])
+    return _check(f"T_arr non-decreasing in n_dynamic ({policy})", bad, checked, policy == "delay")
+
+
+def optimum_invariant(rows, tol: float) -> dict:
+    """No tree planner's path is shorter than the exact planner's (beyond `tol`)."""
+    trees = [r for r in rows if r["planner"] != "visibility" and r["variant"] != "inflate=false"
+             and r["opt_gap"] is not None]
+    # Λ − Λ_opt, recovered from the row's gap Λ/Λ_opt − 1
+    bad = [_where(r) for r in trees
+           if r["path_length"] - r["path_length"] / (1 + r["opt_gap"]) < -tol]
+    return _check("Λ_PST, Λ_VCT ≥ Λ_opt − eps", bad, len(trees))
+
+
+def _where(r) -> list:
+    return [r["seed"], r["n_static"], r["n_dynamic"], r["planner"], r["variant"], r["policy"]]
