@@ -17,6 +17,10 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
 settings.load_profile("bitangent")
+# the large runs behind `pytest -m fuzz`: many examples, still derandomized (a run's figures
+# can be reproduced), each test function gets its own fixed seed
+settings.register_profile("bitangent-fuzz", settings.get_profile("bitangent"),
+                          max_examples=2500)
 
 PLANNER_NAMES = ("pst", "vct", "visibility")
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 
@@ -40,9 +41,16 @@ def _planner_options(pairs: list[str]) -> dict:
 def _summary(result) -> str:
     if not result.path:
         return f"{result.planner}: {result.status.value} ({result.cpu_seconds * 1e3:.2f} ms)"
-    return (f"{result.planner}: {result.status.value}, length {result.length:.4f}, "
+    return (f"{result.planner}: {result.status.value}, length {result.length:.7g}, "
             f"{len(result.path)} waypoints, {result.nodes_expanded} nodes, "
             f"{result.cpu_seconds * 1e3:.2f} ms")
+
+
+def _path_text(path, extent: float) -> str:
+    """The waypoints to a millionth of the scene's extent, wherever and however large it is
+    (three decimals for a map of a thousand units, eleven for one of ten micrometres)."""
+    decimals = max(0, 6 - math.floor(math.log10(extent)))
+    return " -> ".join(f"({x:.{decimals}f}, {y:.{decimals}f})" for x, y in path)
 
 
 def _viz():
@@ -62,7 +70,7 @@ def cmd_plan(args) -> int:
     else:
         print(_summary(result))
         if result.path:
-            print("path:", " -> ".join(f"({x:.3f}, {y:.3f})" for x, y in result.path))
+            print("path:", _path_text(result.path, scenario.workspace.diagonal))
     if viz:
         viz.compare_figure(scenario, [result], args.plot, tree=args.tree)
         if not args.json:

@@ -45,17 +45,33 @@ def _circumcircle(a, b, c) -> Circle:
     return Circle(a[0] + ux, a[1] + uy, math.hypot(ux, uy))
 
 
+def _local(points) -> tuple[list[tuple[float, float]], tuple[float, float], float]:
+    """(points less their box's low corner, that corner, the box's diagonal): the circle is
+    computed where the coordinates are as small as the points' spread, wherever they lie."""
+    xy = np.asarray(points, dtype=float).reshape(-1, 2)
+    if not len(xy):
+        raise GeometryError("min_enclosing_circle needs at least one point")
+    lo = xy.min(axis=0)
+    local = xy - lo
+    return [tuple(p) for p in local.tolist()], (float(lo[0]), float(lo[1])), \
+        float(np.hypot(*local.max(axis=0)))
+
+
 def min_enclosing_circle(points, rng: np.random.Generator | None = None,
                          eps: float | None = None) -> Circle:
-    """The smallest circle containing every point; unique, so `rng` affects only speed."""
-    pts = [tuple(map(float, p)) for p in np.asarray(points, dtype=float).reshape(-1, 2)]
-    if not pts:
-        raise GeometryError("min_enclosing_circle needs at least one point")
+    """The smallest circle containing every point; unique, so `rng` affects only speed.
+
+    `eps` (default 1e-12 of the points' spread) is how far outside a circle a point may lie
+    and still count as inside it.
+    """
+    pts, (ox, oy), spread = _local(points)
     rng = rng if rng is not None else np.random.default_rng(0)
     pts = [pts[i] for i in rng.permutation(len(pts))]
-    if eps is None:
-        span = max(max(abs(v) for p in pts for v in p), 1.0)
-        eps = 1e-12 * span
+    c = _welzl(pts, 1e-12 * spread if eps is None else eps)
+    return Circle(c.x + ox, c.y + oy, c.r)
+
+
+def _welzl(pts, eps: float) -> Circle:
     circle = Circle(pts[0][0], pts[0][1], 0.0)
     for i in range(1, len(pts)):
         if circle.contains(pts[i], eps):
@@ -78,5 +94,6 @@ def brute_force_circle(points) -> Circle:
         return Circle(pts[0][0], pts[0][1], 0.0)
     cands = [_diameter_circle(a, b) for a, b in itertools.combinations(pts, 2)]
     cands += [_circumcircle(a, b, c) for a, b, c in itertools.combinations(pts, 3)]
-    tol = 1e-9 * max(max(abs(v) for p in pts for v in p), 1.0)
+    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+    tol = 1e-9 * math.hypot(max(xs) - min(xs), max(ys) - min(ys))
     return min((c for c in cands if all(c.contains(p, tol) for p in pts)), key=lambda c: c.r)

@@ -1,7 +1,9 @@
 """Pure functions on points and convex polygons (spec §4.2, §4.3, §4.5).
 
 Polygons are sequences of (x, y) vertices, counter-clockwise. "Left of a direction d" means
-cross(d, v) > 0. Touching a boundary is allowed; only entering an interior counts.
+cross(d, v) > 0. Touching a boundary is allowed; only entering an interior counts. The tests
+take `eps`, a distance: its default suits shapes of unit size (the doctests, the unit
+tests); the planners always pass their scene's tolerance (`extent_tolerance`).
 
 >>> signed_distance((0, 0), (0, 10), (-2, 5))   # a vertical line needs no slope
 2.0

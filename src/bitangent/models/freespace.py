@@ -3,6 +3,13 @@
 Obstacles may be non-convex, have holes, touch or overlap; shapely (GEOS) does the buffering
 and the union. What comes out is plain numpy rings with free space on the left of every
 edge, which is what the exact planner and the segment test work on.
+
+Touching is allowed, so a passage of zero width in this space is open: a corridor exactly
+2r wide (between two obstacles, or an obstacle and a wall), or two obstacles touching at one
+vertex for a point robot. A polygon cannot hold a zero-width piece (GEOS drops it), so where
+the inflated obstacles meet each other or the box, the union is eroded and the box grown by
+a hair (HAIR of the scene tolerance), which turns each such passage into a sliver the
+planner can follow. Obstacles that overlap, or share an edge, stay one solid.
 """
 
 from __future__ import annotations
@@ -16,7 +23,9 @@ from shapely.geometry.polygon import orient
 from ..scenario import Scenario
 from .obstacles import MITRE_LIMIT, prepare_obstacle
 
-__all__ = ["FreeSpace", "free_space", "inflated_obstacle", "rings_of"]
+__all__ = ["FreeSpace", "free_space", "inflated_obstacle", "rings_of", "HAIR"]
+
+HAIR = 1e-3  # of the scene tolerance: how far a zero-width passage is opened
 
 
 def inflated_obstacle(obstacle, clearance: float):
@@ -113,9 +122,31 @@ def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
         x0, y0, x1, y1 = bounds
         outer = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], dtype=float)
         return FreeSpace([[outer] + _hole_rings(shapes, eps)], bounds, eps)
-    region = inner.difference(shapely.union_all(shapes))
+    region = _opened_box(bounds, eps).difference(_opened_union(shapes, clearance, eps))
     parts = [c for c in getattr(region, "geoms", [region]) if not c.is_empty]
     return FreeSpace([rings_of(c, eps) for c in parts], bounds, eps, region)
+
+
+def _opened_box(bounds, eps: float):
+    """The box grown by the hair: a corridor exactly 2r wide along a wall stays open."""
+    hair = HAIR * eps
+    x0, y0, x1, y1 = bounds
+    return shapely_box(x0 - hair, y0 - hair, x1 + hair, y1 + hair)
+
+
+def _opened_union(shapes, clearance: float, eps: float):
+    """The union of the inflated obstacles with every zero-width passage opened by the hair.
+
+    A disc keeps `clearance` from each obstacle, so each grown shape is eroded on its own
+    before the union: two shapes that only touch (the obstacles exactly 2r apart) come apart,
+    two that overlap stay joined. A point robot (no clearance to speak of) may not run
+    between obstacles that share an edge, so there the union comes first and only the points
+    where it pinches come apart.
+    """
+    hair = HAIR * eps
+    if clearance > eps:
+        return shapely.union_all(shapely.buffer(shapes, -hair, join_style="mitre"))
+    return shapely.union_all(shapes).buffer(-hair, join_style="mitre")
 
 
 def _drop_repeats(ring: np.ndarray, eps: float) -> np.ndarray:

@@ -80,7 +80,8 @@ def clearance(traj: Trajectory, movers: Sequence[Mover], robot_radius: float,
     width = len(traj.times) + max(len(m.knots) for m in movers) + 2
     grid = np.stack([_grid(traj, m, t0, t1, width) for m in movers])
     mid = 0.5 * (grid[:, :-1] + grid[:, 1:])
-    rel = traj.position(grid) - np.stack([m.track(g) for m, g in zip(movers, grid)])
+    here = traj.positions[0]  # both motions relative to a point near them: precise anywhere
+    rel = traj.position(grid, here) - np.stack([m.track(g, here) for m, g in zip(movers, grid)])
     live = np.stack([m.present(c) for m, c in zip(movers, mid)])
     dist, when = closest_on_pieces(grid, rel, live)
     gaps = dist - robot_radius - np.array([m.radius for m in movers])

@@ -44,9 +44,9 @@ def delay_gaps(pts: np.ndarray, speed: float, robot_radius: float, movers: Seque
         knots = m.knots[(m.knots > 0) & (m.knots < end[-1, 0])]
         grid = np.sort(np.concatenate([robot_knots, np.minimum(knots, end)], axis=1), axis=1)
         arc = np.clip((grid - d) * speed, 0.0, cum[-1])
-        robot = np.stack([np.interp(arc, cum, pts[:, i]) for i in (0, 1)], axis=-1)
+        robot = np.stack([np.interp(arc, cum, pts[:, i] - pts[0, i]) for i in (0, 1)], axis=-1)
         live = m.present(0.5 * (grid[:, 1:] + grid[:, :-1]))
-        dist, _ = closest_on_pieces(grid, robot - m.track(grid), live)
+        dist, _ = closest_on_pieces(grid, robot - m.track(grid, pts[0]), live)
         gaps = np.minimum(gaps, dist - robot_radius - m.radius)
     return gaps
 

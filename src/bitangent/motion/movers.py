@@ -101,10 +101,11 @@ class Mover:
         t = np.asarray(t, dtype=float)
         return (t >= lo) & (t <= hi)
 
-    def track(self, t) -> np.ndarray:
-        """Position at times t (any shape -> shape + (2,)), ignoring absence (clamped then)."""
+    def track(self, t, origin=None) -> np.ndarray:
+        """Position at times t (any shape -> shape + (2,)), ignoring absence (clamped then);
+        relative to `origin` if given, interpolated there (precise far from 0)."""
         t = np.asarray(t, dtype=float)
-        xy = np.stack([np.interp(t, self.times, self.positions[:, i]) for i in (0, 1)], axis=-1)
+        xy = _interpolated(t, self.times, self.positions, origin)
         if self.extrapolate and len(self.times) >= 2:
             v = self._piece_velocities()
             before = np.minimum(t - self.times[0], 0.0)[..., None]
@@ -126,6 +127,14 @@ class Mover:
             piece = np.clip(piece, 0, len(self.times) - 2)
             v = self._piece_velocities()[piece]
         return np.where(self.present(t)[..., None], v, np.nan)
+
+
+def _interpolated(t: np.ndarray, times: np.ndarray, positions: np.ndarray, origin):
+    """Positions linear between samples at times t; with `origin`, the positions less it: the
+    difference of two nearby coordinates is exact, so a gap between two motions far from 0
+    is then as precise as near it."""
+    pts = positions if origin is None else positions - np.asarray(origin, dtype=float)
+    return np.stack([np.interp(t, times, pts[:, i]) for i in (0, 1)], axis=-1)
 
 
 def as_path(path) -> np.ndarray:
@@ -184,9 +193,9 @@ class Trajectory:
     def arrival(self) -> float:
         return float(self.times[-1])
 
-    def position(self, t) -> np.ndarray:
-        t = np.asarray(t, dtype=float)
-        return np.stack([np.interp(t, self.times, self.positions[:, i]) for i in (0, 1)], axis=-1)
+    def position(self, t, origin=None) -> np.ndarray:
+        """Position at times t; relative to `origin` if given, as `Mover.track`."""
+        return _interpolated(np.asarray(t, dtype=float), self.times, self.positions, origin)
 
     def row_times(self) -> np.ndarray:
         """Every integer step from 0 to arrival, every breakpoint between, and the arrival."""

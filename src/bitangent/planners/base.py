@@ -2,6 +2,11 @@
 
 A planner is configured once (its options go to the constructor), prepared once per static
 map (`prepare`), and queried many times (`query`). Failure is a status, not an exception.
+
+Every planner computes in a local frame: `prepare` moves a map far from the origin next to
+it (`geometry.local_origin`, an exact subtraction), and `query` moves the path and the tree
+back, so a 10 m map at UTM coordinates is planned as precisely as the same map at 0. Lengths
+do not change with the frame; the path's ends are the caller's start and goal, bit for bit.
 """
 
 from __future__ import annotations
@@ -12,9 +17,10 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field, replace
 from enum import Enum
 
-from ..errors import PlannerError
-from ..geometry import path_length
-from ..scenario import Scenario
+from ..errors import PlannerError, ScenarioError
+from ..geometry import local_origin, path_length, shifted
+from ..models import without_specks
+from ..scenario import Scenario, translated
 
 __all__ = ["Status", "PlanResult", "Planner", "PreparedMap", "Capabilities"]
 
@@ -79,14 +85,22 @@ class PreparedMap(ABC):
 
     def query(self, start: Point, goal: Point) -> PlanResult:
         t0 = time.process_time()
-        result = self._query(tuple(map(float, start)), tuple(map(float, goal)))
+        start, goal = tuple(map(float, start)), tuple(map(float, goal))
+        back = self.origin
+        to_local = (-back[0], -back[1])
+        result = self._query(*shifted((start, goal), to_local))
+        path, tree = result.path, result.tree
+        if back != (0.0, 0.0):
+            path = _path_in_world(path, back, start, goal)
+            tree = tuple(shifted(edge, back) for edge in tree)
         cpu = time.process_time() - t0
-        return PlanResult(result.status, self.planner_name, result.path, cpu,
-                          result.nodes_expanded, result.tree,
+        return PlanResult(result.status, self.planner_name, path, cpu,
+                          result.nodes_expanded, tree,
                           {**result.info, "prepare_seconds": self.prepare_seconds,
                            "query_seconds": cpu})
 
     prepare_seconds: float = 0.0
+    origin: Point = (0.0, 0.0)  # the local frame's origin, in the scene's coordinates
 
 
 class Planner(ABC):
@@ -116,8 +130,10 @@ class Planner(ABC):
 
     def prepare(self, scenario: Scenario) -> PreparedMap:
         t0 = time.process_time()
-        prepared = self._prepare(scenario)
+        origin, local = _local_frame(scenario)
+        prepared = self._prepare(without_specks(local))
         prepared.planner_name = self.name
+        prepared.origin = origin
         prepared.prepare_seconds = time.process_time() - t0
         return prepared
 
@@ -126,3 +142,21 @@ class Planner(ABC):
         prepared = self.prepare(scenario)
         result = prepared.query(scenario.robot.start, scenario.robot.goal)
         return replace(result, cpu_seconds=result.cpu_seconds + prepared.prepare_seconds)
+
+
+def _path_in_world(path, back: Point, start: Point, goal: Point) -> tuple[Point, ...]:
+    """A local path moved back; its ends are the query's own points, not their round trip."""
+    if len(path) <= 1:
+        return (start,) * len(path)
+    return (start, *shifted(path[1:-1], back), goal)
+
+
+def _local_frame(scenario: Scenario) -> tuple[Point, Scenario]:
+    """(origin, the scenario moved so that origin is at 0). The move is exact wherever the
+    robot can be; should it round a far-away polygon into a degenerate one, the scene is
+    planned where it is."""
+    ox, oy = local_origin(scenario.workspace.min, scenario.workspace.max)
+    try:
+        return (ox, oy), translated(scenario, (-ox, -oy))
+    except ScenarioError:
+        return (0.0, 0.0), scenario

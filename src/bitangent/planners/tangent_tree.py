@@ -18,6 +18,7 @@ __all__ = ["TangentMap"]
 
 Point = tuple[float, float]
 _VECTOR_THRESHOLD = 24  # below this many polygons plain Python beats numpy's call overhead
+_SEAM_PROBE = 4.0  # how far across a seam, in tolerances, the neighbour is looked for
 
 
 def _segment_meets_box(p, q, box, eps: float) -> bool:
@@ -43,7 +44,7 @@ class TangentMap:
     None); `centre_of(i)` the obstacle's reference point (its enclosing circle's centre)."""
 
     def __init__(self, circles, shape_of, centre_of, box, options: dict, eps: float,
-                 n_vertices: int, boxes=None):
+                 n_vertices: int, boxes=None, seams_block: bool = True):
         self.n = len(circles)
         self._shape_of, self._centre_of = shape_of, centre_of
         self._shapes: dict[int, tuple] = {}
@@ -53,6 +54,7 @@ class TangentMap:
         self.box = box  # (xmin, ymin, xmax, ymax) the robot centre must stay in
         self.opt = options
         self.eps = eps
+        self.seams_block = seams_block
         self.n_vertices = n_vertices
         self._cx = np.array([c[0] for c in circles], dtype=float)
         self._cy = np.array([c[1] for c in circles], dtype=float)
@@ -115,9 +117,11 @@ class TangentMap:
     def blockers(self, p: Point, q: Point):
         """(t_in, index) for every polygon whose interior the segment p->q enters.
 
-        Polygons that touch along an edge form a seam: running along it is inside their
-        union, though it enters neither polygon, so it blocks too. The map is static, so
-        answers are remembered.
+        Polygons that touch along an edge form a seam. Where they are the obstacles
+        themselves (`seams_block`: a point robot), running along it is inside their union,
+        though it enters neither polygon, so it blocks too; grown by a disc's radius they
+        touch only where the obstacles are exactly 2r apart, a corridor the disc may take.
+        The map is static, so answers are remembered.
         """
         key = (p, q)
         if key not in self._memo:
@@ -135,7 +139,7 @@ class TangentMap:
             t = segment_enters_halfplanes(p, q, self._shape(i)[1], self.eps)
             if t is not None:
                 hits.append((t, i))
-        if not hits:
+        if not hits and self.seams_block:
             hits = [h for i in near if self._is_crowded(i) for h in self._seam(p, q, i)]
         return hits
 
@@ -154,7 +158,10 @@ class TangentMap:
             if (hi - lo) ** 2 * length2 <= self.eps ** 2:
                 continue
             m = (lo + hi) / 2
-            across = (p[0] + m * dx - 1e3 * self.eps * a, p[1] + m * dy - 1e3 * self.eps * b)
+            # a few tolerances across the edge: inside any neighbour thicker than that (a
+            # thinner one is within the tolerance of the path, and not there to the oracle)
+            step = _SEAM_PROBE * self.eps
+            across = (p[0] + m * dx - step * a, p[1] + m * dy - step * b)
             for j in self._broad(across, across):
                 if j != i and point_in_convex(across, self.polygon(j), self.eps):
                     return [(lo, j)]

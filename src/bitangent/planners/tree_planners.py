@@ -126,8 +126,11 @@ class _TreePlanner(Planner):
         box = scenario.workspace.shrunk(clearance)
         n_vertices = self._model_vertices(scenario)
         circles, boxes = self._rough(scenario, clearance)
+        # grown by more than the tolerance, obstacles that touch overlap in the model: a seam
+        # between two models is then a corridor exactly 2r wide, open (touching is allowed)
         tmap = TangentMap(circles, shape_of, centre_of, box, self.options,
-                          eps=scenario.tolerance, n_vertices=n_vertices, boxes=boxes)
+                          eps=scenario.tolerance, n_vertices=n_vertices, boxes=boxes,
+                          seams_block=clearance <= scenario.tolerance)
         return TreeMap(tmap, self.options)
 
 

@@ -77,7 +77,9 @@ class VisibilityMap(PreparedMap):
 def _candidates(comp, u, parent, u_index, eps):
     """Indices of reflex vertices v such that u->v could be an edge of a shortest path."""
     dx, dy = comp.xy[:, 0] - u[0], comp.xy[:, 1] - u[1]
-    tol = eps * (np.abs(dx) + np.abs(dy) + 1.0)
+    # a point within eps of the line u-v is on it: cross(v - u, w - u) = |v - u| * distance
+    # (|dx| + |dy| bounds |v - u| from above, by at most a factor sqrt(2))
+    tol = eps * (np.abs(dx) + np.abs(dy))
     # tangent at v: v's two boundary neighbours do not lie on opposite sides of line u-v;
     # both sides from one product: cross(v - u, w - u) is linear in (u, 1)
     o = comp.neighbour_terms @ np.array([-u[1], u[0], u[1], -u[0], 1.0])
@@ -96,7 +98,7 @@ def _candidates(comp, u, parent, u_index, eps):
         ix, iy = u[0] - parent[0], u[1] - parent[1]
         turn = _side(ix * dy - iy * dx, tol)
         ok &= (turn != 0) & (a * turn >= 0) & (b * turn >= 0)
-        tol_in = eps * (abs(ix) + abs(iy) + 1.0)
+        tol_in = eps * (abs(ix) + abs(iy))
         for w in (pu, nu):  # u's corner on the turn's inner side of the incoming line too
             side_in = ix * (w[1] - parent[1]) - iy * (w[0] - parent[0])
             sign = 1 if side_in > tol_in else (-1 if side_in < -tol_in else 0)

@@ -152,10 +152,10 @@ class SimulationResult:
         if self.schedule is None:
             return head
         gap = ("no people" if self.people_clearance is None else
-               f"min clearance {self.people_clearance:.3f} ({self.clearance_mover} "
+               f"min clearance {self.people_clearance:.4g} ({self.clearance_mover} "
                f"at {self.clearance_time:.2f} s)")
         return (f"{head} at step {self.arrival_step} ({self.arrival_time:.2f} s), "
-                f"path {self.length:.3f}, delay {self.delay_time:.4g} s, {gap}, "
+                f"path {self.length:.7g}, delay {self.delay_time:.4g} s, {gap}, "
                 f"{'COLLIDED' if self.collided else 'no collision'}")
 
 

@@ -2,7 +2,9 @@
 robot's disc along the path and the raw obstacles (holes included) or the workspace border.
 
 This is the run's own verdict, reported as `min_static_clearance` and folded into
-`collided`; the tests judge it with an oracle of their own (`bitangent.testing`).
+`collided`; the tests judge it with an oracle of their own (`bitangent.testing`). It is
+measured in the scene's local frame (`geometry.local_origin`), so that a map far from the
+origin is judged as precisely as one at it.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
+from ..geometry import local_origin
 from ..scenario import Scenario
 
 __all__ = ["StaticClearance", "static_clearance"]
@@ -35,14 +38,21 @@ def static_clearance(scenario: Scenario, path) -> StaticClearance:
                  (xy[:, 1] - ws.min[1]).min(), (ws.max[1] - xy[:, 1]).min())
     best = StaticClearance(float(border) - radius, BORDER)
     if scenario.obstacles:
-        line = LineString(xy) if len(xy) > 1 else Point(xy[0])
-        polygons = [Polygon(o.polygon, o.holes) for o in scenario.obstacles]
+        origin = np.array(local_origin(ws.min, ws.max))
+        local = xy - origin
+        line = LineString(local) if len(local) > 1 else Point(local[0])
+        polygons = [_polygon_from(o, origin) for o in scenario.obstacles]
         gaps = shapely.distance(line, polygons)
         k = int(np.argmin(gaps))
         if gaps[k] == 0 and line.relate_pattern(polygons[k], "T********"):
             gaps[k] = -_depth(line.intersection(polygons[k]), polygons[k])  # through it
         best = min(best, StaticClearance(float(gaps[k]) - radius, scenario.obstacles[k].id))
     return best
+
+
+def _polygon_from(obstacle, origin: np.ndarray) -> Polygon:
+    shape = Polygon(obstacle.polygon, obstacle.holes)
+    return shapely.transform(shape, lambda c: c - origin) if origin.any() else shape
 
 
 def _depth(inside, polygon) -> float:

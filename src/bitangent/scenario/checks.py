@@ -67,16 +67,26 @@ def ring(value, where: str) -> tuple[Point, ...]:
         pts.pop()  # a closing repeat of the first point is common and harmless
     if len(set(pts)) < 3:
         raise ScenarioError(f"needs at least 3 distinct points, got {len(set(pts))}", where)
-    scale2 = max(1.0, max(abs(v) for p in pts for v in p)) ** 2
-    o = pts[0]
-    flat = all(abs((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
-               <= 1e-12 * scale2 for a, b in zip(pts[1:], pts[2:]))
-    if flat:
+    if _flat(pts):
         raise ScenarioError("the polygon has zero area (its points are collinear)", where)
     if not LinearRing(pts).is_simple:
         raise ScenarioError("the polygon's edges cross each other (self-intersection)", where)
     area2 = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(pts, pts[1:] + pts[:1]))
     return tuple(pts if area2 > 0 else pts[::-1])
+
+
+FLATNESS = 1e-12  # a ring thinner than this fraction of its own extent has zero area
+
+
+def _flat(pts) -> bool:
+    """All points on one line, within FLATNESS of the ring's own extent: a test that does not
+    change when the ring is moved (the differences of nearby coordinates are exact) or scaled.
+    """
+    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+    extent2 = (max(xs) - min(xs)) ** 2 + (max(ys) - min(ys)) ** 2
+    o = pts[0]
+    return all(abs((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
+               <= FLATNESS * extent2 for a, b in zip(pts[1:], pts[2:]))
 
 
 def size(value, where: str, allow_zero: bool) -> float:

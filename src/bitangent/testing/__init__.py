@@ -7,7 +7,9 @@ Like `shapely.testing`, this is for checking bitangent, not for planning with it
   within a tolerance relative to the box's diagonal;
 * `polyline_length`, `brute_force_length`: lengths measured without bitangent's planners;
 * `make_scenario`, `rect`, `random_star`, `random_disjoint_scene`, `random_mixed_scene`: the
-  tests' scene builders; `benchmark_scene`: the static benchmarks' seeded workspaces.
+  tests' scene builders; `benchmark_scene`: the static benchmarks' seeded workspaces;
+* `moved`, `mirrored`, `resolution`: a scene at another scale and place, built so that the
+  comparison with the original is exact.
 
 The rule that keeps the oracle honest: this package shares no code with what it judges. It
 imports only the standard library, numpy, shapely, and from bitangent only `bitangent.scenario`
@@ -28,6 +30,7 @@ from .collision import (RELATIVE_TOL, assert_collision_free, obstacle_core, obst
 from .scenes import (benchmark_scene, make_scenario, random_disjoint_scene, random_mixed_scene,
                      random_star, rect)
 from .shortest import brute_force_length, point_free_space
+from .transforms import mirrored, moved, resolution
 
 __all__ = [
     "path_violations", "assert_collision_free", "obstacle_core", "obstacle_polygons",
@@ -35,4 +38,5 @@ __all__ = [
     "rect", "make_scenario", "random_star", "random_disjoint_scene", "random_mixed_scene",
     "benchmark_scene",
     "brute_force_length", "point_free_space",
+    "moved", "mirrored", "resolution",
 ]

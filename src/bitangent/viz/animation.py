@@ -69,6 +69,7 @@ class _RunArtists:
         self.result, self.ax = result, ax
         self.traj = result.schedule.trajectory
         self.robot_radius = result.scenario.robot.radius
+        self.tol = result.scenario.tolerance  # touching is not overlapping, at any scale
         plot_scenario(result.scenario, ax=ax, hulls=False, circles=False, inflated=False,
                       labels=labels)
         ax.plot(*np.asarray(result.path).T, "--", color=ROBOT_COLOR, lw=1, alpha=0.45, zorder=3)
@@ -80,13 +81,13 @@ class _RunArtists:
                 ax.plot(*motion.T, ":", color=c, lw=1.1, alpha=0.8, zorder=2)
                 cross = _crossings(result.path, motion)
                 ax.plot(*cross.T, "x", color=c, ms=7, mew=2, zorder=4)
-            disc = ax.add_patch(Circle((0, 0), max(m.radius, 1e-9), fc=c, ec=c, alpha=0.85,
+            disc = ax.add_patch(Circle((0, 0), max(m.radius, self.tol), fc=c, ec=c, alpha=0.85,
                                        lw=1.5, zorder=6))
             name = ax.text(0, 0, m.id, fontsize=7, ha="center", va="bottom", color="0.15",
                            zorder=7, clip_on=True) if labels else None
             self.people.append((m, disc, name))
         self.trail, = ax.plot([], [], "-", color=ROBOT_COLOR, lw=2.2, zorder=5)
-        self.robot = ax.add_patch(Circle(result.path[0], max(self.robot_radius, 1e-9),
+        self.robot = ax.add_patch(Circle(result.path[0], max(self.robot_radius, self.tol),
                                          fc=ROBOT_COLOR, ec="navy", lw=1.5, zorder=8))
         self.clock = ax.text(0.02, 0.98, "", transform=ax.transAxes, ha="left", va="top",
                              fontsize=9, family="monospace", zorder=9, visible=clock,
@@ -108,13 +109,13 @@ class _RunArtists:
             if not visible:
                 continue
             disc.center = tuple(p)
-            overlap = math.dist(p, here) < self.robot_radius + m.radius - 1e-9
+            overlap = math.dist(p, here) < self.robot_radius + m.radius - self.tol
             hit |= overlap
             disc.set_edgecolor(HIT_COLOR if overlap else disc.get_facecolor())
             if name is not None:
                 name.set_position((p[0], p[1] + m.radius * 1.1))
         self.robot.set_edgecolor(HIT_COLOR if hit else "navy")
-        moving = np.linalg.norm(traj.position(t + 1e-3) - here) > 1e-9
+        moving = bool(np.any(traj.position(t + 1e-3) != here))  # waiting: the same point
         state = "at goal" if t >= traj.arrival else ("moving" if moving else "waiting")
         dt = self.result.dt
         self.clock.set_text(f"t = {t * dt:6.2f} s  step {math.floor(t + 1e-9):3d}\n{state}"

@@ -1,0 +1,45 @@
+"""The same scene in another frame: every coordinate plus an offset.
+
+The copy is built by the values' constructors, so it is checked like any other scene: an
+offset that rounds a polygon into a degenerate one raises `ScenarioError`.
+
+>>> from bitangent.scenario import Scenario
+>>> s = Scenario.from_dict({"workspace": {"min": [500000, 4200000], "max": [500010, 4200010]},
+...                         "robot": {"start": [500001, 4200001], "goal": [500009, 4200009]}})
+>>> translated(s, (-500000.0, -4200000.0)).robot.goal
+(9.0, 9.0)
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from ..geometry.frame import shifted
+from .model import Obstacle, Robot, Scenario, Workspace
+from .moving import MovingObstacle
+
+__all__ = ["translated"]
+
+Point = tuple[float, float]
+
+
+def translated(scenario: Scenario, by: Point) -> Scenario:
+    """`scenario` with every point moved by `by`; sizes, times and footprints unchanged."""
+    if by == (0.0, 0.0):
+        return scenario
+    ws, robot = scenario.workspace, scenario.robot
+    lo, hi = shifted((ws.min, ws.max), by)
+    start, goal = shifted((robot.start, robot.goal), by)
+    return replace(
+        scenario,
+        workspace=Workspace(lo, hi),
+        robot=Robot(start, goal, robot.radius, robot.speed, robot.dt, robot.static_margin),
+        obstacles=tuple(Obstacle(o.id, shifted(o.polygon, by),
+                                 tuple(shifted(h, by) for h in o.holes))
+                        for o in scenario.obstacles),
+        moving=tuple(_moved(m, by) for m in scenario.moving))
+
+
+def _moved(m: MovingObstacle, by: Point) -> MovingObstacle:
+    return MovingObstacle(m.id, m.radius, m.times, shifted(m.positions, by), m.extrapolate,
+                          m.footprint, m.offset, m.form)
