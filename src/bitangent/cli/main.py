@@ -90,7 +90,7 @@ def _summary(result) -> str:
     if not result.path:
         head = f"{result.planner}: {result.status.value} ({result.cpu_seconds * 1e3:.2f} ms)"
         return f"{head}: {reason}" if reason else head
-    line = (f"{result.planner}: {result.status.value}, length {result.length:.4f}, "
+    line = (f"{result.planner}: {result.status.value}, length {result.length:.7g}, "
             f"{len(result.path)} waypoints, {result.nodes_expanded} nodes, "
             f"{result.cpu_seconds * 1e3:.2f} ms")
     return f"{line}\nwarning: {reason}" if reason else line
@@ -101,6 +101,13 @@ def _exit_code(plan_result, ok: bool = True) -> int:
     if not plan_result.path or not ok:
         return EXIT_FAILED
     return EXIT_BUDGET if plan_result.status is Status.BUDGET_EXHAUSTED else EXIT_OK
+
+
+def _path_text(path, extent: float) -> str:
+    """The waypoints to a millionth of the scene's extent, wherever and however large it is
+    (three decimals for a map of a thousand units, eleven for one of ten micrometres)."""
+    decimals = max(0, 6 - math.floor(math.log10(extent)))
+    return " -> ".join(f"({x:.{decimals}f}, {y:.{decimals}f})" for x, y in path)
 
 
 def _viz():
@@ -127,7 +134,7 @@ def cmd_plan(args) -> int:
     else:
         print(_summary(result))
         if result.path:
-            print("path:", " -> ".join(f"({x:.3f}, {y:.3f})" for x, y in result.path))
+            print("path:", _path_text(result.path, scenario.workspace.diagonal))
     if viz:
         viz.compare_figure(scenario, [result], args.plot, tree=args.tree)
         if not args.json:

@@ -5,8 +5,9 @@ from .freespace import FreeSpace, free_space, inflated_obstacle, rings_of
 from .obstacles import MITRE_LIMIT, ObstacleRecord, inflate_convex, prepare_obstacle, regular_ngon
 from .separation import (BORDER, Gap, Separation, as_shapes, free_parts, holding, part_of,
                          separation)
+from .specks import without_specks
 
 __all__ = ["ObstacleRecord", "prepare_obstacle", "inflate_convex", "regular_ngon", "MITRE_LIMIT",
            "FreeSpace", "free_space", "inflated_obstacle", "rings_of",
            "Separation", "Gap", "BORDER", "as_shapes", "free_parts", "part_of", "holding",
-           "separation"]
+           "separation", "without_specks"]

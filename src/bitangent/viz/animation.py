@@ -70,10 +70,10 @@ class _Person:
     """One mover's artists: its disc (filled), or for a polygon footprint the polygon with
     its enclosing disc dashed round it (the disc is what the run is checked with)."""
 
-    def __init__(self, mover, ax, color, moving_obstacle, labels: bool):
-        self.mover, self.color = mover, color
+    def __init__(self, mover, ax, color, moving_obstacle, labels: bool, tol: float):
+        self.mover, self.color, self.tol = mover, color, tol
         polygon = moving_obstacle is not None
-        self.disc = ax.add_patch(Circle((0, 0), max(mover.radius, 1e-9), fc=color, ec=color,
+        self.disc = ax.add_patch(Circle((0, 0), max(mover.radius, tol), fc=color, ec=color,
                                         alpha=0.85, lw=1.5, zorder=6, fill=not polygon,
                                         ls="--" if polygon else "-"))
         self.outline = self.footprint = None
@@ -100,7 +100,7 @@ class _Person:
         self.disc.center = tuple(p)
         if self.outline is not None:
             self.outline.set_xy(self.footprint + p)
-        overlap = math.dist(p, robot_at) < robot_radius + self.mover.radius - 1e-9
+        overlap = math.dist(p, robot_at) < robot_radius + self.mover.radius - self.tol
         self.disc.set_edgecolor(HIT_COLOR if overlap else self.color)
         if self.name is not None:
             self.name.set_position((p[0], p[1] + self.mover.radius * 1.1))
@@ -114,6 +114,7 @@ class _RunArtists:
         self.result, self.ax = result, ax
         self.traj = result.schedule.trajectory
         self.robot_radius = result.scenario.robot.radius
+        self.tol = result.scenario.tolerance  # touching is not overlapping, at any scale
         plot_scenario(result.scenario, ax=ax, hulls=False, circles=False, inflated=False,
                       labels=labels)
         ax.plot(*np.asarray(result.path).T, "--", color=ROBOT_COLOR, lw=1, alpha=0.45, zorder=3)
@@ -126,9 +127,9 @@ class _RunArtists:
                 ax.plot(*motion.T, ":", color=c, lw=1.1, alpha=0.8, zorder=2)
                 cross = _crossings(result.path, motion)
                 ax.plot(*cross.T, "x", color=c, ms=7, mew=2, zorder=4)
-            self.people.append(_Person(m, ax, c, footprints.get(m.id), labels))
+            self.people.append(_Person(m, ax, c, footprints.get(m.id), labels, self.tol))
         self.trail, = ax.plot([], [], "-", color=ROBOT_COLOR, lw=2.2, zorder=5)
-        self.robot = ax.add_patch(Circle(result.path[0], max(self.robot_radius, 1e-9),
+        self.robot = ax.add_patch(Circle(result.path[0], max(self.robot_radius, self.tol),
                                          fc=ROBOT_COLOR, ec="navy", lw=1.5, zorder=8))
         self.clock = ax.text(0.02, 0.98, "", transform=ax.transAxes, ha="left", va="top",
                              fontsize=9, family="monospace", zorder=9, visible=clock,
@@ -144,7 +145,7 @@ class _RunArtists:
         for person in self.people:
             hit |= person.show(t, here, self.robot_radius)
         self.robot.set_edgecolor(HIT_COLOR if hit else "navy")
-        moving = np.linalg.norm(traj.position(t + 1e-3) - here) > 1e-9
+        moving = bool(np.any(traj.position(t + 1e-3) != here))  # waiting: the same point
         state = "at goal" if t >= traj.arrival else ("moving" if moving else "waiting")
         dt = self.result.dt
         self.clock.set_text(f"t = {t * dt:6.2f} s  step {math.floor(t + 1e-9):3d}\n{state}"
