@@ -1,22 +1,59 @@
-"""Shared named maps and the Hypothesis profile.
+"""Shared named maps and the Hypothesis profiles.
 
 Scene builders, random scenes and the independent collision check live in `bitangent.testing`,
 shared with the benchmarks; every planner test checks its paths with
 `bitangent.testing.assert_collision_free`, which measures them against the *raw* obstacles.
+
+Hypothesis explores: each run draws new examples from a seed it prints first and last
+(`hypothesis seed N`), so a failure is reproduced by `--hypothesis-seed=N`, or exactly by
+the `@reproduce_failure` blob printed with it. Profiles (`--hypothesis-profile=NAME`):
+
+* `ci` (the default): randomized, a bounded 50 examples per property, no example database;
+* `deep`: the same with 5,000 examples per property, for a long run by hand or at night.
 """
 
 from __future__ import annotations
 
+import random
+
 import pytest
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, settings
 
 from bitangent.testing import make_scenario, rect
 
-settings.register_profile(
-    "bitangent", deadline=None, max_examples=40, derandomize=True, database=None,
+_EXPLORING = dict(
+    derandomize=False, database=None, print_blob=True, deadline=None,
+    # no 'explain' phase: it imports libcst, whose DeprecationWarning filterwarnings=error
+    # turns fatal
+    phases=[Phase.explicit, Phase.reuse, Phase.generate, Phase.shrink],
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
-settings.load_profile("bitangent")
+settings.register_profile("ci", max_examples=50, **_EXPLORING)
+settings.register_profile("deep", max_examples=5000, **_EXPLORING)
+settings.load_profile("ci")
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_configure(config):
+    """One seed per run, drawn here unless `--hypothesis-seed` gave one; Hypothesis' plugin
+    then seeds every property with it."""
+    if config.getoption("hypothesis_seed", None) is None:
+        config.option.hypothesis_seed = str(random.SystemRandom().randrange(2 ** 32))
+
+
+def _seed_line(config) -> str:
+    seed = config.getoption("hypothesis_seed")
+    return f"hypothesis seed {seed} (rerun with --hypothesis-seed={seed})"
+
+
+def pytest_report_header(config):
+    return _seed_line(config)
+
+
+def pytest_terminal_summary(terminalreporter, config):
+    """The seed again at the end, where -q (the default here) still shows it."""
+    terminalreporter.write_line(_seed_line(config))
+
 
 PLANNER_NAMES = ("pst", "vct", "visibility")
 

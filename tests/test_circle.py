@@ -1,4 +1,9 @@
-"""Spec §10.2: Welzl's circle = brute force = shapely's radius; seed-independent; encloses all."""
+"""Spec §10.2: Welzl's circle = an independent brute force = shapely's radius; seed-independent;
+encloses all, and is supported as only the smallest circle is.
+
+The brute force is the tests' own (`judge.reference_circle`), not the product's
+`brute_force_circle`, which shares Welzl's circumcircle code.
+"""
 
 from __future__ import annotations
 
@@ -11,8 +16,12 @@ from hypothesis import given
 from hypothesis import strategies as st
 from shapely.geometry import MultiPoint
 
-from bitangent.geometry.circle import Circle, brute_force_circle, min_enclosing_circle
+from shapely.geometry import Point
+
+from bitangent.geometry.circle import Circle, min_enclosing_circle
 from bitangent.geometry.hull import chan_hull
+
+from judge import reference_circle
 
 REL = 1e-9
 
@@ -26,6 +35,23 @@ def _assert_encloses(circle: Circle, pts, scale: float) -> None:
         assert math.hypot(p[0] - circle.x, p[1] - circle.y) <= circle.r + REL * scale, p
 
 
+def _assert_smallest(circle: Circle, pts, scale: float) -> None:
+    """An enclosing circle is the smallest iff its centre lies in the convex hull of the points
+    on it (else moving towards them shrinks it): a check that pins the centre, by shapely."""
+    _assert_encloses(circle, pts, scale)
+    pts = np.asarray(pts, float).reshape(-1, 2)
+    on = pts[np.hypot(*(pts - (circle.x, circle.y)).T) >= circle.r - 1e-7 * scale]
+    support = MultiPoint(on).convex_hull.buffer(1e-7 * scale)
+    assert support.covers(Point(circle.x, circle.y)), (circle, on.tolist())
+
+
+def _assert_equals_reference(circle: Circle, pts, scale: float) -> None:
+    x, y, r = reference_circle(pts)
+    assert _close(circle.r, r, scale), (np.asarray(pts).tolist(), circle, (x, y, r))
+    # the centre is unique, but a radius within REL leaves it free by about sqrt(REL)
+    assert math.hypot(circle.x - x, circle.y - y) <= 1e-6 * max(scale, 1.0), (circle, (x, y))
+
+
 def _sets(count: int, n_max: int):
     rng = np.random.default_rng(7)
     for k in range(count):
@@ -37,22 +63,22 @@ def _sets(count: int, n_max: int):
         yield pts
 
 
-def test_welzl_equals_brute_force_and_shapely_for_small_sets():
+def test_welzl_equals_an_independent_brute_force_and_shapely_for_small_sets():
     for pts in _sets(400, 10):
         scale = float(np.abs(pts).max()) or 1.0
-        welzl, brute = min_enclosing_circle(pts), brute_force_circle(pts)
-        assert _close(welzl.r, brute.r, scale), (pts.tolist(), welzl, brute)
-        assert _close(welzl.x, brute.x, scale) and _close(welzl.y, brute.y, scale)
+        welzl = min_enclosing_circle(pts)
+        _assert_equals_reference(welzl, pts, scale)
         assert _close(welzl.r, shapely.minimum_bounding_radius(MultiPoint(pts)), scale)
-        _assert_encloses(welzl, pts, scale)
+        _assert_smallest(welzl, pts, scale)
 
 
-def test_welzl_matches_shapely_for_larger_sets_and_encloses_every_point():
+def test_welzl_matches_shapely_and_the_brute_force_for_larger_sets():
     for pts in _sets(100, 300):
         scale = float(np.abs(pts).max()) or 1.0
         c = min_enclosing_circle(pts)
         assert _close(c.r, shapely.minimum_bounding_radius(MultiPoint(pts)), scale), pts.tolist()
-        _assert_encloses(c, pts, scale)
+        _assert_equals_reference(c, pts, scale)
+        _assert_smallest(c, pts, scale)
 
 
 def test_result_does_not_depend_on_the_permutation_seed():
@@ -85,7 +111,7 @@ def test_mec_of_the_hull_equals_mec_of_all_points():
 def test_known_circles(pts, expected):
     c = min_enclosing_circle(pts)
     assert c == pytest.approx(expected, abs=1e-12)
-    assert brute_force_circle(pts) == pytest.approx(expected, abs=1e-12)
+    assert reference_circle(pts) == pytest.approx(expected, abs=1e-12)
 
 
 def test_empty_input_is_refused():
@@ -93,10 +119,25 @@ def test_empty_input_is_refused():
         min_enclosing_circle([])
 
 
-@given(st.lists(st.tuples(st.floats(-1e3, 1e3), st.floats(-1e3, 1e3)), min_size=1, max_size=40))
-def test_property_encloses_and_matches_shapely(points):
+coordinate = st.floats(-1e3, 1e3, allow_nan=False)
+
+
+@st.composite
+def point_sets(draw):
+    """Free floats, or points on a small integer grid (duplicates, collinear runs, exact
+    cocircular quadruples), scaled and shifted anywhere."""
+    if draw(st.booleans()):
+        return draw(st.lists(st.tuples(coordinate, coordinate), min_size=1, max_size=40))
+    grid = draw(st.lists(st.tuples(st.integers(-4, 4), st.integers(-4, 4)), min_size=1,
+                         max_size=25))
+    size = draw(st.floats(1e-3, 1e3))
+    dx, dy = draw(coordinate), draw(coordinate)
+    return [(dx + size * i, dy + size * j) for i, j in grid]
+
+
+@given(point_sets())
+def test_property_encloses_is_smallest_and_matches_the_brute_force(points):
     c = min_enclosing_circle(points)
     scale = max(max(abs(v) for p in points for v in p), 1.0)
-    _assert_encloses(c, points, scale)
-    ref = shapely.minimum_bounding_radius(MultiPoint(points))
-    assert abs(c.r - ref) <= 1e-9 * scale
+    _assert_smallest(c, points, scale)
+    _assert_equals_reference(c, points, scale)

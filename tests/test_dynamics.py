@@ -4,18 +4,21 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import Phase, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
-from bitangent.motion import Mover, Trajectory, clearance, conflicts
+from bitangent.motion import Mover, Trajectory, clearance, conflicts, plan_delay
+
+from judge import robot_at, walk_at, walk_of_mover
 
 
 def sampled_min_gap(traj, movers, robot_radius, t1, n=20001):
-    """Independent check: the smallest gap over a fine sample of [0, t1]."""
+    """Independent check: the smallest gap over a fine sample of [0, t1], the positions
+    interpolated by the tests' own `judge` from the knots and the movers' samples."""
     t = np.linspace(0.0, t1, n)
-    robot = traj.position(t)
-    gaps = np.concatenate([np.linalg.norm(robot - m.position(t), axis=1) - robot_radius - m.radius
-                           for m in movers])
+    robot = robot_at(traj.times, traj.positions, t)
+    gaps = np.concatenate([np.linalg.norm(robot - walk_at(walk_of_mover(m), t), axis=1)
+                           - robot_radius - m.radius for m in movers])
     gaps = gaps[~np.isnan(gaps)]  # NaN where a mover is absent
     return float(gaps.min()) if len(gaps) else math.inf
 
@@ -114,6 +117,20 @@ def test_absent_mover_cannot_collide_where_it_is_not():
     assert conflicts(traj, [recorded], 1.0, t1=15.0) is False  # robot is at (10, 0) by then
 
 
+def test_a_person_present_for_an_instant_only_is_seen():
+    """A span is closed: a track that ends at t = 0, or begins as the robot arrives, meets
+    the robot at that instant (the exact check once saw nobody: found by Hypothesis)."""
+    traj = Trajectory.along([(0.0, 0.0), (10.0, 0.0)], speed=1.0)
+    leaving = Mover("gone", 1.0, np.array([-3.0, 0.0]), np.array([[5.0, 0.0], [0.5, 0.0]]), False)
+    arriving = Mover("late", 1.0, np.array([10.0, 20.0]), np.array([[10.0, 0.5], [20, 20]]), False)
+    for person, when in ((leaving, 0.0), (arriving, 10.0)):
+        c = clearance(traj, [person], robot_radius=1.0)
+        assert (c.min_gap, c.time) == (pytest.approx(-1.5), when)
+    r = plan_delay([(0.0, 0.0), (10.0, 0.0)], 1.0, 1.0, [leaving], d_max=5)
+    assert (r.status, r.delay_steps, r.min_clearance) == ("no_safe_schedule", 0,
+                                                          pytest.approx(-1.5))
+
+
 def test_robot_counts_after_arrival_only_up_to_t1():
     traj = Trajectory.along([(0.0, 0.0), (10.0, 0.0)], speed=1.0)
     late = Mover.linear("late", 1.0, p0=(10.0, -50.0), velocity=(0.0, 1.0))  # reaches G at t=50
@@ -144,18 +161,16 @@ def movers(draw):
     return Mover("m", radius, times, positions, kind == "track")
 
 
-# no 'explain' phase: it imports libcst, whose DeprecationWarning filterwarnings=error turns fatal
-@settings(max_examples=150, deadline=None,
-          phases=[Phase.explicit, Phase.reuse, Phase.generate, Phase.shrink])
 @given(path=st.lists(point, min_size=2, max_size=5), speed=st.floats(0.5, 4.0),
-       delay=st.integers(0, 10), people=st.lists(movers(), min_size=1, max_size=3))
-def test_exact_clearance_is_below_and_close_to_fine_sampling(path, speed, delay, people):
+       delay=st.one_of(st.integers(0, 10), st.floats(0.0, 10.0)), radius=st.floats(0.0, 5.0),
+       people=st.lists(movers(), min_size=1, max_size=3))
+def test_exact_clearance_is_below_and_close_to_fine_sampling(path, speed, delay, radius, people):
     people = [Mover(f"m{i}", m.radius, m.times, m.positions, m.extrapolate)
               for i, m in enumerate(people)]
     traj = Trajectory.along(path, speed, delay)
     t1 = max(traj.arrival, 1.0)
-    exact = clearance(traj, people, 1.0, 0.0, t1)
-    sampled = sampled_min_gap(traj, people, 1.0, t1)
+    exact = clearance(traj, people, radius, 0.0, t1)
+    sampled = sampled_min_gap(traj, people, radius, t1)
     if not math.isfinite(exact.min_gap):
         assert not math.isfinite(sampled)
         return
@@ -163,5 +178,6 @@ def test_exact_clearance_is_below_and_close_to_fine_sampling(path, speed, delay,
     assert exact.min_gap <= sampled + 1e-9
     assert sampled - exact.min_gap <= slope * t1 / 20000 + 1e-9
     mover = next(m for m in people if m.id == exact.mover_id)
-    at = np.linalg.norm(traj.position(exact.time) - mover.position(exact.time)) - 1.0 - mover.radius
+    here = robot_at(traj.times, traj.positions, exact.time)
+    at = np.linalg.norm(here - walk_at(walk_of_mover(mover), exact.time)) - radius - mover.radius
     assert at == pytest.approx(exact.min_gap, abs=1e-9)

@@ -248,12 +248,13 @@ def test_path_length():
     assert path_length([(1, 1)]) == 0
 
 
-@given(st.floats(-50, 50), st.floats(-50, 50), st.floats(0.1, 20), st.floats(-math.pi, math.pi))
-def test_property_signed_distance_is_invariant_under_rigid_motion(x, y, d, angle):
+@given(st.floats(-50, 50), st.floats(-50, 50), st.floats(0.1, 20), st.floats(-math.pi, math.pi),
+       st.floats(-30, 30), st.floats(-30, 30))
+def test_property_signed_distance_is_invariant_under_rigid_motion(x, y, d, angle, vx, vy):
     c, s = math.cos(angle), math.sin(angle)
 
     def move(v):
         return (x + c * v[0] - s * v[1], y + s * v[0] + c * v[1])
 
-    p, g, v = (0, 0), (d, 0), (1.0, 2.5)
-    assert signed_distance(move(p), move(g), move(v)) == pytest.approx(2.5, abs=1e-9)
+    p, g, v = (0, 0), (d, 0), (vx, vy)
+    assert signed_distance(move(p), move(g), move(v)) == pytest.approx(vy, abs=1e-9)

@@ -1,24 +1,25 @@
 """Thousands of random scenes where the prediction is exact: delay and wait never collide.
 
 The check is independent of the policies' own exact clearance: the robot's trajectory rows
-and the people's true straight walks are sampled finely and compared with shapely-free
-numpy distances (sampling can only overestimate the minimum gap, so a sampled overlap is a
-real one).
+and the people's true straight walks (from their samples, by the tests' own `judge`) are
+sampled finely and compared with plain numpy distances (sampling can only overestimate the
+minimum gap, so a sampled overlap is a real one).
 """
 
 import numpy as np
 
 from bitangent.motion import plan_delay, plan_wait
 
+from judge import robot_at, walk_at, walk_of_mover
 from test_schedule import paper_scene, small_case
 
 
 def sampled_min_gap(result, movers, radius, samples=400):
     rows = np.array(result.to_rows(dt=1.0))
     t = np.linspace(0.0, rows[-1, 0], samples)
-    robot = np.column_stack([np.interp(t, rows[:, 0], rows[:, k]) for k in (1, 2)])
-    gaps = [np.hypot(*(robot - m.track(t)).T) - radius - m.radius
-            for m in movers if m.extrapolate and len(m.times) == 2]
+    robot = robot_at(rows[:, 0], rows[:, 1:], t)
+    gaps = [np.hypot(*(robot - walk_at(w, t)).T) - radius - w.radius
+            for w in map(walk_of_mover, movers) if w.extrapolate and len(w.times) == 2]
     return min((g.min() for g in gaps), default=np.inf)
 
 

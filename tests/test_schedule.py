@@ -1,12 +1,19 @@
-"""Delay, wait and paper-literal schedules (spec §6, §10 item 8)."""
+"""Delay, wait and paper-literal schedules (spec §6, §10 item 8).
+
+Every schedule is judged by `judge` (the tests' own motion and exact gap, from the path and
+the movers' samples), never by bitangent's `clearance`, `Trajectory.along` or `_least_bad`.
+"""
 
 import numpy as np
 import pytest
+import shapely
+from hypothesis import given
+from hypothesis import strategies as st
+from shapely.geometry import LineString
 
-from bitangent.motion import Mover, Trajectory, clearance, conflicts, scene_tolerance
-from bitangent.motion import plan_paper
-from bitangent.motion import plan_delay, plan_wait
-from bitangent.motion.delay import _plan_delay_bruteforce
+from bitangent.motion import Mover, plan_delay, plan_paper, plan_wait
+
+from judge import exact_gap, sampled_gap, timed_path, tolerance_of, walk_of_mover
 
 PATH = np.array([[0.0, 0.0], [100.0, 0.0]])
 
@@ -44,12 +51,56 @@ def paper_scene(rng, n_people=6):
     return path, movers
 
 
+# --- the judge -----------------------------------------------------------------------------------
+
+def gap_of(times, xy, movers, radius):
+    """The smallest gap of a timed robot to the movers, by the tests' own exact judge."""
+    return exact_gap(times, xy, [walk_of_mover(m) for m in movers], radius)[0]
+
+
+def gaps_by_delay(path, speed, radius, movers, d_max):
+    """Brute force: the exact gap of every start delay 0..d_max, from the path and the movers'
+    samples alone."""
+    walks = [walk_of_mover(m) for m in movers]
+    return np.array([exact_gap(*timed_path(path, speed, d), walks, radius)[0]
+                     for d in range(d_max + 1)])
+
+
+def tolerance(path, movers):
+    return tolerance_of(path, *[m.positions for m in movers])
+
+
+def rows_of(result):
+    rows = np.array(result.to_rows(dt=1.0))
+    return rows[:, 0], rows[:, 1:]
+
+
+def assert_delay_choice(result, gaps, tol, margin=0.0):
+    """The delay policy against the brute force: the first delay whose gap keeps `margin`
+    (within the tolerance) if there is one; else the delay with the largest gap, the earliest
+    of near-ties. Gaps within a tolerance of a threshold may go either way (rounding)."""
+    d, noise = result.delay_steps, tol
+    assert result.min_clearance == pytest.approx(gaps[d], abs=1e-9 * max(1.0, abs(gaps[d])))
+    if result.status == "arrived":
+        assert gaps[d] >= margin - tol - noise, (d, gaps[d])
+        assert np.all(gaps[:d] < margin - tol + noise), (d, gaps[:d + 1])  # the smallest
+        assert not result.collided
+    else:
+        assert result.status == "no_safe_schedule"
+        assert not np.any(gaps >= margin - tol + noise), gaps  # nothing was safe
+        best = gaps.max()
+        assert gaps[d] >= best - tol - noise, (d, gaps[d], int(np.argmax(gaps)), best)
+        assert np.all(gaps[:d] < best - tol + noise), (d, gaps[:d + 1], best)  # earliest
+        if abs(gaps[d] + tol) > noise:
+            assert result.collided == (gaps[d] < -tol)
+
+
 # --- spec §10 item 8 -----------------------------------------------------------------------------
 
 def test_head_on_collinear_person_is_caught_exactly_and_missed_by_the_paper():
     # walks from G towards S along the path at 2 px/step and leaves the scene at x = 40, t = 30
     person = Mover("ped", 4.0, np.array([0.0, 30.0]), np.array([[100.0, 0.0], [40.0, 0.0]]), False)
-    assert conflicts(Trajectory.along(PATH, 2.0, 0), [person], 5.0)
+    assert gap_of(*timed_path(PATH, 2.0), [person], 5.0) < 0  # leaving at once collides
     exact = plan_delay(PATH, 2.0, 5.0, [person])
     assert (exact.status, exact.delay_steps, exact.collided) == ("arrived", 15, False)
     for check in ("paper", "paper_fixed"):
@@ -65,21 +116,74 @@ def test_person_walking_away_causes_no_delay_except_in_the_literal_paper_rule():
     assert literal.delay_steps == 5 and not literal.collided
 
 
-def test_fast_delay_equals_brute_force_and_is_minimal():
+def test_delay_equals_an_independent_brute_force_over_every_delay():
     rng = np.random.default_rng(20210001)
     statuses = set()
     for _ in range(300):
         path, speed, radius, movers = small_case(rng)
-        fast = plan_delay(path, speed, radius, movers, d_max=60)
-        slow = _plan_delay_bruteforce(path, speed, radius, movers, d_max=60)
-        assert (fast.status, fast.delay_steps) == (slow.status, slow.delay_steps)
-        assert fast.min_clearance == pytest.approx(slow.min_clearance, abs=1e-9)
-        d = fast.delay_steps
-        if fast.status == "arrived" and d > 0:
-            assert conflicts(Trajectory.along(path, speed, d - 1), movers, radius)
-        statuses.add((fast.status, d > 0))
+        r = plan_delay(path, speed, radius, movers, d_max=60)
+        upto = r.delay_steps if r.status == "arrived" else 60  # what minimality needs
+        assert_delay_choice(r, gaps_by_delay(path, speed, radius, movers, upto),
+                            tolerance(path, movers))
+        statuses.add((r.status, r.delay_steps > 0))
     assert {("arrived", False), ("arrived", True)} <= statuses  # the cases exercise both...
     assert any(status == "no_safe_schedule" for status, _ in statuses)  # ...and failure
+
+
+def crowded_case(rng):
+    """A short path that movers keep crossing: often no delay in a short budget is safe, and
+    the clearance then differs from one delay to the next."""
+    path, speed, radius, _ = small_case(rng)
+    legs = np.diff(path, axis=0)
+    movers = []
+    for j in range(int(rng.integers(2, 7))):
+        k = int(rng.integers(len(legs)))
+        target = path[k] + rng.uniform(0, 1) * legs[k]
+        v = rng.normal(0, 1.5, 2)
+        p0 = target - v * rng.uniform(0, 30)
+        movers.append(Mover.linear(f"m{j}", rng.uniform(0.5, 4), p0, v))
+    return path, speed, radius, movers
+
+
+def test_no_safe_delay_takes_the_delay_with_the_largest_clearance():
+    """When no delay is safe, the run keeps the delay that comes least close (the earliest of
+    ties), by a brute force that shares nothing with the policy's own choice."""
+    rng = np.random.default_rng(10)
+    chosen_not_first = spread = 0
+    for _ in range(80):
+        path, speed, radius, movers = crowded_case(rng)
+        r = plan_delay(path, speed, radius, movers, d_max=12)
+        gaps = gaps_by_delay(path, speed, radius, movers, 12)
+        assert_delay_choice(r, gaps, tolerance(path, movers))
+        if r.status == "no_safe_schedule":
+            spread += gaps.max() - gaps.min() > 0.5
+            chosen_not_first += r.delay_steps > 0
+    assert spread >= 25 and chosen_not_first >= 20  # the choice mattered, often
+
+
+@st.composite
+def crossings(draw):
+    """A path, a speed, a radius and movers aimed at the path at random times."""
+    coord = st.floats(-30, 30, allow_nan=False)
+    path = np.array(draw(st.lists(st.tuples(coord, coord), min_size=2, max_size=4)))
+    speed, radius = draw(st.floats(0.5, 3.0)), draw(st.floats(0.0, 3.0))
+    movers = []
+    for j in range(draw(st.integers(1, 5))):
+        k = draw(st.integers(0, len(path) - 1))
+        v = np.array(draw(st.tuples(st.floats(-3, 3), st.floats(-3, 3))))
+        lead = draw(st.floats(0.0, 40.0))
+        offset = np.array(draw(st.tuples(st.floats(-4, 4), st.floats(-4, 4))))
+        movers.append(Mover.linear(f"m{j}", draw(st.floats(0.0, 4.0)),
+                                   path[k] + offset - v * lead, v))
+    return path, speed, radius, movers, draw(st.integers(0, 25))
+
+
+@given(crossings())
+def test_property_delay_choice_agrees_with_the_brute_force(case):
+    path, speed, radius, movers, d_max = case
+    r = plan_delay(path, speed, radius, movers, d_max=d_max)
+    assert_delay_choice(r, gaps_by_delay(path, speed, radius, movers, d_max),
+                        tolerance(path, movers))
 
 
 def test_margin_is_kept_by_the_delay_policy():
@@ -93,7 +197,9 @@ def test_no_safe_delay_reports_the_best_delay_and_the_collision():
     blocker = Mover("sitter", 5.0, np.array([0.0]), np.array([[50.0, 0.0]]), True)  # never moves
     r = plan_delay(PATH, 2.0, 5.0, [blocker], d_max=20)
     assert r.status == "no_safe_schedule" and r.collided and r.min_clearance == pytest.approx(-10.0)
-    assert r.delay_steps == _plan_delay_bruteforce(PATH, 2.0, 5.0, [blocker], d_max=20).delay_steps
+    assert r.delay_steps == 0  # every delay meets the sitter alike: the earliest
+    assert_delay_choice(r, gaps_by_delay(PATH, 2.0, 5.0, [blocker], 20),
+                        tolerance(PATH, [blocker]))
 
 
 def test_arrival_is_delay_plus_free_travel_time():
@@ -128,6 +234,36 @@ def test_nesting_more_people_never_arrive_earlier():
 
 # --- wait policy ----------------------------------------------------------------------------------
 
+def assert_wait_run(result, path, speed, radius, movers, t_max):
+    """A wait schedule judged from its rows alone: it starts at S at t = 0, moves along the
+    path and never back, never faster than `speed`, arrives at G within the budget, and its
+    clearance, recomputed by the tests' exact judge and bounded by fine sampling, is the one
+    reported (and, when it arrived, keeps clear of every mover)."""
+    t, xy = rows_of(result)
+    assert t[0] == 0.0 and np.allclose(xy[0], path[0]) and np.allclose(xy[-1], path[-1])
+    assert t[-1] == pytest.approx(result.arrival_time, abs=1e-12)
+    moved = np.hypot(*np.diff(xy, axis=0).T)
+    # rows are rounded to 1e-12 (of a step, here): only a sub-tolerance move shares a time
+    assert np.all((np.diff(t) > 0) | ((np.diff(t) == 0) & (moved <= 2e-12 * speed)))
+    assert np.all(moved <= speed * np.diff(t) * (1 + 1e-9) + 1e-9)
+    line, arc = LineString(path), np.concatenate([[0.0], np.cumsum(moved)])
+    scale = 1e-9 * max(line.length, 1.0)
+    # forward along the path: the distance travelled is where on the path each row is
+    on_path = shapely.line_interpolate_point(line, arc)
+    assert shapely.distance(shapely.points(xy), on_path).max() < 1e3 * scale
+    assert arc[-1] == pytest.approx(line.length, rel=1e-9)
+    assert result.arrival_time <= t_max + 1e-9 or result.status != "arrived"
+    tol = tolerance(path, movers)
+    exact = gap_of(t, xy, movers, radius)
+    sampled, slack = sampled_gap(t, xy, [walk_of_mover(m) for m in movers], radius, 0.05)
+    assert exact <= sampled + 1e-9 and sampled - exact <= slack + 1e-9
+    assert result.min_clearance == pytest.approx(exact, abs=1e-9 * max(1.0, abs(exact)))
+    if result.status == "arrived":
+        assert sampled >= -tol and exact >= -tol and not result.collided
+    else:
+        assert result.collided == (exact < -tol)
+
+
 def test_wait_is_safe_never_later_than_delay_and_within_the_speed():
     rng = np.random.default_rng(11)
     wins = 0
@@ -139,12 +275,7 @@ def test_wait_is_safe_never_later_than_delay_and_within_the_speed():
             assert by_wait.status == "arrived"
             assert by_wait.arrival_time <= by_delay.arrival_time + 1e-9
             wins += by_wait.arrival_time < by_delay.arrival_time - 1e-9
-        if by_wait.status == "arrived":
-            assert not by_wait.collided and not conflicts(by_wait.trajectory, movers, 10.0)
-        rows = np.array(by_wait.to_rows(dt=1.0))
-        assert np.all(np.diff(rows[:, 0]) > 0)
-        moved = np.linalg.norm(np.diff(rows[:, 1:], axis=0), axis=1)
-        assert np.all(moved <= 4.0 * np.diff(rows[:, 0]) + 1e-9)
+        assert_wait_run(by_wait, path, 4.0, 10.0, movers, 3000)
     assert wins > 0
 
 
@@ -152,11 +283,25 @@ def test_wait_steps_forward_when_no_start_delay_is_safe():
     across = Mover.linear("across", 2.0, p0=(50.0, -25.0), velocity=(0.0, 1.0))  # at X near t=25
     through_start = Mover.linear("start", 2.0, p0=(0.0, -8.0), velocity=(0.0, 2.0))  # at S at t=4
     movers = [across, through_start]
+    gaps = gaps_by_delay(PATH, 2.0, 2.0, movers, 200)
+    assert gaps.max() < 0  # no start delay is safe, by the brute force
     assert plan_delay(PATH, 2.0, 2.0, movers, d_max=200).status == "no_safe_schedule"
     r = plan_wait(PATH, 2.0, 2.0, movers, t_max=250)
     assert r.status == "arrived" and r.policy == "wait" and not r.collided
     assert r.arrival_time < 70.0
-    assert clearance(r.trajectory, movers, 2.0).min_gap >= 0.0
+    assert_wait_run(r, PATH, 2.0, 2.0, movers, 250)
+
+
+@given(crossings())
+def test_property_wait_is_safe_by_an_independent_judge(case):
+    path, speed, radius, movers, budget = case
+    length = float(np.hypot(*np.diff(path, axis=0).T).sum())
+    t_max = budget + length / speed
+    by_delay = plan_delay(path, speed, radius, movers, d_max=budget)
+    r = plan_wait(path, speed, radius, movers, t_max=t_max, by_delay=by_delay)
+    assert_wait_run(r, path, speed, radius, movers, t_max)
+    if by_delay.status == "arrived":
+        assert r.status == "arrived" and r.arrival_time <= by_delay.arrival_time + 1e-9
 
 
 def test_wait_takes_the_path_corners():
@@ -175,10 +320,10 @@ def test_paper_results_are_verified_exactly():
         path, movers = paper_scene(rng)
         for check in ("paper", "paper_fixed"):
             r = plan_paper(path, 4.0, 10.0, movers, dyn_check=check)
-            exact = clearance(r.trajectory, movers, 10.0)
-            tol = scene_tolerance(path, movers)
-            assert r.min_clearance == exact.min_gap and r.collided == (exact.min_gap < -tol)
-            assert r.trajectory.times[0] == 0.0 and r.arrival_time >= r.delay_steps
+            exact = gap_of(*timed_path(path, 4.0, r.delay_steps), movers, 10.0)
+            assert r.min_clearance == pytest.approx(exact, abs=1e-9)
+            assert r.collided == (exact < -tolerance(path, movers))
+            assert r.arrival_time == pytest.approx(r.delay_steps + LineString(path).length / 4)
 
 
 @pytest.mark.parametrize("call, message", [

@@ -11,8 +11,9 @@ from shapely.geometry import LineString, Point, Polygon
 
 import bitangent
 from bitangent import PlannerError, Status
-from bitangent.geometry.circle import min_enclosing_circle
 from bitangent.testing import assert_collision_free, make_scenario, random_disjoint_scene, rect
+
+from judge import reference_circle
 
 
 def around_disc(d: float, radius: float) -> float:
@@ -70,14 +71,14 @@ def test_vct_is_never_shorter_than_pst_around_one_obstacle():
 
 
 def _circles(scene):
-    """Each obstacle's enclosing circle grown by the clearance; radius checked vs shapely."""
+    """Each obstacle's enclosing circle grown by the clearance, by the tests' own brute force
+    (radius checked vs shapely)."""
     c = scene.robot.clearance
     out = []
     for o in scene.obstacles:
-        mec = min_enclosing_circle(o.polygon)
-        assert mec.r == pytest.approx(shapely.minimum_bounding_radius(Polygon(o.polygon)),
-                                      rel=1e-9)
-        out.append((Point(mec.x, mec.y), mec.r + c))
+        x, y, r = reference_circle(o.polygon)
+        assert r == pytest.approx(shapely.minimum_bounding_radius(Polygon(o.polygon)), rel=1e-9)
+        out.append((Point(x, y), r + c))
     return out
 
 

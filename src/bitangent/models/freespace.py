@@ -14,7 +14,7 @@ from shapely.geometry import box as shapely_box
 from shapely.geometry.polygon import orient
 
 from ..scenario import Scenario
-from .obstacles import MITRE_LIMIT, prepare_obstacle
+from .obstacles import mitre_offset, prepare_obstacle
 
 __all__ = ["FreeSpace", "free_space", "inflated_obstacle", "rings_of"]
 
@@ -31,7 +31,7 @@ def inflated_obstacle(obstacle, clearance: float):
     if clearance <= 0:
         return shape
     rec = prepare_obstacle(obstacle, clearance)
-    grown = shape.buffer(clearance, join_style="mitre", mitre_limit=MITRE_LIMIT)
+    grown = mitre_offset(shape, clearance)
     return grown.intersection(Polygon(rec.inflated))
 
 

@@ -19,7 +19,8 @@ from shapely.geometry import Polygon as ShapelyPolygon
 from ..geometry import Circle, chan_hull, min_enclosing_circle, monotone_chain
 from ..scenario import Obstacle
 
-__all__ = ["ObstacleRecord", "prepare_obstacle", "inflate_convex", "regular_ngon"]
+__all__ = ["ObstacleRecord", "prepare_obstacle", "inflate_convex", "regular_ngon",
+           "mitre_offset"]
 
 MITRE_LIMIT = 2.0
 
@@ -41,6 +42,18 @@ def _as_tuple(points) -> Polygon:
     return tuple((float(x), float(y)) for x, y in points)
 
 
+def mitre_offset(shape: ShapelyPolygon, distance: float):
+    """The mitre offset (limit `MITRE_LIMIT`) of a shapely polygon by `distance` > 0.
+
+    GEOS fails on distances below the coordinates' precision (a radius of 1e-16 m, say): it
+    returns an empty polygon, or drops the holes. Below 1e-12 of the coordinates' magnitude
+    the polygon is its own offset, far within every tolerance.
+    """
+    if distance <= 1e-12 * max(map(abs, shape.bounds)):
+        return shape
+    return shape.buffer(distance, join_style="mitre", mitre_limit=MITRE_LIMIT)
+
+
 def inflate_convex(hull: Polygon, distance: float, clip: Circle | None = None) -> Polygon:
     """Mitre offset of a CCW convex polygon (shapely), CCW from the lexicographic minimum.
 
@@ -51,7 +64,7 @@ def inflate_convex(hull: Polygon, distance: float, clip: Circle | None = None) -
     """
     if distance <= 0:
         return hull
-    grown = ShapelyPolygon(hull).buffer(distance, join_style="mitre", mitre_limit=MITRE_LIMIT)
+    grown = mitre_offset(ShapelyPolygon(hull), distance)
     if clip is not None:
         grown = grown.intersection(ShapelyPolygon(regular_ngon(clip, 64)))
     return _as_tuple(monotone_chain(np.asarray(grown.exterior.coords)[:-1]))

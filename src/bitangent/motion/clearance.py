@@ -63,10 +63,12 @@ def closest_on_pieces(grid: np.ndarray, rel: np.ndarray, live: np.ndarray):
 
 
 def _grid(traj: Trajectory, mover: Mover, t0: float, t1: float, width: int) -> np.ndarray:
+    """[t0, t0, the knots between, t1, t1, ...]: the zero-length pieces at t0 and t1 count a
+    mover present at that instant only (its span is closed), such as a track ending at t0."""
     knots = np.concatenate([traj.times, mover.knots])
     inside = np.unique(knots[(knots > t0) & (knots < t1)])
-    pad = np.full(width - len(inside) - 2, t1)  # zero-length pieces at t1 are harmless repeats
-    return np.concatenate([[t0], inside, [t1], pad])
+    pad = np.full(width - len(inside) - 3, t1)  # zero-length pieces at t1 are harmless repeats
+    return np.concatenate([[t0, t0], inside, [t1], pad])
 
 
 def clearance(traj: Trajectory, movers: Sequence[Mover], robot_radius: float,
@@ -77,7 +79,7 @@ def clearance(traj: Trajectory, movers: Sequence[Mover], robot_radius: float,
         raise MotionError(f"clearance needs t0 <= t1, got t0={t0}, t1={t1}")
     if not movers:
         return Clearance(math.inf, math.nan, None)
-    width = len(traj.times) + max(len(m.knots) for m in movers) + 2
+    width = len(traj.times) + max(len(m.knots) for m in movers) + 4
     grid = np.stack([_grid(traj, m, t0, t1, width) for m in movers])
     mid = 0.5 * (grid[:, :-1] + grid[:, 1:])
     rel = traj.position(grid) - np.stack([m.track(g) for m, g in zip(movers, grid)])

@@ -38,7 +38,9 @@ def delay_gaps(pts: np.ndarray, speed: float, robot_radius: float, movers: Seque
     cum = arc_lengths(pts)
     d = delays.astype(float)[:, None]
     end = d + cum[-1] / speed
-    robot_knots = np.concatenate([np.zeros_like(d), d + cum / speed], axis=1)
+    # 0 and the arrival twice: a mover present at that instant only counts (as in clearance)
+    robot_knots = np.concatenate([np.zeros_like(d), np.zeros_like(d), d + cum / speed, end],
+                                 axis=1)
     gaps = np.full(len(delays), np.inf)
     for m in movers:
         knots = m.knots[(m.knots > 0) & (m.knots < end[-1, 0])]

@@ -85,8 +85,9 @@ class SimulationResult:
 
     @property
     def arrival_time(self) -> float | None:
-        """Seconds from t = 0 until the robot is at the goal (exact, not rounded to a step)."""
-        return self.schedule.arrival_time * self.dt if self.schedule else None
+        """Seconds from t = 0 until the robot is at the goal (not rounded to a step), rounded
+        to 1e-12 s as `Trajectory.rows` rounds its seconds: the last row's time, to the bit."""
+        return round(self.schedule.arrival_time * self.dt, 12) if self.schedule else None
 
     @property
     def collided(self) -> bool:
