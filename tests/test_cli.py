@@ -37,16 +37,19 @@ BORDER = "workspace border"
 
 
 def documented_exit_codes() -> dict[int, str]:
-    """README's list, 'Exit codes: 0 a path was found, 1 planning failed (...), ...', read
-    as {code: what it means}, so these tests follow the documentation if it grows a code."""
+    """README's list, 'Exit codes: 0 a path was found, 1 planning failed (...), ...', its
+    first sentence read as {code: what it means} (asides in brackets left out), so these
+    tests follow the documentation if it grows a code."""
     text = (ROOT / "README.md").read_text(encoding="utf-8")
-    sentence = re.search(r"Exit codes:(.*?)(?:\n\n|\.\n)", text, re.S).group(1)
-    flat = re.sub(r"\s+", " ", re.sub(r"\([^)]*\)", "", sentence))
-    return {int(code): what.strip() for code, what in re.findall(r"(\d+) ([^,]+)", flat)}
+    paragraph = re.sub(r"\s+", " ", text.split("Exit codes:", 1)[1].split("\n\n", 1)[0])
+    sentence = re.sub(r"\([^)]*\)", "", paragraph).split(". ", 1)[0]
+    return {int(code): what.strip()
+            for code, what in re.findall(r"(\d+) (.+?)(?=, \d+ |$)", sentence)}
 
 
 CODES = documented_exit_codes()
-BUDGET_CODE = next((c for c, what in CODES.items() if "budget" in what), None)
+# a path that came back although a search budget ran out: its own code, if README gives one
+BUDGET_CODE = next((c for c, what in CODES.items() if "budget" in what and "path" in what), 0)
 
 
 def test_readme_documents_the_exit_codes_the_tests_rely_on():
@@ -226,7 +229,9 @@ def test_plan_as_a_subprocess_human_and_json(tmp_path):
     human = run_subprocess("plan", path)
     assert human.returncode == 0
     head, waypoints = human.stdout.splitlines()
-    assert head.startswith("pst: solved, length ") and f"{js['length']:.4f}" in head
+    assert head.startswith("pst: solved, length ")
+    assert float(re.search(r"length ([\d.]+)", head).group(1)) == pytest.approx(js["length"],
+                                                                               rel=1e-4)
     assert f"{len(js['path'])} waypoints" in head
     shown = [tuple(map(float, p)) for p in re.findall(r"\(([-\d.]+), ([-\d.]+)\)", waypoints)]
     assert np.allclose(shown, js["path"], atol=5e-4)
@@ -241,21 +246,19 @@ def test_plan_failure_is_its_status_and_a_documented_nonzero_code(status, tmp_pa
     assert js["status"] == status and err == ""
     check_plan_json(js, doc, planner)
     assert code in CODES and code != 3
-    if status == "budget_exhausted" and BUDGET_CODE is not None:
-        assert code == BUDGET_CODE
-    else:
-        assert code == 1 and js["path"] == []
+    assert code == 1 and js["path"] == []  # a budget that ran out before any path too
 
 
 def test_budget_exhausted_after_a_path_was_found_follows_the_documentation(tmp_path, capsys):
-    """README: 0 means a path was found; a search stopped by its budget may still have one."""
+    """A search stopped by its budget may still return a path: README's code for that (0, a
+    path was found, if it gives none)."""
     doc = document()
     code, out, _ = run_cli("plan", write(tmp_path, "s.json", doc), "-o", "search=exhaustive",
                            "-o", "max_nodes=10", "--json", capsys=capsys)
     js = json.loads(out)
     assert js["status"] == "budget_exhausted" and js["path"]
     check_plan_json(js, doc, "pst")
-    assert code == (BUDGET_CODE if BUDGET_CODE is not None else 0)
+    assert code == BUDGET_CODE
 
 
 def test_plan_failure_as_a_subprocess(tmp_path):
@@ -285,44 +288,31 @@ BAD_DOCUMENTS = {  # what is wrong -> (file text or document, a word the message
 }
 
 
+@pytest.mark.parametrize("command", ["plan", "simulate"])
 @pytest.mark.parametrize("problem", list(BAD_DOCUMENTS))
-def test_malformed_input_exits_2_with_one_line_naming_the_field(problem, tmp_path, capsys):
+def test_malformed_file_exits_2_with_one_line_naming_the_field(problem, command, tmp_path,
+                                                               capsys):
+    """Each kind of bad file README lists; with --json, stdout holds one error object."""
     text, field = BAD_DOCUMENTS[problem]
-    code, out, err = run_cli("plan", write(tmp_path, "bad.json", text), "--json",
+    code, out, err = run_cli(command, write(tmp_path, "bad.json", text), "--json",
                              capsys=capsys)
-    assert code == 2 and out == ""
+    assert code == 2
     assert err.startswith("bitangent: error: ") and err.count("\n") == 1, err
     assert "Traceback" not in err and "internal error" not in err
+    js = json.loads(out)
+    assert set(js) == {"status", "message"} and js["status"] == "error"
+    assert js["message"] in err
     if field:
         assert field in err, err
 
 
-@pytest.mark.parametrize("args, word", [
-    (["plan", "{missing}"], "missing.json"),
-    (["plan", "{good}", "-o", "colour=red"], "colour"),
-    (["plan", "{good}", "-o", "nonsense"], "nonsense"),
-    (["plan", "{good}", "-o", "tangent_rule=sideways"], "tangent_rule"),
-    (["simulate", "{good}", "--d-max", "-1"], "d-max"),
-    (["experiment", "--config", "{bad_config}", "--out", "{out}"], "seedz"),
-])
-def test_bad_arguments_exit_2_naming_the_problem(args, word, tmp_path, capsys):
-    names = {"missing": tmp_path / "missing.json", "out": tmp_path / "out",
-             "good": write(tmp_path, "good.json", document()),
-             "bad_config": write(tmp_path, "bad.yaml", "seedz: 3\n")}
-    code, out, err = run_cli(*[a.format(**names) for a in args], capsys=capsys)
-    assert code == 2 and out == "" and err.startswith("bitangent: error: "), err
-    assert word in err and "Traceback" not in err
-
-
-@pytest.mark.parametrize("args", [["plan", "{good}", "--planner", "astar"],
-                                  ["simulate", "{good}", "--policy", "teleport"],
-                                  ["frobnicate"], []])
-def test_usage_errors_exit_2(args, tmp_path, capsys):
-    good = write(tmp_path, "good.json", document())
-    with pytest.raises(SystemExit) as exit_:
-        main([a.format(good=good) for a in args])
-    assert exit_.value.code == 2
-    assert "usage: bitangent" in capsys.readouterr().err
+def test_a_bad_study_config_exits_2_naming_the_key(tmp_path, capsys):
+    """(Bad flags and -o options: tests/test_cli_bad_input.py.)"""
+    config = write(tmp_path, "bad.yaml", "seedz: 3\n")
+    code, out, err = run_cli("experiment", "--config", config, "--out", tmp_path / "out",
+                             capsys=capsys)
+    assert code == 2 and out == "" and err.startswith("bitangent: error: ") and "seedz" in err
+    assert not (tmp_path / "out" / "rows.csv").exists()
 
 
 def test_malformed_input_as_a_subprocess(tmp_path):
@@ -417,7 +407,8 @@ def test_simulate_human_summary_says_what_the_json_says(tmp_path, capsys):
     assert code == 0 and text.count("\n") == 1
     assert text.startswith("pst + delay: arrived")
     assert f"at step {js['arrival_step']} ({js['arrival_time']:.2f} s)" in text
-    assert f"min clearance {js['min_people_clearance']:.3f}" in text
+    shown = float(re.search(r"min clearance ([-\d.e]+)", text).group(1))
+    assert shown == pytest.approx(js["min_people_clearance"], abs=5e-4)
     assert "no collision" in text
 
 
