@@ -16,6 +16,7 @@ import sys
 import pytest
 
 from bitangent import Scenario
+from bitangent.cli import main as cli_main
 from bitangent.motion import Mover
 from bitangent.motion.delay import plan_delay
 from bitangent.run import simulate
@@ -50,19 +51,23 @@ def test_the_json_reports_the_least_bad_clearance():
         gap(3), abs=1e-9)
 
 
-def _plan(tmp_path, goal) -> tuple[int, dict]:
+def _scene_file(tmp_path, goal):
     doc = {"workspace": {"min": [0, 0], "max": [10, 10]},
            "robot": {"start": [1, 1], "goal": goal, "radius": 0.5},
            "obstacles": [{"id": "box", "polygon": [[4, 4], [6, 4], [6, 6], [4, 6]]}]}
     path = tmp_path / "scene.json"
     path.write_text(json.dumps(doc), encoding="utf-8")
-    done = subprocess.run([sys.executable, "-m", "bitangent", "plan", str(path), "--json"],
-                          capture_output=True, text=True, timeout=120, check=False)
-    return done.returncode, json.loads(done.stdout)
+    return str(path)
 
 
 def test_plan_exits_1_on_a_goal_inside_an_obstacle(tmp_path):
-    code, js = _plan(tmp_path, [5, 5])
-    assert (code, js["status"], js["path"]) == (1, "invalid_goal", [])
-    code, js = _plan(tmp_path, [9, 9])
-    assert (code, js["status"]) == (0, "solved")
+    done = subprocess.run([sys.executable, "-m", "bitangent", "plan",
+                           _scene_file(tmp_path, [5, 5]), "--json"],
+                          capture_output=True, text=True, timeout=120, check=False)
+    js = json.loads(done.stdout)
+    assert (done.returncode, js["status"], js["path"]) == (1, "invalid_goal", [])
+
+
+def test_plan_exits_0_on_a_solved_scene(tmp_path, capsys):
+    assert cli_main(["plan", _scene_file(tmp_path, [9, 9]), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["status"] == "solved"

@@ -16,12 +16,14 @@ from __future__ import annotations
 
 from collections import defaultdict
 
-__all__ = ["check_invariants", "length_invariant", "monotone_invariant", "optimum_invariant"]
+__all__ = ["check_invariants", "length_invariant", "monotone_invariant", "optimum_invariant",
+           "groups_by"]
 
 SCENE = ("seed", "n_static", "planner", "variant")  # one static plan, every people count
 
 
-def _groups(rows, keys):
+def groups_by(rows, keys) -> dict:
+    """{key values: the rows with them}, sorted by key."""
     out = defaultdict(list)
     for r in rows:
         out[tuple(r[k] for k in keys)].append(r)
@@ -53,7 +55,7 @@ def length_invariant(rows) -> dict:
     """The path does not depend on the people: the runner plans every static scene among the
     fewest and again among the most people of the grid, so rows of different people counts
     come from different plans, which must agree in length and waypoints exactly."""
-    groups = {k: g for k, g in _groups(rows, SCENE).items()
+    groups = {k: g for k, g in groups_by(rows, SCENE).items()
               if len({r["n_dynamic"] for r in g}) > 1}
     bad = [list(k) for k, g in groups.items()
            if len({(r["path_length"], r["n_waypoints"]) for r in g}) > 1]
@@ -64,7 +66,7 @@ def length_invariant(rows) -> dict:
 def monotone_invariant(rows, policy: str) -> dict:
     """T_arr never falls as people are added (the scenes are nested); asserted for delay."""
     bad, checked = [], 0
-    for key, g in _groups([r for r in rows if r["policy"] == policy], SCENE).items():
+    for key, g in groups_by([r for r in rows if r["policy"] == policy], SCENE).items():
         arrived = sorted((r["n_dynamic"], r["T_arr_steps"]) for r in g
                          if r["dynamic_status"] == "arrived")
         for (n0, t0), (n1, t1) in zip(arrived, arrived[1:]):

@@ -21,7 +21,7 @@ import numpy as np
 
 from ..errors import require
 from ..geometry import extent_tolerance
-from .invariants import check_invariants
+from .invariants import check_invariants, groups_by
 
 __all__ = ["bootstrap_ci", "wilson", "describe", "paired", "summarise", "check_invariants",
            "summary_markdown", "headline"]
@@ -107,13 +107,6 @@ def paired(vct, pst, rng, resamples: int, tol: float = 1e-9) -> dict:
 
 # --- per cell ---------------------------------------------------------------------------------
 
-def _groups(rows, keys):
-    out = defaultdict(list)
-    for r in rows:
-        out[tuple(r[k] for k in keys)].append(r)
-    return dict(sorted(out.items()))
-
-
 def _cell_summary(key, rows, seed: int, resamples: int) -> dict:
     label = "/".join(map(str, key))
     ran = [r for r in rows if r["dynamic_status"] != "not_run"]
@@ -136,7 +129,7 @@ def _cell_summary(key, rows, seed: int, resamples: int) -> dict:
 def _paired_summaries(rows, seed: int, resamples: int, step: float, tol: float) -> list[dict]:
     out = []
     keys = ("n_static", "n_dynamic", "variant", "policy")
-    for key, group in _groups([r for r in rows if r["planner"] in ("pst", "vct")], keys).items():
+    for key, group in groups_by([r for r in rows if r["planner"] in ("pst", "vct")], keys).items():
         by_seed = defaultdict(dict)
         for r in group:
             by_seed[r["seed"]][r["planner"]] = r
@@ -165,7 +158,7 @@ def _paired_summaries(rows, seed: int, resamples: int, step: float, tol: float) 
 def _opt_gaps(rows) -> list[dict]:
     out = []
     once = [r for r in rows if r["policy"] == rows[0]["policy"] and r["opt_gap"] is not None]
-    for key, g in _groups(once, ("n_static", "planner", "variant")).items():
+    for key, g in groups_by(once, ("n_static", "planner", "variant")).items():
         gaps = np.array([r["opt_gap"] for r in g if r["n_dynamic"] == g[0]["n_dynamic"]])
         out.append({"n_static": key[0], "planner": key[1], "variant": key[2], "n": len(gaps),
                     "mean": float(gaps.mean()), "median": float(np.median(gaps)),
@@ -175,9 +168,9 @@ def _opt_gaps(rows) -> list[dict]:
 
 
 def _cpu(rows) -> dict:
-    static = _groups([r for r in rows if r["n_dynamic"] == rows[0]["n_dynamic"]
+    static = groups_by([r for r in rows if r["n_dynamic"] == rows[0]["n_dynamic"]
                       and r["policy"] == rows[0]["policy"]], ("planner", "variant"))
-    dynamic = _groups([r for r in rows if r["cpu_ms_dynamic"] is not None], ("policy", "variant"))
+    dynamic = groups_by([r for r in rows if r["cpu_ms_dynamic"] is not None], ("policy", "variant"))
     return {"static_ms_mean": {"/".join(k): float(np.mean([r["cpu_ms_static"] for r in g]))
                                for k, g in static.items()},
             "dynamic_ms_mean": {"/".join(k): float(np.mean([r["cpu_ms_dynamic"] for r in g]))
@@ -192,9 +185,9 @@ def summarise(rows, cfg) -> dict:
     return {"base_seed": cfg.base_seed, "seeds": cfg.seeds,
             "bootstrap": {"resamples": resamples, "seed": seed,
                           "generator": "numpy default_rng([seed, crc32(cell label)])"},
-            "cells": [_cell_summary(k, g, seed, resamples) for k, g in _groups(rows, CELL).items()],
-            "paired_vct_minus_pst": _paired_summaries(rows, seed, resamples,
-                                                      sc.step, tol),
+            "cells": [_cell_summary(k, g, seed, resamples)
+                      for k, g in groups_by(rows, CELL).items()],
+            "paired_vct_minus_pst": _paired_summaries(rows, seed, resamples, sc.step, tol),
             "opt_gap": _opt_gaps(rows), "invariants": check_invariants(rows, tol), "cpu": _cpu(rows)}
 
 
