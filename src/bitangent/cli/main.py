@@ -31,6 +31,7 @@ from ..motion import POLICIES, POLICY_HELP
 from ..planners import PLANNERS, Planner, Status, get_planner
 from ..run import simulate
 from ..scenario import load
+from .view import cmd_serve, cmd_view
 
 __all__ = ["main"]
 
@@ -261,6 +262,20 @@ def _parser() -> argparse.ArgumentParser:
                    help="folder for rows, stats, figures (made if missing; its parent must "
                         "exist)")
     e.add_argument("--ablations", action="store_true", help="also run the ablations")
+
+    v = command("serve", "the viewer in the browser: drag, replan, edit, replay", cmd_serve)
+    v.add_argument("scenario", nargs="?", help="scenario file to open (.json, .yaml)")
+    v.add_argument("--port", type=_number(0, whole=True), default=8765,
+                   help="port on 127.0.0.1 (default 8765; 0 takes a free one)")
+    v.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default 127.0.0.1, this machine only)")
+    v.add_argument("--verbose", action="store_true", help="log each request on stderr")
+
+    w = command("view", "write the viewer as one self-contained HTML file", cmd_view)
+    w.add_argument("scenario", help="scenario file (.json, .yaml)")
+    w.add_argument("--html", required=True, metavar="HTML", help="the file to write (.html)")
+    w.add_argument("--planner", choices=sorted(PLANNERS), default="pst",
+                   help="the planner whose path the embedded run follows")
     return parser
 
 

@@ -48,6 +48,10 @@ class PlanResult:
     nodes_expanded: int = 0
     tree: tuple[tuple[Point, Point], ...] = field(default=(), repr=False, compare=False)
     info: dict = field(default_factory=dict, compare=False)
+    # for pictures of the tree: the tangents found blocked, and the branch the tree chose
+    # (before any shortcut); PST and VCT fill them in
+    blocked: tuple[tuple[Point, Point], ...] = field(default=(), repr=False, compare=False)
+    tree_path: tuple[Point, ...] = field(default=(), repr=False, compare=False)
 
     @property
     def length(self) -> float:
@@ -90,16 +94,19 @@ class PreparedMap(ABC):
         back = self.origin
         to_local = (-back[0], -back[1])
         result = self._query(*shifted((start, goal), to_local))
-        path, tree = result.path, result.tree
+        path, tree, blocked, tree_path = (result.path, result.tree, result.blocked,
+                                          result.tree_path)
         if back != (0.0, 0.0):
             path = _path_in_world(path, back, start, goal)
-            tree = tuple(shifted(edge, back) for edge in tree)
+            tree, blocked = ([shifted(edge, back) for edge in edges] for edges in (tree, blocked))
+            tree_path = _path_in_world(tree_path, back, start, goal)
         cpu = time.process_time() - t0
         return PlanResult(result.status, self.planner_name, path, cpu,
-                          result.nodes_expanded, tree,
+                          result.nodes_expanded, tuple(tree),
                           {**result.info, "prepare_seconds": self.prepare_seconds,
                            "query_seconds": cpu,
-                           **({"warnings": list(self.warnings)} if self.warnings else {})})
+                           **({"warnings": list(self.warnings)} if self.warnings else {})},
+                          tuple(blocked), tuple(tree_path))
 
     prepare_seconds: float = 0.0
     warnings: tuple[str, ...] = ()

@@ -60,6 +60,7 @@ class TangentMap:
         self._cy = np.array([c[1] for c in circles], dtype=float)
         self._cr = np.array([c[2] for c in circles], dtype=float) + eps
         self.repairs = 0  # paper-rule tangents that had to be repaired (§4.5)
+        self.blocked: list[tuple[Point, Point]] = []  # segments found blocked, for pictures
         self._crowded: dict[int, bool] = {}  # does obstacle i's circle meet another's?
         self._circle_list = list(zip(self._cx.tolist(), self._cy.tolist(), self._cr.tolist()))
 
@@ -207,6 +208,7 @@ class TangentMap:
         blocking = self.first_blocking(p, g)
         if blocking is None:
             return [g]
+        self.blocked.append((p, g))
         paper = self.opt["tangent_rule"] == "paper_perpendicular"
         # angular tangents of a polygon from p are the same whatever ray they are measured
         # from, so each occluder needs expanding once per call
@@ -223,6 +225,7 @@ class TangentMap:
         hit = self.first_blocking(p, t)
         if hit is None:
             return [t] if self.in_box(t) else []
+        self.blocked.append((p, t))
         self.repairs += count_repair
         policy = self.opt["blocked"]
         if policy == "drop" or depth > self.n:

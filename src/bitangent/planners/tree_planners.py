@@ -60,9 +60,9 @@ class TreeMap(PreparedMap):
             why = self._why_invalid(which, p)
             if why:
                 return PlanResult(status, name, info=why)
-        self.tmap.repairs = 0
+        self.tmap.repairs, self.tmap.blocked = 0, []
         found = search_tree(self.tmap, start, goal, self.opt)
-        path = found.path
+        path = tree_path = found.path
         info = {"tree_length": _length(path), "paper_rule_repairs": self.tmap.repairs,
                 "direct_blocked": not self.tmap.is_free(start, goal)}
         if path and self.opt["shortcut"]:
@@ -79,7 +79,8 @@ class TreeMap(PreparedMap):
             status = Status.NO_PATH
             info |= self._why_no_path(start, goal)
         return PlanResult(status, name, tuple(path), nodes_expanded=found.nodes_expanded,
-                          tree=tuple(found.edges), info=info)
+                          tree=tuple(found.edges), info=info, blocked=tuple(self.tmap.blocked),
+                          tree_path=tuple(tree_path))
 
     def _why_no_path(self, start, goal) -> dict:
         """The model's free space cut in two, or the tree's own incompleteness."""

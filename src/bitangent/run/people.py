@@ -12,7 +12,7 @@ import numpy as np
 from ..motion import Mover
 from ..scenario import Scenario
 
-__all__ = ["movers_of", "discs_for_footprints", "disc_note"]
+__all__ = ["movers_of", "discs_for_footprints", "disc_note", "predicted_motion"]
 
 _SHOWN = 6  # a note names this many movers, then counts the rest
 
@@ -46,3 +46,14 @@ def disc_note(scenario: Scenario) -> str | None:
             f"{'its polygon footprint is' if one else 'their polygon footprints are'} planned "
             f"and verified as {'its' if one else 'their'} enclosing disc{'' if one else 's'}, "
             f"which may report a collision or a wait the polygon itself would not need")
+
+
+def predicted_motion(mover: Mover, t_end: float) -> np.ndarray | None:
+    """The mover's positions over [0, t_end] (steps) at its knots, or None if it is never
+    there: its predicted motion over a run, as pictures draw it."""
+    lo, hi = mover.span
+    a, b = max(0.0, lo), min(t_end, hi)
+    if not b > a:
+        return None
+    knots = mover.knots[(mover.knots > a) & (mover.knots < b)]
+    return mover.track(np.concatenate([[a], knots, [b]]))

@@ -21,6 +21,7 @@ from matplotlib.patches import Polygon as PolygonPatch
 from shapely import LineString, get_coordinates
 
 from ..errors import MotionError
+from ..run import predicted_motion
 from .canvas import aspect_of, new_figure
 from .outputs import animation_path, picture_path
 from .plotting import plot_scenario
@@ -41,16 +42,6 @@ def _need_schedule(result, what: str) -> None:
     if result.schedule is None:
         raise MotionError(f"nothing to {what}: the run has no schedule "
                              f"(status {result.status})")
-
-
-def _motion(mover, t_end: float) -> np.ndarray | None:
-    """The mover's positions over [0, t_end] at its knots, or None if it is never there."""
-    lo, hi = mover.span
-    a, b = max(0.0, lo), min(t_end, hi)
-    if not b > a:
-        return None
-    knots = mover.knots[(mover.knots > a) & (mover.knots < b)]
-    return mover.track(np.concatenate([[a], knots, [b]]))
 
 
 def _crossings(path, motion) -> np.ndarray:
@@ -122,7 +113,7 @@ class _RunArtists:
         footprints = {m.id: m for m in result.scenario.moving if m.footprint is not None}
         self.people = []
         for m, c in zip(result.movers, colors):
-            motion = _motion(m, self.traj.arrival)
+            motion = predicted_motion(m, self.traj.arrival)
             if motion is not None:
                 ax.plot(*motion.T, ":", color=c, lw=1.1, alpha=0.8, zorder=2)
                 cross = _crossings(result.path, motion)
