@@ -20,6 +20,7 @@ import pytest
 from hypothesis import HealthCheck, Phase, settings
 
 from bitangent.testing import make_scenario, rect
+from viewer_helpers import SHOTS_KEY
 
 _EXPLORING = dict(
     derandomize=False, database=None, print_blob=True, deadline=None,
@@ -55,8 +56,17 @@ def pytest_report_header(config):
 
 
 def pytest_terminal_summary(terminalreporter, config):
-    """The seed again at the end, where -q (the default here) still shows it."""
+    """The seed again at the end, where -q (the default here) still shows it; and why the
+    browser tests were skipped, if they were (never silently), and where their screenshots
+    went."""
     terminalreporter.write_line(_seed_line(config))
+    skipped = [r for r in terminalreporter.stats.get("skipped", [])
+               if "test_viewer_browser" in r.nodeid]
+    if skipped:
+        reason = str(skipped[0].longrepr[-1]).removeprefix("Skipped: ")
+        terminalreporter.write_line(f"SKIPPED {len(skipped)} browser tests: {reason}")
+    if (shots := config.stash.get(SHOTS_KEY, None)) is not None:
+        terminalreporter.write_line(f"viewer screenshots: {shots}")
 
 
 PLANNER_NAMES = ("pst", "vct", "visibility")
@@ -103,3 +113,4 @@ def enclosed_goal_scene():
     """The goal sits in the hole of a closed ring: no path exists."""
     ring = {"polygon": rect(8, -3, 14, 3), "holes": [rect(9, -2, 13, 2)]}
     return make_scenario([ring, rect(3, -1, 4, 1)], (0, 0), (11, 0), lo=(-2, -8), hi=(18, 8))
+

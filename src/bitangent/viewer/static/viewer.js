@@ -5,10 +5,10 @@
   const S = { scenario: null, shapes: null, start: null, goal: null, results: {},
               selected: null, precomputed: null, added: 0 };
   // replanning: one request in flight, moves coalesced to one per animation frame
-  const Q = { inFlight: false, planDirty: false, sceneDirty: false, frameAsked: false };
+  const Q = { inFlight: false, planDirty: false, sceneDirty: false, frameAsked: false, other: 0 };
 
   function setState() {
-    const busy = Q.inFlight || Q.planDirty || Q.sceneDirty || Q.frameAsked;
+    const busy = Q.inFlight || Q.planDirty || Q.sceneDirty || Q.frameAsked || Q.other > 0;
     document.body.dataset.state = busy ? "busy" : "idle";
   }
 
@@ -229,24 +229,27 @@
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
 
-  async function loadFile(file) {
+  async function busyWith(work) {  // the page is busy (not idle) until `work` is done
+    Q.other++; setState();
+    try { await work(); } catch (e) { showError(e.message); } finally { Q.other--; setState(); }
+  }
+
+  function loadFile(file) {
     if (S.precomputed) return showError("loading a file needs the server: bitangent serve FILE");
-    try {
+    return busyWith(async () => {
       const scene = await api("/api/load", { name: file.name, text: await file.text() });
       setScene(scene);
       ask("plan");
-    } catch (e) {
-      showError(e.message);
-    }
+    });
   }
 
-  async function simulate() {
+  function simulate() {
     if (S.precomputed) return BT.replay.load(S.precomputed.run);
     const planner = $("planner").value === "all" ? "pst" : $("planner").value;
-    try {
+    return busyWith(async () => {
       BT.replay.load(await api("/api/simulate", { scenario: document_(), planner }));
       showError("");
-    } catch (e) { showError(e.message); }
+    });
   }
 
   // -- wiring --------------------------------------------------------------------------------
