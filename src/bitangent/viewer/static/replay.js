@@ -12,16 +12,17 @@
     clock = run.times[frame];
     $("slider").value = frame;
     const g = BT.clear("replay");
+    const closest = run.clearance.frame;
     run.people.forEach((p) => {
       if (p.predicted.length > 1)
         BT.el("polyline", { points: BT.pointsText(p.predicted), class: "predicted" }, g);
       const at = p.xy[frame];
+      const near = frame === closest && p.id === run.clearance.mover ? " closest" : "";
       if (at) BT.el("circle", { cx: at[0], cy: at[1], r: Math.max(p.radius, BT.scale * 0.2),
-                                class: "person", "data-id": p.id }, g);
+                                class: "person" + near, "data-id": p.id }, g);
     });
     const trail = run.robot.xy.slice(0, frame + 1);
     if (trail.length > 1) BT.el("polyline", { points: BT.pointsText(trail), class: "trail" }, g);
-    const closest = run.clearance.frame;
     if (closest != null) {
       const at = run.robot.xy[closest];
       BT.el("circle", { cx: at[0], cy: at[1], r: run.robot.radius, class: "closest-robot" }, g);

@@ -75,8 +75,8 @@
       cells.forEach((text, k) => { const c = row.insertCell(); c.textContent = text;
                                    c.className = ["planner", "status", "length", "ms", "nodes"][k]; });
       row.cells[0].style.color = BT.COLORS[name];
-      if (r.status === "budget_exhausted") notes.push(`${BT.NAMES[name]}: the search budget ran out. ${r.reason || ""}`);
-      else if (r.reason) notes.push(`${BT.NAMES[name]}: ${r.reason}`);
+      if (r.reason || r.status === "budget_exhausted")
+        notes.push(`${BT.NAMES[name]}: ${r.reason || "the search budget ran out"}`);
       for (const w of r.warnings) notes.push(`${BT.NAMES[name]}: ${w}`);
     }
     $("notice").textContent = notes.join("\n");
