@@ -17,9 +17,8 @@ __version__ = "0.1.0"
 
 from .errors import (BitangentError, ConfigError, GeometryError, MissingExtraError, MotionError,
                      OutputError, PlannerError, ScenarioError)
-from .motion import POLICIES
 from .planners import PLANNERS, PlanResult, Status, get_planner
-from .run import SimulationResult, execute, simulate
+from .run import POLICIES, SimulationResult, execute, simulate
 from .scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace, load, loads
 
 __all__ = [

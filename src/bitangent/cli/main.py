@@ -27,10 +27,11 @@ import textwrap
 
 from .. import __version__
 from ..errors import BitangentError, OutputError
-from ..motion import POLICIES, POLICY_HELP
 from ..planners import PLANNERS, Planner, Status, get_planner
-from ..run import simulate
+from ..online import PREDICTORS
+from ..run import POLICIES, POLICY_HELP, REPLAN, simulate
 from ..scenario import load
+from .crowds import add_crowd_commands
 
 __all__ = ["main"]
 
@@ -149,8 +150,15 @@ def cmd_simulate(args) -> int:
     if args.frames:
         viz.picture_path(args.frames, "--frames")
     _, options = _planner(args.planner, args.option)
-    result = simulate(load(args.scenario), args.planner, args.policy, d_max=args.d_max,
-                      max_delay=args.max_delay, people_margin=args.people_margin, **options)
+    if args.online and args.policy not in (None, REPLAN):
+        raise BitangentError(f"--online replans every step: it is --policy {REPLAN}, not "
+                             f"--policy {args.policy}")
+    policy = REPLAN if args.online else args.policy or "delay"
+    if args.predictor and policy != REPLAN:
+        raise BitangentError("--predictor is for the online mode; give --online too")
+    result = simulate(load(args.scenario), args.planner, policy, d_max=args.d_max,
+                      max_delay=args.max_delay, people_margin=args.people_margin,
+                      predictor=args.predictor or "smooth", **options)
     _warn(result.plan.info.get("warnings", ()))
     pictures = []
     if viz and result.schedule is None:
@@ -232,8 +240,14 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--tree", action="store_true", help="with --plot, draw the explored tree")
 
     s = with_scenario("simulate", "plan a path and time it among moving people", cmd_simulate)
-    s.add_argument("--policy", choices=POLICIES, default="delay",
-                   help="; ".join(f"{k}: {v}" for k, v in POLICY_HELP.items()))
+    s.add_argument("--policy", choices=POLICIES,
+                   help="; ".join(f"{k}: {v}" for k, v in POLICY_HELP.items()) +
+                        " (default delay)")
+    s.add_argument("--online", action="store_true",
+                   help=f"drive online, replanning every step (--policy {REPLAN})")
+    s.add_argument("--predictor", choices=sorted(PREDICTORS),
+                   help="; ".join(f"{k}: {p.description}" for k, p in PREDICTORS.items()) +
+                        " (default smooth)")
     horizon = s.add_mutually_exclusive_group()
     horizon.add_argument("--d-max", type=_number(0, whole=True), metavar="STEPS",
                          help="largest start delay, in steps (default 2000)")
@@ -261,6 +275,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="folder for rows, stats, figures (made if missing; its parent must "
                         "exist)")
     e.add_argument("--ablations", action="store_true", help="also run the ablations")
+    add_crowd_commands(command, _number)
     return parser
 
 

@@ -2,8 +2,10 @@
 study share."""
 
 from .people import movers_of
-from .simulation import SimulationResult, execute, simulate
+from .online import REPLAN
+from .simulation import (POLICIES, POLICY_HELP, SimulationResult, execute, execute_online,
+                         simulate)
 from .verify import StaticClearance, static_clearance
 
-__all__ = ["SimulationResult", "simulate", "execute", "movers_of", "StaticClearance",
-           "static_clearance"]
+__all__ = ["POLICIES", "POLICY_HELP", "REPLAN", "SimulationResult", "simulate", "execute",
+           "execute_online", "movers_of", "StaticClearance", "static_clearance"]

@@ -27,15 +27,23 @@ from numbers import Real
 import numpy as np
 
 from ..errors import MotionError
+from ..motion import POLICY_HELP as TIMING_HELP
 from ..motion import Mover, ScheduleResult, check_timing, time_path
 from ..planners import PlanResult, get_planner
 from ..scenario import Scenario
+from .crowd_metrics import crowd_metrics
+from .online import REPLAN, drive_online
 from .people import disc_note, discs_for_footprints, movers_of
 from .verify import StaticClearance, static_clearance
 
-__all__ = ["SimulationResult", "simulate", "execute", "delay_cap", "DEFAULT_D_MAX"]
+__all__ = ["SimulationResult", "simulate", "execute", "execute_online", "delay_cap",
+           "DEFAULT_D_MAX",
+           "POLICIES", "POLICY_HELP"]
 
 DEFAULT_D_MAX = 2000  # the default cap on the start delay, in steps
+POLICY_HELP = {**TIMING_HELP, REPLAN: "online: observe the past, predict people, replan the "
+                                      "timing and the path every step (exact planner)"}
+POLICIES = tuple(POLICY_HELP)
 
 
 @dataclass(frozen=True, eq=False)
@@ -55,6 +63,17 @@ class SimulationResult:
     movers: tuple[Mover, ...]
     scenario: Scenario = field(repr=False)
     static: StaticClearance | None = None
+    planning_ms: tuple[float, ...] = ()  # per control step, online runs only
+
+    @property
+    def crowd(self) -> dict | None:
+        """The fields of a run among people (`run.crowd_metrics`), the same for every policy;
+        None without a run."""
+        if self.schedule is None:
+            return None
+        return crowd_metrics(self.schedule.trajectory, self.movers, self.scenario.robot.radius,
+                             self.dt, self.status == "arrived", self.static.gap,
+                             self.planning_ms)
 
     @property
     def dt(self) -> float:
@@ -158,7 +177,7 @@ class SimulationResult:
             "min_static_clearance": static.gap if static else None,
             "static_clearance_to": static.to if static else None,
             "trajectory": self.rows(),
-            "plan_info": self.plan.info, "info": self.info,
+            "plan_info": self.plan.info, "info": self.info, "crowd": self.crowd,
             **({"warnings": self.plan.info["warnings"]} if self.plan.info.get("warnings")
                else {}),
         }
@@ -188,7 +207,8 @@ class SimulationResult:
 def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
             d_max: int | None = None, max_delay: float | None = None,
             people_margin: float | None = None, by_delay: ScheduleResult | None = None,
-            static: StaticClearance | None = None) -> SimulationResult:
+            static: StaticClearance | None = None,
+            predictor: str = "smooth") -> SimulationResult:
     """Time a planned path among the scenario's people by `policy`, and verify the run.
 
     `plan` must come from a planner run on this scenario's static obstacles. The start delay
@@ -196,8 +216,11 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     `people_margin` defaults to the scenario's `robot.people_margin`. `by_delay` (the
     delay policy's schedule for the same inputs) lets `wait` start from it; `static` is the
     path's static clearance when the caller has it already (it depends on the path only).
+    Policy `replan` ignores `plan` and drives online, people predicted by `predictor`.
     """
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
+    if policy == REPLAN:
+        return execute_online(scenario, predictor, people_margin=people_margin)
     movers = movers_of(scenario)
     if not plan.path:
         return SimulationResult(plan.status.value, plan.planner, policy, plan, None, movers,
@@ -210,23 +233,36 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
                             static)
 
 
+def execute_online(scenario: Scenario, predictor: str = "smooth", *,
+                   people_margin: float | None = None,
+                   horizon: float | None = None) -> SimulationResult:
+    """Drive online (policy `replan`): the exact planner replans the path and its timing
+    every step among the people as `predictor` predicts them from their past; the run is
+    verified against the true people."""
+    fields = drive_online(scenario, predictor, people_margin=people_margin, horizon=horizon)
+    return SimulationResult(planner="visibility", policy=REPLAN, scenario=scenario, **fields)
+
+
 def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
              d_max: int | None = None, max_delay: float | None = None,
              people_margin: float | None = None, margin: float | None = None,
-             **planner_options) -> SimulationResult:
+             predictor: str = "smooth", **planner_options) -> SimulationResult:
     """Plan `scenario` with `planner`, time the path among its people by `policy`, verify it.
 
     `d_max` caps the start delay in steps, or `max_delay` in seconds (not both; default
     2000 steps; the wait policy gets the same time budget beyond the free run);
     `people_margin` is extra clearance demanded from people (default: the scenario's
     `robot.people_margin`); other options go to the planner. `margin` is the deprecated
-    name of `people_margin`.
+    name of `people_margin`. Policy `replan` drives online (the exact planner replans
+    every step, people predicted by `predictor`).
     """
     if margin is not None:
         warnings.warn("simulate(margin=...) is deprecated; use people_margin=...",
                       DeprecationWarning, stacklevel=2)
         people_margin = margin
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
+    if policy == REPLAN:
+        return execute_online(scenario, predictor, people_margin=people_margin)
     plan = get_planner(planner, **planner_options).plan(scenario)
     return execute(scenario, plan, policy, d_max=d_max, people_margin=people_margin)
 
@@ -236,7 +272,9 @@ def _timing(scenario, policy, d_max, max_delay, people_margin) -> tuple[int, flo
     scenario, refused before any work."""
     d_max = delay_cap(scenario.robot.dt, d_max, max_delay)
     people_margin = scenario.robot.people_margin if people_margin is None else people_margin
-    check_timing(policy, d_max, people_margin)
+    if policy not in POLICIES:
+        raise MotionError(f"unknown policy {policy!r}; choose one of {', '.join(POLICIES)}")
+    check_timing("delay" if policy == REPLAN else policy, d_max, people_margin)
     return d_max, people_margin
 
 

@@ -35,8 +35,9 @@ ZARA01_WALL_SHIFT = (0.013, 15.61)
 _GAP = 1.5  # a jump of more than 1.5 sample intervals splits a track (a missing sample)
 
 
-def read_obsmat(path: str | os.PathLike) -> np.ndarray:
-    """Rows (t seconds, pedestrian id, x, y) sorted by pedestrian, then time."""
+def read_obsmat(path: str | os.PathLike, fps: float = FPS) -> np.ndarray:
+    """Rows (t seconds, pedestrian id, x, y) sorted by pedestrian, then time (`fps` frames a
+    second; `crowd.read_recording` checks a file more closely and says where it is wrong)."""
     try:
         a = np.loadtxt(path, ndmin=2)
     except (OSError, ValueError) as e:
@@ -44,7 +45,7 @@ def read_obsmat(path: str | os.PathLike) -> np.ndarray:
     if a.shape[1] != 8 or not np.all(np.isfinite(a)):
         raise ScenarioError(f"{os.fspath(path)}: expected 8 finite columns per row "
                             f"(frame id x z y vx vz vy), got {a.shape[1]}")
-    rows = np.column_stack([a[:, 0] / FPS, a[:, 1], a[:, 2], a[:, 4]])
+    rows = np.column_stack([a[:, 0] / fps, a[:, 1], a[:, 2], a[:, 4]])
     return rows[np.lexsort((rows[:, 0], rows[:, 1]))]
 
 
@@ -119,16 +120,32 @@ def wall_obstacles(segments, thickness: float = 0.1, prefix: str = "wall") -> li
 
 
 def scenario_dict(rows: np.ndarray, segments, t0: float, duration: float, region, robot: dict,
-                  name: str, description: str = CREDIT, radius: float = 0.25) -> dict:
-    """A scenario document: walls as thin obstacles, people of [t0, t0 + duration] as tracks."""
+                  name: str, description: str = CREDIT, radius: float = 0.25,
+                  margin: float = 1.0) -> dict:
+    """A scenario document: walls as thin obstacles, people of [t0, t0 + duration] as tracks.
+
+    The workspace is `region` (xmin, ymin, xmax, ymax); without one, the box of the tracks,
+    the walls, the robot's start and goal, grown by `margin`.
+    """
     people = pedestrian_tracks(rows, t0, t0 + duration, region, radius)
-    lo, hi = (region[0], region[1]), (region[2], region[3])
-    return {
+    doc = {
         "name": name,
         "description": description,
-        "workspace": {"min": list(lo), "max": list(hi)},
+        "workspace": None,
         "robot": robot,
         "obstacles": wall_obstacles(segments),
         "moving": [{"id": m.id, "radius": m.radius,
                     "track": [[t, *p] for t, p in zip(m.times, m.positions)]} for m in people],
     }
+    doc["workspace"] = (_bounding_box(doc, margin) if region is None else
+                        {"min": [region[0], region[1]], "max": [region[2], region[3]]})
+    return doc
+
+
+def _bounding_box(doc: dict, margin: float) -> dict:
+    points = [doc["robot"]["start"], doc["robot"]["goal"]]
+    points += [p for o in doc["obstacles"] for p in o["polygon"]]
+    points += [s[1:] for m in doc["moving"] for s in m["track"]]
+    xy = np.asarray(points, dtype=float)
+    lo, hi = xy.min(axis=0) - margin, xy.max(axis=0) + margin
+    return {"min": [round(float(v), 4) for v in lo], "max": [round(float(v), 4) for v in hi]}

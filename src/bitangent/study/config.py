@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field, fields
 
 from ..errors import ConfigError, ScenarioError
-from ..motion import POLICIES
+from ..run import POLICIES
 from ..planners import PLANNERS
 from ..scenario.checks import size
 from ..scenario.documents import DocumentError, parse_yaml

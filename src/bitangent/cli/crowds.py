@@ -1,0 +1,94 @@
+"""The crowd commands: `import-crowd` (a recording to a scenario file) and `predict-eval`
+(each predictor's ADE/FDE on a recording)."""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+
+from ..errors import OutputError
+from ..scenario import Scenario
+from ..scenario.crowd import CROWD_DEFAULTS, crowd_scenario_dict, read_recording, scene_walls
+from ..scenario.ucy import FPS
+
+__all__ = ["add_crowd_commands"]
+
+
+def _warn(lines) -> None:
+    for line in lines:
+        print(f"bitangent: warning: {line}", file=sys.stderr)
+
+
+def _out_path(path: str) -> str:
+    parent = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(parent):
+        raise OutputError(f"--out {path}: its folder {parent} does not exist")
+    if not path.lower().endswith(".json"):
+        raise OutputError(f"--out {path}: write the scenario as .json")
+    return path
+
+
+def cmd_import_crowd(args) -> int:
+    out = _out_path(args.out)
+    recording = read_recording(args.file, args.fps)
+    _warn(recording.warnings)
+    walls = scene_walls(args.map) if args.map else []
+    doc = crowd_scenario_dict(
+        recording, args.start, args.goal, args.t0, duration=args.duration, walls=walls,
+        name=os.path.splitext(os.path.basename(args.file))[0],
+        robot_radius=args.robot_radius, robot_speed=args.robot_speed,
+        person_radius=args.person_radius)
+    scenario = Scenario.from_dict(doc)  # checks everything before the file is written
+    with open(out, "w", encoding="utf-8") as f:
+        json.dump(doc, f, indent=1)  # as built: keeps the description, the credit
+    print(f"{out}: {len(scenario.moving)} people, {len(scenario.obstacles)} walls, "
+          f"t0 = {args.t0:g} s of {args.file}")
+    return 0
+
+
+def cmd_predict_eval(args) -> int:
+    from ..online.evaluate import evaluate_predictors
+
+    recording = read_recording(args.file, args.fps)
+    _warn(recording.warnings)
+    report = evaluate_predictors(recording.rows)
+    if args.json:
+        print(json.dumps(report))
+    else:
+        print(f"{args.file}: {report['windows']} windows of {report['observed']} observed + "
+              f"{report['predicted']} predicted steps of {report['step']:g} s")
+        for name, r in report["predictors"].items():
+            print(f"  {name:<8} ADE {r['ade']:.3f} m  FDE {r['fde']:.3f} m  "
+                  f"sigma (95 % disc growth) {r['sigma']:.3f} m/s")
+    return 0
+
+
+def add_crowd_commands(command, number) -> None:
+    """Add the subcommands; `command(name, help, func)` makes one, `number(low)` is the
+    checked number type of the main parser."""
+    d = CROWD_DEFAULTS
+    c = command("import-crowd", "a recorded crowd (obsmat or t,id,x,y CSV) as a scenario",
+                cmd_import_crowd)
+    c.add_argument("file", help="obsmat file (frame id x z y vx vz vy) or CSV t,id,x,y")
+    c.add_argument("--map", metavar="XML", help="the scene's walls (OpenTraj map.xml)")
+    c.add_argument("--fps", type=number(1e-9), default=FPS,
+                   help=f"frame rate behind obsmat frame numbers (default {FPS:g})")
+    c.add_argument("--start", type=float, nargs=2, metavar=("X", "Y"), required=True)
+    c.add_argument("--goal", type=float, nargs=2, metavar=("X", "Y"), required=True)
+    c.add_argument("--t0", type=float, required=True, metavar="T",
+                   help="recording time (s) that becomes time 0")
+    c.add_argument("--duration", type=number(1e-9), metavar="S",
+                   help="seconds of recording kept (default: to its end)")
+    c.add_argument("--robot-radius", type=number(0), default=d["robot_radius"], metavar="R")
+    c.add_argument("--robot-speed", type=number(1e-9), default=d["robot_speed"], metavar="V",
+                   help="top speed, m/s")
+    c.add_argument("--person-radius", type=number(0), default=d["person_radius"],
+                   metavar="P")
+    c.add_argument("--out", required=True, metavar="JSON", help="the scenario file to write")
+    e = command("predict-eval", "ADE/FDE of each people predictor on a recording",
+                cmd_predict_eval)
+    e.add_argument("file", help="obsmat file or CSV t,id,x,y")
+    e.add_argument("--fps", type=number(1e-9), default=FPS,
+                   help=f"frame rate behind obsmat frame numbers (default {FPS:g})")
+    e.add_argument("--json", action="store_true", help="print one JSON object on stdout")

@@ -1,0 +1,58 @@
+"""The smallest gap between candidate robot motions and the predicted discs, over a horizon.
+
+The robot follows a polyline at full speed after a start delay; each predicted person moves
+linearly, so on every piece between breakpoints their distance has a closed-form minimum
+(`motion.clearance.closest_on_pieces`). The disc grows with look-ahead; on each piece it is
+taken at its largest, the piece's end, so the test is conservative, never sampled. Pieces
+are at most `PIECE` seconds long. Vectorised over people and start delays at once.
+
+>>> from .sightings import Sighting, predict_people
+>>> s = Sighting("p", 0.5, np.array([-0.1, 0.0]), np.array([[5.1, 0.0], [5.0, 0.0]]))
+>>> people = predict_people([s], 0.0)
+>>> gaps = delay_gaps([(0, 0), (10, 0)], 1.0, 0.5, people, 0.0, np.array([0, 10]), 0.1, 3.0)
+>>> bool(gaps[0] < 0), bool(gaps[1] > 0)
+(True, False)
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..motion.clearance import closest_on_pieces
+from ..motion.movers import arc_lengths
+from .sightings import Predicted
+
+__all__ = ["delay_gaps", "PIECE"]
+
+PIECE = 0.25  # seconds: the longest piece on which a disc is taken at its largest
+
+
+def delay_gaps(path, speed: float, robot_radius: float, people: Predicted, now: float,
+               delays: np.ndarray, dt: float, horizon: float, stays: bool = False) -> np.ndarray:
+    """Smallest predicted gap over [now, min(now + horizon, arrival)] for each start delay
+    (in steps of `dt`), leaving `path[0]` at `speed` (m/s) after it; inf without people.
+    With `stays`, the robot stays at the path's end to the horizon rather than arriving."""
+    pts = np.asarray(path, float).reshape(-1, 2)
+    cum = arc_lengths(pts)
+    start = now + np.asarray(delays, float)[:, None] * dt  # (D, 1)
+    end = np.full_like(start, now + horizon)
+    if not stays:
+        end = np.minimum(end, start + cum[-1] / speed)
+    steps = np.arange(math.ceil(horizon / PIECE - 1e-9) + 1)
+    bounds = np.broadcast_to(now + PIECE * steps, (len(start), len(steps)))
+    grid = np.sort(np.minimum(np.concatenate([np.full_like(start, now), bounds,
+                                              start + cum / speed], axis=1), end), axis=1)
+    if not len(people):
+        return np.full(len(start), np.inf)
+    arc = np.clip((grid - start) * speed, 0.0, cum[-1])
+    robot = np.stack([np.interp(arc, cum, pts[:, i] - pts[0, i]) for i in (0, 1)], axis=-1)
+    rel = robot[None] - (people.centres(grid[None]) - pts[0])  # (N, D, G, 2)
+    n, d, g = rel.shape[:3]
+    piece_grid = np.stack([grid[:, :-1], grid[:, 1:]], axis=-1)  # each piece on its own
+    piece_rel = np.stack([rel[:, :, :-1], rel[:, :, 1:]], axis=-2)
+    live = np.ones((n, d, g - 1, 1), bool)
+    dist, _ = closest_on_pieces(np.broadcast_to(piece_grid, (n, d, g - 1, 2)), piece_rel, live)
+    gaps = dist - robot_radius - people.radii(grid[None, :, 1:])
+    return gaps.min(axis=(0, 2))

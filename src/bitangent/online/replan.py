@@ -1,0 +1,184 @@
+"""The online loop: at every step observe the past, predict, replan timing and path, act.
+
+At time t the robot knows each person's samples up to t (`sightings`), predicts them as
+growing discs (`predict`), and picks the plan that arrives first among candidates that keep
+clear of every predicted disc over the horizon, static obstacles always (the exact planner's
+paths): the remaining plan, if still clear (checked first, cheap); the exact shortest path
+from here; and detours through the tangent points of the disc that blocks it (the paper's
+tangent idea applied to predicted moving discs). Each candidate path is tried with every start
+delay up to the horizon (waiting where the robot stands), vectorised. The robot then moves
+one step of the chosen plan (standing still if it starts later) and repeats.
+
+When no candidate is clear it stands still, unless standing is predicted to be walked into
+and a one-step sidestep keeps a larger predicted gap. Limits, stated: safety is as good as the
+predicted discs (95 % coverage each, fitted on UCY), people beyond the horizon are ignored,
+and with instant stops the robot commits to one step at a time only.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..motion.movers import arc_lengths
+from .gaps import delay_gaps
+from .predict import PREDICTORS
+from .sightings import predict_people, sightings_of
+
+__all__ = ["OnlineRun", "run_online", "HORIZON"]
+
+HORIZON = 3.0  # seconds of look-ahead
+_SIDESTEPS = 8  # directions of the one-step evasion
+
+
+@dataclass
+class OnlineRun:
+    """The executed motion: knot times (s) and positions, whether it arrived, planning
+    milliseconds per step, and how each step was decided."""
+    times: list = field(default_factory=list)
+    xy: list = field(default_factory=list)
+    arrived: bool = False
+    planning_ms: list = field(default_factory=list)
+    decisions: dict = field(default_factory=dict)
+
+
+@dataclass
+class _Plan:
+    path: np.ndarray  # from where the robot stood when it was made
+    leave: float  # seconds: when the robot leaves path[0] at full speed
+    to_goal: bool = True  # a sidestep ends short of the goal, and is never kept
+
+    def at(self, t: float, speed: float) -> np.ndarray:
+        cum = arc_lengths(self.path)
+        s = np.clip((t - self.leave) * speed, 0.0, cum[-1])
+        return np.array([np.interp(s, cum, self.path[:, i]) for i in (0, 1)])
+
+    def rest(self, t: float, speed: float) -> np.ndarray:
+        """The path still ahead at time t."""
+        cum = arc_lengths(self.path)
+        s = max(0.0, (t - self.leave) * speed)
+        return np.vstack([self.at(t, speed), self.path[1:][cum[1:] > s]])
+
+
+def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float = HORIZON,
+               people_margin: float | None = None, max_time: float | None = None) -> OnlineRun:
+    """Drive the scenario's robot from start to goal by replanning every step; `prepared` is
+    the exact planner's map of its static obstacles (`VisibilityPlanner().prepare`)."""
+    robot = scenario.robot
+    dt, speed, radius = robot.dt, robot.max_speed, robot.radius
+    margin = robot.people_margin if people_margin is None else people_margin
+    goal = np.asarray(robot.goal, float)
+    first = prepared.query(robot.start, robot.goal)
+    run = OnlineRun([0.0], [np.asarray(robot.start, float)])
+    if not first.path:
+        return run
+    max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
+    sightings = sightings_of(scenario, max_time + dt)
+    choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin)
+    plan, k = _Plan(np.asarray(first.path, float), 0.0), 0
+    while k * dt < max_time:
+        now, here = k * dt, run.xy[-1]
+        clock = time.perf_counter()
+        plan, how = choose(sightings, now, here, plan)
+        run.planning_ms.append((time.perf_counter() - clock) * 1e3)
+        run.decisions[how] = run.decisions.get(how, 0) + 1
+        arrive = (plan.leave + arc_lengths(plan.path)[-1] / speed if plan and plan.to_goal
+                  else math.inf)
+        if arrive <= now + dt:
+            run.times.append(arrive)
+            run.xy.append(goal.copy())
+            run.arrived = True
+            return run
+        run.times.append(now + dt)
+        run.xy.append(plan.at(now + dt, speed) if plan else here)
+        k += 1
+    return run
+
+
+class _Chooser:
+    def __init__(self, prepared, goal, speed, radius, dt, horizon, predictor, margin):
+        self.prepared, self.goal, self.speed, self.radius = prepared, goal, speed, radius
+        self.dt, self.horizon, self.predictor, self.margin = dt, horizon, predictor, margin
+        self.delays = np.arange(0, int(round(horizon / dt)) + 1)
+
+    def __call__(self, sightings, now, here, plan):
+        """(the plan to follow from now, or None to stand still; how it was chosen)."""
+        people = predict_people(sightings, now, self.predictor, self.margin)
+        if plan is not None and plan.to_goal:
+            path = plan.rest(now, self.speed)
+            wait = max(0, math.ceil((plan.leave - now) / self.dt - 1e-9))
+            if self._gaps(path, people, now, np.array([wait]))[0] >= 0:
+                return _Plan(path, now + wait * self.dt), "kept"
+        best, how = None, "stand"
+        for kind, path in self._candidates(people, now, here):
+            gaps = self._gaps(path, people, now, self.delays)
+            safe = np.flatnonzero(gaps >= 0)
+            if len(safe):
+                cost = safe[0] * self.dt + arc_lengths(path)[-1] / self.speed
+                if best is None or cost < best[0]:
+                    best, how = (cost, _Plan(path, now + safe[0] * self.dt)), kind
+        if best is not None:
+            return best[1], how
+        return self._evade(people, now, here)
+
+    def _gaps(self, path, people, now, delays, stays: bool = False):
+        return delay_gaps(path, self.speed, self.radius, people, now, delays, self.dt,
+                          self.horizon, stays)
+
+    def _static(self, a, b):
+        result = self.prepared.query(tuple(a), tuple(b))
+        return np.asarray(result.path, float) if result.path else None
+
+    def _candidates(self, people, now, here):
+        """The shortest static path from here, then detours past the disc that blocks it."""
+        direct = self._static(here, self.goal)
+        if direct is None:
+            return
+        yield "replanned", direct
+        if not len(people):
+            return
+        for waypoint in _tangent_waypoints(direct, people, now, here, self.speed, self.radius):
+            first, rest = self._static(here, waypoint), self._static(waypoint, self.goal)
+            if first is not None and rest is not None:
+                yield "detour", np.vstack([first, rest[1:]])
+
+    def _evade(self, people, now, here):
+        """Stand still, or take the one step that keeps the largest predicted gap."""
+        step = self.speed * self.dt
+        stand = self._gaps(np.array([here]), people, now, np.array([0]), stays=True)[0]
+        best, plan = stand, None
+        for a in np.arange(_SIDESTEPS) * 2 * math.pi / _SIDESTEPS:
+            target = here + step * np.array([math.cos(a), math.sin(a)])
+            path = self._static(here, target)
+            if path is None or arc_lengths(path)[-1] > step * 1.01:
+                continue
+            gap = self._gaps(path, people, now, np.array([0]), stays=True)[0]
+            if gap > best + 1e-6:
+                best, plan = gap, _Plan(path, now, to_goal=False)
+        return plan, "stand" if plan is None else "sidestep"
+
+
+def _tangent_waypoints(path, people, now, here, speed, radius, spread: float = 1.2):
+    """Two points beside the predicted disc nearest to the robot's path at the moment the
+    robot would pass it: the tangent points from here, pushed out by `spread`."""
+    cum = arc_lengths(path)
+    ts = now + np.linspace(0, min(cum[-1] / speed, HORIZON), 16)
+    s = (ts - now) * speed
+    robot = np.stack([np.interp(s, cum, path[:, i]) for i in (0, 1)], axis=-1)
+    centres = people.centres(ts[None])  # (N, T, 2)
+    gaps = np.linalg.norm(centres - robot[None], axis=-1) - radius - people.radii(ts[None])
+    n, j = np.unravel_index(int(np.argmin(gaps)), gaps.shape)
+    c, r = centres[n, j], radius + people.radii(ts[None, j:j + 1])[n, 0]
+    away = here - c
+    d = float(np.hypot(*away))
+    if d <= r:  # inside the disc already: step out sideways
+        unit = away / d if d > 0 else np.array([1.0, 0.0])
+        return [c + spread * r * np.array([-unit[1], unit[0]]),
+                c + spread * r * np.array([unit[1], -unit[0]])]
+    base = math.atan2(*away[::-1])
+    half = math.acos(r / d)
+    return [c + spread * r * np.array([math.cos(base + s * half), math.sin(base + s * half)])
+            for s in (1, -1)]

@@ -1,0 +1,54 @@
+"""The online run: replan every step among predicted people, then verify the run against the
+true people exactly, as every other run is (`SimulationResult`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import MotionError
+from ..motion import Trajectory
+from ..motion.movers import arc_lengths
+from ..motion.schedule import verified
+from ..online import PREDICTORS, run_online
+from ..planners import PlanResult, Status, get_planner
+from ..scenario import Scenario
+from .people import movers_of
+from .verify import static_clearance
+
+__all__ = ["drive_online", "REPLAN"]
+
+REPLAN = "replan"
+
+
+def drive_online(scenario: Scenario, predictor: str = "smooth", *,
+                 people_margin: float | None = None, horizon: float | None = None) -> dict:
+    """Drive the robot by replanning every step (the exact planner's paths, the people
+    predicted by `predictor`), and verify the driven motion against the true people: the
+    fields of a `SimulationResult`."""
+    if predictor not in PREDICTORS:
+        raise MotionError(f"unknown predictor {predictor!r}; choose one of "
+                          f"{', '.join(PREDICTORS)}")
+    prepared = get_planner("visibility").prepare(scenario)
+    options = {} if horizon is None else {"horizon": horizon}
+    run = run_online(scenario, prepared, predictor, people_margin=people_margin, **options)
+    movers = movers_of(scenario)
+    if len(run.times) < 2:
+        plan = prepared.query(scenario.robot.start, scenario.robot.goal)
+        return {"status": plan.status.value, "plan": plan, "schedule": None, "movers": movers}
+    dt, robot = scenario.robot.dt, scenario.robot
+    traj = Trajectory(np.asarray(run.times) / dt, np.asarray(run.xy))
+    driven = _polyline(np.asarray(run.xy))
+    plan = PlanResult(Status.SOLVED, "visibility", tuple(map(tuple, driven.tolist())),
+                      info={"predictor": predictor, "decisions": run.decisions})
+    free_steps = float(arc_lengths(driven)[-1]) / robot.speed
+    schedule = verified("arrived" if run.arrived else "not_arrived", REPLAN,
+                        traj.arrival - free_steps, traj, movers, robot.radius)
+    return {"status": schedule.status, "plan": plan, "schedule": schedule, "movers": movers,
+            "static": static_clearance(scenario, driven), "planning_ms": tuple(run.planning_ms)}
+
+
+def _polyline(xy: np.ndarray) -> np.ndarray:
+    """The driven positions without repeats (standing still adds no length)."""
+    keep = np.append(True, np.linalg.norm(np.diff(xy, axis=0), axis=1) > 0)
+    out = xy[keep]
+    return out if len(out) > 1 else np.vstack([out, out])

@@ -1,0 +1,171 @@
+"""Recorded crowds in: an obsmat or `t,id,x,y` CSV recording as a scenario of `track` people.
+
+An obsmat file (ETH/BIWI layout, `frame id x z y vx vz vy`, see `ucy`) counts time in video
+frames; `fps` turns them into seconds, and the velocity columns say whether it is the right
+rate (a warning when they disagree). A CSV counts seconds and metres already.
+
+>>> rec = parse_recording("t,id,x,y\\n0,1,0,0\\n0.4,1,0.5,0\\n", "walk.csv")
+>>> rec.rows.tolist(), rec.warnings
+([[0.0, 1.0, 0.0, 0.0], [0.4, 1.0, 0.5, 0.0]], ())
+>>> parse_recording("0,1,0,0\\n", "one.csv")
+Traceback (most recent call last):
+...
+bitangent.errors.ScenarioError: one.csv: person 1 has a single sample at t = 0 s; a track needs at least 2
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ScenarioError
+from . import ucy
+
+__all__ = ["Recording", "read_recording", "parse_recording", "crowd_scenario_dict",
+           "scene_walls", "CROWD_DEFAULTS"]
+
+CROWD_DEFAULTS = {"robot_radius": 0.3, "robot_speed": 1.2, "person_radius": 0.25, "dt": 0.1,
+                  "margin": 1.0}
+_FPS_AGREEMENT = 0.2  # the velocity columns and the frame rate may disagree by 20 %
+_OBSMAT_COLUMNS, _CSV_COLUMNS = 8, 4
+
+
+@dataclass(frozen=True)
+class Recording:
+    """Rows (t seconds, id, x, y) sorted by person then time; sentences worth a warning."""
+    rows: np.ndarray
+    warnings: tuple[str, ...] = ()
+
+
+def read_recording(path: str | os.PathLike, fps: float = ucy.FPS) -> Recording:
+    """An obsmat file (frames at `fps`), or a CSV `t,id,x,y` (seconds) when named .csv or
+    when its first line has commas."""
+    name = os.fspath(path)
+    try:
+        with open(name, encoding="utf-8") as f:
+            text = f.read()
+    except (OSError, UnicodeDecodeError) as e:
+        raise ScenarioError(f"{name}: cannot read the recording ({e})") from None
+    return parse_recording(text, name, fps)
+
+
+def scene_walls(path: str | os.PathLike) -> list[tuple[float, float, float, float]]:
+    """A map.xml's wall segments in its scene's frame: zara01's (by its file name) shifted
+    where the OpenTraj file has them in zara02's frame."""
+    if "zara01" in os.path.basename(os.fspath(path)):
+        return ucy.zara01_walls(path)
+    return ucy.read_walls(path)
+
+
+def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
+    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
+        raise ScenarioError(f"{source}: fps must be a finite number > 0, got {fps!r}")
+    lines = [(k + 1, line) for k, line in enumerate(text.splitlines()) if line.strip()]
+    if not lines:
+        raise ScenarioError(f"{source}: the recording is empty")
+    as_csv = source.lower().endswith(".csv") or "," in lines[0][1]
+    if as_csv and not _numbers(lines[0][1].split(","), None):
+        lines = lines[1:]  # a header
+    table = _table(lines, source, as_csv)
+    if as_csv:
+        rows, warnings = table, ()
+    else:
+        if (table[:, 0] < 0).any():
+            k = int(np.flatnonzero(table[:, 0] < 0)[0])
+            raise ScenarioError(f"{source}: line {lines[k][0]}: frame {table[k, 0]:g} is "
+                                f"negative")
+        rows = np.column_stack([table[:, 0] / fps, table[:, 1], table[:, 2], table[:, 4]])
+        warnings = _fps_check(table, fps, source)
+    rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
+    _check_tracks(rows, source)
+    return Recording(rows, warnings)
+
+
+def _numbers(fields, where):
+    """The fields as floats, or None when one is not a finite number (with `where`, say so)."""
+    out = []
+    for k, text in enumerate(fields):
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not math.isfinite(value):
+            if where is None:
+                return None
+            raise ScenarioError(f"{where}, column {k + 1}: {text.strip()!r:.30} is not a "
+                                f"finite number")
+        out.append(value)
+    return out
+
+
+def _table(lines, source: str, as_csv: bool) -> np.ndarray:
+    width = _CSV_COLUMNS if as_csv else _OBSMAT_COLUMNS
+    layout = "t,id,x,y" if as_csv else "frame id x z y vx vz vy"
+    out = []
+    for number, line in lines:
+        fields = line.split(",") if as_csv else line.split()
+        where = f"{source}: line {number}"
+        if len(fields) != width:
+            raise ScenarioError(f"{where}: expected {width} columns ({layout}), got "
+                                f"{len(fields)}")
+        out.append(_numbers(fields, where))
+    return np.array(out, dtype=float)
+
+
+def _check_tracks(rows: np.ndarray, source: str) -> None:
+    """Each id has at least two samples, at distinct times."""
+    ids, first, counts = np.unique(rows[:, 1], return_index=True, return_counts=True)
+    if (counts < 2).any():
+        k = int(np.flatnonzero(counts < 2)[0])
+        raise ScenarioError(f"{source}: person {ids[k]:g} has a single sample at t = "
+                            f"{rows[first[k], 0]:g} s; a track needs at least 2")
+    same = (np.diff(rows[:, 1]) == 0) & (np.diff(rows[:, 0]) == 0)
+    if same.any():
+        k = int(np.flatnonzero(same)[0])
+        raise ScenarioError(f"{source}: person {rows[k, 1]:g} has two samples at t = "
+                            f"{rows[k, 0]:g} s")
+
+
+def _fps_check(table: np.ndarray, fps: float, source: str) -> tuple[str, ...]:
+    """Compare the speeds the frame rate implies with the velocity columns' speeds."""
+    table = table[np.lexsort((table[:, 0], table[:, 1]))]
+    same = np.diff(table[:, 1]) == 0
+    step = np.hypot(np.diff(table[:, 2]), np.diff(table[:, 4]))[same]
+    seconds = np.diff(table[:, 0])[same] / fps
+    listed = np.hypot(table[:-1, 5], table[:-1, 7])[same]
+    moving = listed > 0.1
+    if moving.sum() < 3:
+        return ()
+    ratio = float(np.median(step[moving] / seconds[moving]) / np.median(listed[moving]))
+    if abs(ratio - 1) <= _FPS_AGREEMENT:
+        return ()
+    return (f"{source}: at {fps:g} fps the positions move {ratio:.2f} times as fast as the "
+            f"velocity columns say; the frame rate is probably about {fps / ratio:.3g} fps "
+            f"(give --fps)",)
+
+
+def crowd_scenario_dict(recording: Recording, start, goal, t0: float, *,
+                        duration: float | None = None, walls=(), name: str = "crowd",
+                        robot_radius: float = CROWD_DEFAULTS["robot_radius"],
+                        robot_speed: float = CROWD_DEFAULTS["robot_speed"],
+                        person_radius: float = CROWD_DEFAULTS["person_radius"],
+                        dt: float = CROWD_DEFAULTS["dt"],
+                        margin: float = CROWD_DEFAULTS["margin"]) -> dict:
+    """A scenario document: the people of [t0, t0 + duration] (default: to the recording's
+    end) as tracks with t0 as time 0, the walls as thin obstacles, the workspace the box of
+    tracks, walls, start and goal plus `margin`. The Scenario made from it checks the rest."""
+    rows = recording.rows
+    first, last = float(rows[:, 0].min()), float(rows[:, 0].max())
+    if not (math.isfinite(t0) and first <= t0 < last):
+        raise ScenarioError(f"t0 = {t0:g} s is outside the recording, which runs from "
+                            f"{first:g} to {last:g} s", "--t0")
+    duration = last - t0 if duration is None else duration
+    if not (math.isfinite(duration) and duration > 0):
+        raise ScenarioError(f"must be a number of seconds > 0, got {duration:g}", "--duration")
+    robot = {"start": list(start), "goal": list(goal), "radius": robot_radius,
+             "max_speed": robot_speed, "dt": dt}
+    return ucy.scenario_dict(rows, walls, t0, duration, None, robot, name,
+                             f"{ucy.CREDIT} From t0 = {t0:g} s.", person_radius, margin)

@@ -1,0 +1,244 @@
+"""Recorded crowds: `import-crowd`, the predictors and `predict-eval`, the online mode
+(`--online`, policy `replan`) judged by the tests' own exact gap, and its causality: the
+robot's motion up to T does not depend on the recording after T.
+
+Data: a 12 s excerpt of UCY zara01 (tests/data/README.md has the authors' credit: Lerner,
+Chrysanthou, Lischinski, "Crowds by Example", Eurographics 2007)."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import bitangent
+from bitangent.cli.main import main
+from bitangent.online import PREDICTORS, evaluate_predictors, predict_people, sightings_of
+from bitangent.scenario.crowd import crowd_scenario_dict, parse_recording, read_recording
+from judge import exact_gap, static_gap, walks_of_document
+
+DATA = Path(__file__).parent / "data"
+OBSMAT, WALLS = DATA / "zara01_excerpt.obsmat.txt", DATA / "zara01.map.xml"
+
+
+def cli(*args, capsys):
+    code = main([str(a) for a in args])
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def judge_online(result, doc):
+    """The tests' own verdict on a driven run: its exact gap to the true people and walls."""
+    rows = np.array(result.rows())
+    gap, _, _ = exact_gap(rows[:, 0], rows[:, 1:], walks_of_document(doc),
+                          doc["robot"]["radius"])
+    wall_gap, _ = static_gap(rows[:, 1:], doc)
+    return gap, wall_gap
+
+
+# -- import-crowd --------------------------------------------------------------------------
+
+def test_import_crowd_writes_a_scenario_of_tracks_with_the_defaults(tmp_path, capsys):
+    out = tmp_path / "s.json"
+    code, text, _ = cli("import-crowd", OBSMAT, "--map", WALLS, "--start", -6, 12, "--goal",
+                        0.5, 12, "--t0", 2, "--out", out, capsys=capsys)
+    assert code == 0 and "5 people, 7 walls" in text
+    doc = json.loads(out.read_text())
+    s = bitangent.Scenario.from_dict(doc)
+    assert s.robot.radius == 0.3 and s.robot.max_speed == pytest.approx(1.2)
+    assert s.robot.dt == 0.1 and {m.radius for m in s.moving} == {0.25}
+    assert all(m.form == "track" for m in s.moving)
+    assert "Lerner" in doc["description"]
+    # recording time 2 s is time 0; the sample before it is kept so people walk in
+    raw = np.loadtxt(OBSMAT)
+    first = raw[raw[:, 1] == 1][0]
+    ped1 = next(m for m in s.moving if m.id == "ped-1")
+    assert ped1.times[0] < 0 <= ped1.times[1]
+    assert ped1.positions[0][1] <= first[4] + 1e-9
+    xs = [p[0] for m in s.moving for p in m.positions]
+    assert s.workspace.min[0] <= min(xs) - 1.0 + 1e-6  # the box of the tracks plus a margin
+
+
+def test_people_gone_by_t0_are_dropped_and_late_ones_appear_later():
+    text = "t,id,x,y\n0,1,0,0\n0.4,1,1,0\n5,2,0,1\n5.4,2,1,1\n5.8,2,2,1\n"
+    doc = crowd_scenario_dict(parse_recording(text, "r.csv"), (0, -3), (3, -3), 1.0)
+    assert [m["id"] for m in doc["moving"]] == ["ped-2"]
+    assert doc["moving"][0]["track"][0][0] == pytest.approx(4.0)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("1 2 3\n", "expected 8 columns"),
+    ("1 1 0 0 x 0 0 0\n11 1 0 0 1 0 0 0\n", "column 5: 'x' is not a finite number"),
+    ("-10 1 0 0 0 0 0 0\n0 1 0 0 1 0 0 0\n", "frame -10 is negative"),
+    ("0 1 0 0 0 0 0 0\n10 1 0 0 1 0 0 0\n10 2 0 0 1 0 0 0\n", "person 2 has a single sample"),
+    ("", "empty"),
+])
+def test_bad_recordings_are_refused_by_name_with_exit_2(tmp_path, capsys, text, message):
+    bad = tmp_path / "bad.txt"
+    bad.write_text(text)
+    code, _, err = cli("import-crowd", bad, "--start", 0, 0, "--goal", 1, 1, "--t0", 0,
+                       "--out", tmp_path / "s.json", capsys=capsys)
+    assert code == 2 and message in err and "Traceback" not in err
+
+
+def test_bad_csv_t0_and_output_are_refused_with_exit_2(tmp_path, capsys):
+    csv = tmp_path / "r.csv"
+    csv.write_text("t,id,x,y\n0,1,0,0\n0.4,1,1\n")
+    args = ["--start", 0, 0, "--goal", 1, 1, "--out", tmp_path / "s.json"]
+    code, _, err = cli("import-crowd", csv, "--t0", 0, *args, capsys=capsys)
+    assert code == 2 and "line 3: expected 4 columns (t,id,x,y), got 3" in err
+    code, _, err = cli("import-crowd", OBSMAT, "--t0", 99, *args, capsys=capsys)
+    assert code == 2 and "--t0" in err and "outside the recording" in err
+    code, _, err = cli("import-crowd", OBSMAT, "--t0", 1, *args[:-1], tmp_path / "no/s.json",
+                       capsys=capsys)
+    assert code == 2 and "does not exist" in err
+
+
+def test_a_wrong_frame_rate_is_caught_by_the_velocity_columns(tmp_path, capsys):
+    assert read_recording(OBSMAT).warnings == ()
+    code, _, err = cli("import-crowd", OBSMAT, "--fps", 10, "--start", -6, 12, "--goal", 0.5,
+                       12, "--t0", 2, "--out", tmp_path / "s.json", capsys=capsys)
+    assert code == 0 and "warning" in err and "about 25 fps" in err
+
+
+# -- predictors ----------------------------------------------------------------------------
+
+def test_predict_eval_reports_ade_fde_over_8_and_12_steps(capsys):
+    code, out, _ = cli("predict-eval", OBSMAT, "--json", capsys=capsys)
+    report = json.loads(out)
+    assert code == 0 and report["observed"] == 8 and report["predicted"] == 12
+    assert report["windows"] > 0 and set(report["predictors"]) == set(PREDICTORS)
+    for r in report["predictors"].values():
+        assert 0 < r["ade"] < r["fde"]
+
+
+def test_a_straight_walker_is_predicted_exactly_and_a_turner_is_not():
+    t = np.arange(30) * 0.4
+    straight = np.column_stack([t, np.ones(30), 1.3 * t, 0.5 * t])
+    turner = straight.copy()
+    turner[15:, 2] = 2 * turner[14, 2] - turner[15:, 2]  # walks back the way it came
+    assert evaluate_predictors(straight)["predictors"]["smooth"]["fde"] == pytest.approx(0)
+    assert evaluate_predictors(turner)["predictors"]["smooth"]["fde"] > 1.0
+
+
+def test_the_robot_sees_only_samples_already_recorded():
+    doc = crowd_scenario_dict(parse_recording("0,1,0,0\n0.4,1,1,0\n0.8,1,2,0\n", "r.csv"),
+                              (0, -3), (3, -3), 0.0)
+    [seen] = sightings_of(bitangent.Scenario.from_dict(doc), 10.0)
+    people = predict_people([seen], 0.7, PREDICTORS["last2"])
+    assert people.last_xy.tolist() == [[1.0, 0.0]] and people.last_t.tolist() == [0.4]
+
+
+# -- online --------------------------------------------------------------------------------
+
+def crossing_doc(text: str, start=(-4.0, 0.0), goal=(4.0, 0.0), walls=()):
+    return crowd_scenario_dict(parse_recording(text, "crowd.csv"), start, goal, 0.0,
+                               walls=walls)
+
+
+def walker(pid, t0, t1, p0, v, stop_at=None, back_at=None):
+    """CSV rows of one person walking from p0 at v (m/s), sampled every 0.4 s; stopping
+    (standing) from `stop_at`, or turning back from `back_at`."""
+    rows, p, vel = [], np.array(p0, float), np.array(v, float)
+    for t in np.arange(t0, t1 + 1e-9, 0.4):
+        rows.append(f"{t:.1f},{pid},{p[0]:.4f},{p[1]:.4f}")
+        if stop_at is not None and t >= stop_at:
+            vel = np.zeros(2)
+        if back_at is not None and abs(t - back_at) < 1e-9:
+            vel = -vel
+        p = p + 0.4 * vel
+    return rows
+
+
+def run_and_judge(doc, predictor="smooth"):
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan",
+                                predictor=predictor)
+    gap, wall_gap = judge_online(result, doc)
+    return result, gap, wall_gap
+
+
+SURPRISES = {
+    # head-on along the robot's line, then stands still in the way
+    "stops": walker(1, 0, 12, (4, 0.0), (-1.0, 0), stop_at=2.0),
+    # comes towards the robot, then turns back
+    "turns back": walker(1, 0, 12, (3, 0.2), (-1.0, 0), back_at=1.6),
+    # steps out from behind the wall (x = 0, y 0.6..3) into the robot's way
+    "appears": walker(1, 1.2, 12, (0.4, 1.5), (0.0, -1.2)) + walker(2, 0, 12, (9, 9), (0, 0)),
+}
+
+
+@pytest.mark.parametrize("case", SURPRISES)
+@pytest.mark.parametrize("predictor", sorted(PREDICTORS))
+def test_online_causes_no_collision_when_truth_departs_from_prediction(case, predictor):
+    walls = [(0.0, 0.6, 0.0, 3.0)] if case == "appears" else []
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(SURPRISES[case]) + "\n", walls=walls)
+    result, gap, wall_gap = run_and_judge(doc, predictor)
+    assert result.status == "arrived"
+    assert result.crowd["caused_collisions"] == 0
+    assert gap >= -1e-6 and wall_gap >= -1e-6  # the tests' own judge agrees
+    assert result.crowd["min_people_clearance"] == pytest.approx(gap, abs=1e-6)
+
+
+def test_online_on_the_zara01_excerpt_arrives_clear_of_people_and_walls(tmp_path, capsys):
+    out = tmp_path / "s.json"
+    cli("import-crowd", OBSMAT, "--map", WALLS, "--start", -6, 12, "--goal", 0.5, 12,
+        "--t0", 1, "--out", out, capsys=capsys)
+    code, text, _ = cli("simulate", out, "--online", "--json", capsys=capsys)
+    js = json.loads(text)
+    assert code == 0 and js["policy"] == "replan" and js["status"] == "arrived"
+    doc = json.loads(out.read_text())
+    rows = np.array(js["trajectory"])
+    gap, _, _ = exact_gap(rows[:, 0], rows[:, 1:], walks_of_document(doc), 0.3)
+    assert gap >= -1e-6 and js["crowd"]["caused_collisions"] == 0
+    assert js["crowd"]["planning_ms_median"] is not None
+    for field in ("time_to_goal", "path_length", "personal_space_time", "suffered_collisions"):
+        assert field in js["crowd"]
+
+
+def test_the_same_crowd_fields_come_out_of_a_plan_once_run():
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(walker(1, 0, 12, (4, 0.0), (-1.0, 0))) + "\n")
+    offline = bitangent.simulate(bitangent.Scenario.from_dict(doc), "visibility", "delay")
+    online = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    assert set(offline.crowd) == set(online.crowd)
+
+
+# -- causality -----------------------------------------------------------------------------
+
+def excerpt_rows():
+    return read_recording(OBSMAT).rows
+
+
+def driven(rows, until=None):
+    """The knots (s, x, y) of the online run on the excerpt, up to `until` seconds."""
+    doc = crowd_scenario_dict(type(read_recording(OBSMAT))(rows), (-6, 12), (0.5, 12), 1.0,
+                              duration=10.0, walls=[])
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    knots = np.array(result.rows())
+    return knots if until is None else knots[knots[:, 0] <= until + 1e-9]
+
+
+@pytest.mark.parametrize("cut", [3.0, 5.0])
+def test_the_motion_up_to_t_ignores_the_recording_after_t(cut):
+    rows = excerpt_rows()
+    whole = driven(rows)
+    T = 1.0 + cut  # recording time
+    before = rows[rows[:, 0] <= T + 1e-9]
+    altered = rows.copy()
+    later = altered[:, 0] > T + 1e-9
+    # after T everyone jumps onto the robot's line, just ahead of where it was at T
+    ahead = whole[np.searchsorted(whole[:, 0], cut), 1] + 0.8
+    altered[later, 2:4] = np.column_stack([ahead + 0.3 * altered[later, 1],
+                                           np.full(later.sum(), 12.0)])
+    # cutting the recording ends every track at T (a track ending, unknown to the robot)
+    ids, counts = np.unique(before[:, 1], return_counts=True)
+    before = before[np.isin(before[:, 1], ids[counts >= 2])]
+    for changed in (before, altered):
+        assert np.array_equal(driven(changed, cut), whole[whole[:, 0] <= cut + 1e-9])
+
+
+def test_altering_the_recording_does_change_the_run_after_the_change():
+    """The alteration matters to the robot once it is seen: the check above is not vacuous."""
+    rows = excerpt_rows()
+    altered = rows.copy()
+    altered[altered[:, 0] > 2.0, 2:4] += 3.0
+    assert not np.array_equal(driven(altered), driven(rows))
