@@ -1,0 +1,166 @@
+"""Among real people: online replanning against plan-once, a straight drive, ORCA and social
+forces, on UCY recordings, every run judged by the same exact clearance against the recording.
+
+    python benchmarks/crowds.py --pairs 100 --out docs/crowds.csv
+
+Pairs are seeded (the seed is printed and written): a recording time t0 and a start and goal
+at least 6 m apart in the crowd's box; a pair is kept only when a straight drive at top speed
+would come within 0.5 m of at least two people. Robot radius 0.3 m, top speed 1.2 m/s, person
+radius 0.25 m, dt 0.1 s, 40 s of recording. ORCA (`pyrvo`) and social forces
+(`pysocialforce`) run when installed (`pip install -e '.[crowds]'`); the recorded people are
+replayed, and do not react to the robot.
+
+Data: UCY "Crowds by Example" (Lerner, Chrysanthou, Lischinski, Eurographics 2007), obsmat and
+walls from OpenTraj (Amirian et al., ACCV 2020); /work/shared/data/README.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import statistics
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import bitangent
+from bitangent.motion import Trajectory
+from bitangent.run import execute_online
+from bitangent.run.crowd_metrics import crowd_metrics
+from bitangent.run.people import movers_of
+from bitangent.run.verify import static_clearance
+from bitangent.scenario.crowd import crowd_scenario_dict, read_recording, scene_walls
+
+sys.path.insert(0, str(Path(__file__).parent))
+from crowd_peers import PEERS  # noqa: E402
+
+DATA = Path("/work/shared/data/ucy")
+SCENES = {"zara01": "zara01.map.xml", "zara02": "zara02.map.xml", "students03": None}
+DURATION, MIN_APART, NEAR = 40.0, 6.0, 0.5
+
+
+def pairs(name: str, rng, wanted: int, tries: int):
+    """Seeded crowded scenarios of one scene: (t0, scenario document)."""
+    rec = read_recording(DATA / f"{name}.obsmat.txt")
+    walls = scene_walls(DATA / SCENES[name]) if SCENES[name] else []
+    rows = rec.rows
+    lo, hi = np.percentile(rows[:, 2:4], 5, axis=0), np.percentile(rows[:, 2:4], 95, axis=0)
+    first, last = rows[:, 0].min(), rows[:, 0].max() - DURATION
+    out = []
+    for _ in range(tries):
+        if len(out) == wanted:
+            break
+        t0 = float(rng.uniform(first, last))
+        start, goal = rng.uniform(lo, hi), rng.uniform(lo, hi)
+        if np.linalg.norm(goal - start) < MIN_APART:
+            continue
+        doc = crowd_scenario_dict(rec, start.round(3), goal.round(3), t0, duration=DURATION,
+                                  walls=walls, name=name)
+        scenario = bitangent.Scenario.from_dict(doc)
+        if crowded(scenario):
+            out.append((t0, scenario))
+    return out
+
+
+def crowded(scenario) -> bool:
+    """A straight drive at top speed comes within NEAR of two people, and starts clear."""
+    r = scenario.robot
+    plan = bitangent.plan(scenario, "visibility")
+    if not plan.path:
+        return False
+    traj = Trajectory.along([r.start, r.goal], r.speed)
+    movers = movers_of(scenario)
+    near = 0
+    for m in movers:
+        c = bitangent.motion.clearance(traj, [m], r.radius)
+        near += c.min_gap < NEAR
+        if bitangent.motion.clearance(traj, [m], r.radius, 0.0, 0.0).min_gap < 0.2:
+            return False  # someone on the start: nothing to plan
+    return near >= 2
+
+
+def straight(scenario):
+    r = scenario.robot
+    traj = Trajectory.along([r.start, r.goal], r.speed)
+    return traj, True, [0.0]
+
+
+def plan_once(scenario):
+    result = bitangent.simulate(scenario, "visibility", "delay", max_delay=DURATION)
+    ms = [result.plan.cpu_seconds * 1e3]
+    return result.schedule.trajectory, result.status == "arrived", ms
+
+
+def online(predictor):
+    def run(scenario):
+        result = execute_online(scenario, predictor)
+        return result.schedule.trajectory, result.status == "arrived", list(result.planning_ms)
+    return run
+
+
+def judged(scenario, traj, arrived, ms) -> dict:
+    path = traj.positions
+    static = static_clearance(scenario, path).gap
+    return crowd_metrics(traj, movers_of(scenario), scenario.robot.radius, scenario.robot.dt,
+                         arrived, static, ms)
+
+
+def table(rows) -> str:
+    head = ("| method | runs | success | caused coll. (runs) | suffered (runs) | time to goal "
+            "median / p90 s | path m | personal space s | planning ms median / p95 |")
+    lines = [head, "|" + "---|" * 9]
+    for method in dict.fromkeys(r["method"] for r in rows):
+        mine = [r for r in rows if r["method"] == method]
+        ok = [r for r in mine if r["arrived"] and not r["caused_collisions"]
+              and not r["suffered_collisions"]]
+        times = [r["time_to_goal"] for r in mine if r["arrived"]]
+        ms = [m for r in mine for m in r["_ms"]]
+        pct = lambda xs, q: f"{np.percentile(xs, q):.1f}" if xs else "-"  # noqa: E731
+        lines.append(
+            f"| {method} | {len(mine)} | {100 * len(ok) / len(mine):.0f} % | "
+            f"{sum(r['caused_collisions'] > 0 for r in mine)} | "
+            f"{sum(r['suffered_collisions'] > 0 for r in mine)} | "
+            f"{pct(times, 50)} / {pct(times, 90)} | "
+            f"{statistics.median(r['path_length'] for r in mine):.1f} | "
+            f"{statistics.mean(r['personal_space_time'] for r in mine):.2f} | "
+            f"{np.median(ms):.2f} / {np.percentile(ms, 95):.2f} |")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--pairs", type=int, default=100, help="pairs per scene")
+    ap.add_argument("--seed", type=int, default=20240011)
+    ap.add_argument("--scenes", nargs="+", default=list(SCENES), choices=list(SCENES))
+    ap.add_argument("--out", default="crowds.csv")
+    args = ap.parse_args(argv)
+    rng = np.random.default_rng(args.seed)
+    methods = {"online-smooth": online("smooth"), "online-last2": online("last2"),
+               "plan-once delay": plan_once, "straight": straight, **PEERS}
+    rows = []
+    for scene in args.scenes:
+        for t0, scenario in pairs(scene, rng, args.pairs, 40 * args.pairs):
+            for method, run in methods.items():
+                traj, arrived, ms = run(scenario)
+                m = judged(scenario, traj, arrived, ms)
+                rows.append({"scene": scene, "t0": round(t0, 3), "method": method,
+                             "start": scenario.robot.start, "goal": scenario.robot.goal,
+                             **m, "_ms": ms})
+            print(f"{scene} t0={t0:.1f}: " + ", ".join(
+                f"{r['method']} {'ok' if r['arrived'] else 'no'}/{r['caused_collisions']}"
+                for r in rows[-len(methods):]), file=sys.stderr)
+    keys = [k for k in rows[0] if not k.startswith("_")] + ["seed"]
+    with open(args.out, "w", newline="") as f:
+        w = csv.DictWriter(f, keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({**{k: r[k] for k in keys if k != "seed"}, "seed": args.seed})
+    print(f"seed {args.seed}, {args.pairs} pairs per scene asked, "
+          f"{len(rows) // len(methods)} kept; scenes {', '.join(args.scenes)}")
+    print(table(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
