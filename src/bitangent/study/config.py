@@ -3,7 +3,7 @@
 >>> ExperimentConfig(policies=("delay", "teleport"))
 Traceback (most recent call last):
 ...
-bitangent.errors.ConfigError: unknown policy(ies) ['teleport']; known: delay, wait, paper, paper_fixed
+bitangent.errors.ConfigError: unknown policy(ies) ['teleport']; known: delay, wait, paper, paper_fixed, replan
 """
 
 from __future__ import annotations
