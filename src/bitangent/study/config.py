@@ -3,7 +3,7 @@
 >>> ExperimentConfig(policies=("delay", "teleport"))
 Traceback (most recent call last):
 ...
-bitangent.errors.ConfigError: unknown policy(ies) ['teleport']; known: delay, wait, paper, paper_fixed
+bitangent.errors.ConfigError: unknown policy(ies) ['teleport']; known: delay, wait, paper, paper_fixed, replan
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field, fields
 
 from ..errors import ConfigError, ScenarioError
-from ..motion import POLICIES
+from ..run import POLICIES
 from ..planners import PLANNERS
 from ..scenario.checks import size
 from ..scenario.documents import DocumentError, parse_yaml
