@@ -29,7 +29,7 @@ from .. import __version__
 from ..errors import BitangentError, OutputError
 from ..motion import POLICIES, POLICY_HELP
 from ..planners import PLANNERS, Planner, Status, get_planner
-from ..run import simulate
+from ..run import PAPER_LITERAL_POLICY, literal_options, simulate
 from ..scenario import load
 
 __all__ = ["main"]
@@ -65,9 +65,11 @@ def _number(low: float, whole: bool = False):
     return read
 
 
-def _planner(name: str, pairs: list[str] | None) -> tuple[Planner, dict]:
+def _planner(name: str, pairs: list[str] | None,
+             literal: bool = False) -> tuple[Planner, dict]:
     """The planner configured by `-o KEY=VALUE` pairs, each value read and checked by the
-    planner's option specs (before any work), and the options it was given."""
+    planner's option specs (before any work), and the options it was given; with `literal`
+    (--paper-literal) over the paper's literal choices."""
     texts: dict[str, str] = {}
     for pair in pairs or []:
         key, sep, value = pair.partition("=")
@@ -76,7 +78,8 @@ def _planner(name: str, pairs: list[str] | None) -> tuple[Planner, dict]:
         if key in texts:
             raise BitangentError(f"--option {key} is given twice")
         texts[key] = value
-    options = PLANNERS[name].read_options(texts)
+    options = {**(literal_options(name) if literal else {}),
+               **PLANNERS[name].read_options(texts)}
     return get_planner(name, **options), options
 
 
@@ -125,7 +128,7 @@ def cmd_plan(args) -> int:
     viz = _viz() if args.plot else None
     if viz:
         viz.picture_path(args.plot, "--plot")
-    planner, _ = _planner(args.planner, args.option)
+    planner, _ = _planner(args.planner, args.option, args.paper_literal)
     scenario = load(args.scenario)
     result = planner.plan(scenario)
     _warn(result.info.get("warnings", ()))
@@ -148,8 +151,9 @@ def cmd_simulate(args) -> int:
         viz.animation_path(args.gif, "--gif")
     if args.frames:
         viz.picture_path(args.frames, "--frames")
-    _, options = _planner(args.planner, args.option)
-    result = simulate(load(args.scenario), args.planner, args.policy, d_max=args.d_max,
+    _, options = _planner(args.planner, args.option, args.paper_literal)
+    policy = args.policy or (PAPER_LITERAL_POLICY if args.paper_literal else "delay")
+    result = simulate(load(args.scenario), args.planner, policy, d_max=args.d_max,
                       max_delay=args.max_delay, people_margin=args.people_margin, **options)
     _warn(result.plan.info.get("warnings", ()))
     pictures = []
@@ -182,7 +186,9 @@ def cmd_demo(args) -> int:
 def cmd_experiment(args) -> int:
     from ..study import main_experiment  # the study extra
 
-    return main_experiment(args.config, args.seeds, args.jobs, args.out, args.ablations)
+    return main_experiment(args.config, args.seeds, args.jobs, args.out, args.ablations,
+                           paper_literal=args.paper_literal, executor=args.executor,
+                           scheduler=args.scheduler)
 
 
 def _options_help() -> str:
@@ -224,6 +230,7 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
         p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
                        help="planner option (listed below), e.g. -o shortcut=false")
+        _literal_flag(p)
         return p
 
     p = with_scenario("plan", "plan a path around a scenario's static obstacles", cmd_plan)
@@ -232,8 +239,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--tree", action="store_true", help="with --plot, draw the explored tree")
 
     s = with_scenario("simulate", "plan a path and time it among moving people", cmd_simulate)
-    s.add_argument("--policy", choices=POLICIES, default="delay",
-                   help="; ".join(f"{k}: {v}" for k, v in POLICY_HELP.items()))
+    s.add_argument("--policy", choices=POLICIES, default=None,
+                   help="; ".join(f"{k}: {v}" for k, v in POLICY_HELP.items())
+                   + f" (default: delay; {PAPER_LITERAL_POLICY} with --paper-literal)")
     horizon = s.add_mutually_exclusive_group()
     horizon.add_argument("--d-max", type=_number(0, whole=True), metavar="STEPS",
                          help="largest start delay, in steps (default 2000)")
@@ -261,7 +269,21 @@ def _parser() -> argparse.ArgumentParser:
                    help="folder for rows, stats, figures (made if missing; its parent must "
                         "exist)")
     e.add_argument("--ablations", action="store_true", help="also run the ablations")
+    _literal_flag(e)
+    e.add_argument("--executor", choices=("local", "dask"), default="local",
+                   help="where the seeds run: local processes (--jobs), or a Dask cluster "
+                        "(the dask extra)")
+    e.add_argument("--scheduler", metavar="ADDRESS",
+                   help="with --executor dask: the scheduler to connect to (default: start "
+                        "a LocalCluster)")
     return parser
+
+
+def _literal_flag(p) -> None:
+    p.add_argument("--paper-literal", action="store_true",
+                   help="the paper as printed: every option's literal choice (docs/method.md, "
+                        "the departures) and, for timing, the paper's rule on the straight "
+                        "start-goal line; -o still overrides")
 
 
 def _fail(message: str, as_json: bool, code: int) -> int:

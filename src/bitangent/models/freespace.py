@@ -28,18 +28,18 @@ __all__ = ["FreeSpace", "free_space", "inflated_obstacle", "rings_of", "HAIR"]
 HAIR = 1e-3  # of the scene tolerance: how far a zero-width passage is opened
 
 
-def inflated_obstacle(obstacle, clearance: float):
+def inflated_obstacle(obstacle, clearance: float, model: str = "hull_cut"):
     """The obstacle grown by `clearance`: the tightest of the conservative models.
 
     Both models here contain the exact grown shape (obstacle plus disc): the mitre offset of
-    the polygon, and PST's convex model (the mitre offset of its hull, cut by the 64-gon VCT
-    plans on by default). Their intersection contains it too and lies inside each heuristic's
-    model, so no heuristic path can be shorter than the exact one.
+    the polygon, and PST's convex model `model` (the mitre offset of its hull, cut by the
+    64-gon VCT plans on unless `model="hull"`). Their intersection contains it too and lies
+    inside each heuristic's model, so no heuristic path can be shorter than the exact one.
     """
     shape = Polygon(obstacle.polygon, obstacle.holes)
     if clearance <= 0:
         return shape
-    rec = prepare_obstacle(obstacle, clearance)
+    rec = prepare_obstacle(obstacle, clearance, model=model)
     grown = mitre_offset(shape, clearance)
     return grown.intersection(Polygon(rec.inflated))
 
@@ -69,12 +69,12 @@ class FreeSpace:
         return self._region
 
 
-def _shapes_of(scenario: Scenario, clearance: float):
+def _shapes_of(scenario: Scenario, clearance: float, model: str):
     """The inflated obstacles as a shapely array; built in bulk when nothing is inflated."""
     obstacles = scenario.obstacles
     if clearance > 0 or any(o.holes for o in obstacles):
         out = np.empty(len(obstacles), dtype=object)
-        out[:] = [inflated_obstacle(o, clearance) for o in obstacles]
+        out[:] = [inflated_obstacle(o, clearance, model) for o in obstacles]
         return out
     sizes = [len(o.polygon) for o in obstacles]
     if not sizes:
@@ -119,13 +119,13 @@ def _hole_rings(shapes, eps: float) -> list[np.ndarray]:
     return [r for r in rings if len(r) >= 3]  # an obstacle below the tolerance cannot block
 
 
-def free_space(scenario: Scenario, clearance: float) -> FreeSpace:
+def free_space(scenario: Scenario, clearance: float, model: str = "hull_cut") -> FreeSpace:
     bounds = scenario.workspace.shrunk(clearance)
     eps = scenario.tolerance
     if bounds[0] > bounds[2] or bounds[1] > bounds[3]:
         return FreeSpace([], bounds, eps)
     inner = shapely_box(*bounds)
-    shapes = _shapes_of(scenario, clearance)
+    shapes = _shapes_of(scenario, clearance, model)
     if _disjoint_inside(shapes, inner):  # the common case: holes in a box, no overlay needed
         x0, y0, x1, y1 = bounds
         outer = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], dtype=float)

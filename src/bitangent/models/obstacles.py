@@ -20,9 +20,12 @@ from ..geometry import Circle, chan_hull, min_enclosing_circle, monotone_chain
 from ..scenario import Obstacle
 
 __all__ = ["ObstacleRecord", "prepare_obstacle", "inflate_convex", "regular_ngon",
-           "mitre_offset"]
+           "mitre_offset", "HULL_MODELS"]
 
 MITRE_LIMIT = 2.0
+# PST's inflated hull: cut by the 64-gon around the grown enclosing circle (the default), or
+# the spec's plain mitre offset (§3.3), whose corners may poke out of VCT's circle
+HULL_MODELS = ("hull_cut", "hull")
 
 Polygon = tuple[tuple[float, float], ...]
 
@@ -78,12 +81,22 @@ def regular_ngon(circle: Circle, sides: int) -> Polygon:
 
 
 def prepare_obstacle(obstacle: Obstacle, clearance: float,
-                     rng: np.random.Generator | None = None) -> ObstacleRecord:
-    """Everything the tangent planners need of one obstacle; `clearance` is the robot's."""
+                     rng: np.random.Generator | None = None,
+                     model: str = "hull_cut") -> ObstacleRecord:
+    """Everything the tangent planners need of one obstacle; `clearance` is the robot's,
+    `model` one of HULL_MODELS (whether the mitre offset is cut by VCT's 64-gon).
+
+    >>> sq = Obstacle("sq", ((0, 0), (2, 0), (2, 2), (0, 2)))
+    >>> len(prepare_obstacle(sq, clearance=1.0, model="hull").inflated)  # the spec's mitre
+    4
+    """
+    if model not in HULL_MODELS:
+        raise ValueError(f"model {model!r}: expected one of {', '.join(HULL_MODELS)}")
     hull = _as_tuple(chan_hull(obstacle.polygon))
     mec_raw = min_enclosing_circle(hull, rng)
     vct_circle = Circle(mec_raw.x, mec_raw.y, mec_raw.r + clearance)
-    inflated = inflate_convex(hull, clearance, clip=vct_circle)
+    inflated = inflate_convex(hull, clearance,
+                              clip=vct_circle if model == "hull_cut" else None)
     return ObstacleRecord(
         id=obstacle.id,
         raw=obstacle.polygon,

@@ -80,19 +80,29 @@ def _margins(steps: np.ndarray, tests, delays: np.ndarray) -> np.ndarray:
 
 
 def plan_paper(path, speed: float, robot_radius: float, movers: Sequence[Mover],
-               d_max: int = 2000, margin: float = 0.0, dyn_check: str = "paper") -> ScheduleResult:
-    """Smallest d in 0..d_max passing the paper's single-instant test; exact verification after."""
+               d_max: int = 2000, margin: float = 0.0, dyn_check: str = "paper",
+               line: str = "path") -> ScheduleResult:
+    """Smallest d in 0..d_max passing the paper's single-instant test; exact verification after.
+
+    `line="path"` (D6) takes the robot's steps and the crossings along the planned polyline;
+    `line="straight"` as §III prints it, along the straight line from start to goal (eqs.
+    12-14 aim at the target), whatever the path; the delay found is then run on the path.
+    """
     if dyn_check not in ("paper", "paper_fixed"):
         raise MotionError(f"dyn_check must be 'paper' or 'paper_fixed', got {dyn_check!r}")
+    if line not in ("path", "straight"):
+        raise MotionError(f"line must be 'path' or 'straight', got {line!r}")
     pts = check_inputs(path, speed, robot_radius, d_max, "d_max")
-    cum = arc_lengths(pts)
+    seen = pts[[0, -1]] if line == "straight" and len(pts) > 1 else pts
+    cum = arc_lengths(seen)
     arcs = np.minimum(np.arange(math.ceil(round(cum[-1] / speed, 9)) + 1) * speed, cum[-1])
-    steps = np.stack([np.interp(arcs, cum, pts[:, k]) for k in (0, 1)], axis=-1)  # eqs. 12-14
+    steps = np.stack([np.interp(arcs, cum, seen[:, k]) for k in (0, 1)], axis=-1)  # eqs. 12-14
     rule = _fixed if dyn_check == "paper_fixed" else _literal
-    tests = _tests(pts, movers, robot_radius, margin, rule)
+    tests = _tests(seen, movers, robot_radius, margin, rule)
     delays = np.arange(int(d_max) + 1)
     worst = _margins(steps, tests, delays).min(axis=1, initial=np.inf)
     tol = scene_tolerance(pts, movers)
     ok = np.flatnonzero(worst >= -tol)  # the paper's "<" makes touching allowed here too
     status, d = ("arrived", int(ok[0])) if len(ok) else ("no_safe_schedule", int(np.argmax(worst)))
-    return verified(status, dyn_check, d, Trajectory.along(pts, speed, d), movers, robot_radius)
+    name = dyn_check if line == "path" else f"{dyn_check}_straight"
+    return verified(status, name, d, Trajectory.along(pts, speed, d), movers, robot_radius)

@@ -26,6 +26,8 @@ POLICY_HELP = {
     "wait": "may stop or slow down anywhere on the path; never later than delay",
     "paper": "the paper's literal single-instant rule, verified exactly",
     "paper_fixed": "the paper's rule with its threshold, sign and rounding fixed",
+    "paper_straight": "the paper's literal rule on the straight start-goal line, as §III "
+                      "prints it (not per path segment, D6), verified exactly",
 }
 POLICIES = tuple(POLICY_HELP)
 
@@ -59,4 +61,6 @@ def time_path(policy: str, path, speed: float, robot_radius: float, movers: Sequ
         pts = check_inputs(path, speed, robot_radius, d_max, "d_max")
         free_time = float(arc_lengths(pts)[-1]) / speed
         return plan_wait(*args, t_max=d_max + free_time, margin=people_margin, by_delay=by_delay)
+    if policy == "paper_straight":
+        return plan_paper(*args, d_max=d_max, margin=people_margin, line="straight")
     return plan_paper(*args, d_max=d_max, margin=people_margin, dyn_check=policy)

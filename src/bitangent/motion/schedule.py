@@ -29,7 +29,7 @@ class ScheduleResult:
     """
 
     status: str  # "arrived" | "no_safe_schedule"
-    policy: str  # "delay" | "wait" | "paper" | "paper_fixed"
+    policy: str  # "delay" | "wait" | "paper" | "paper_fixed" | "paper_straight"
     delay_steps: float
     trajectory: Trajectory
     arrival_time: float

@@ -99,7 +99,7 @@ class PreparedMap(ABC):
                           result.nodes_expanded, tree,
                           {**result.info, "prepare_seconds": self.prepare_seconds,
                            "query_seconds": cpu,
-                           **({"warnings": list(self.warnings)} if self.warnings else {})})
+                           **_warnings_of(self.warnings, result.info)})
 
     prepare_seconds: float = 0.0
     warnings: tuple[str, ...] = ()
@@ -163,6 +163,12 @@ class Planner(ABC):
         prepared = self.prepare(scenario)
         result = prepared.query(scenario.robot.start, scenario.robot.goal)
         return replace(result, cpu_seconds=result.cpu_seconds + prepared.prepare_seconds)
+
+
+def _warnings_of(prepared: tuple[str, ...], info: dict) -> dict:
+    """The map's warnings and the query's own, under one key (none: no key)."""
+    warnings = list(prepared) + list(info.get("warnings", ()))
+    return {"warnings": warnings} if warnings else {}
 
 
 def _path_in_world(path, back: Point, start: Point, goal: Point) -> tuple[Point, ...]:

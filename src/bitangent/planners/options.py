@@ -23,8 +23,9 @@ from dataclasses import dataclass
 from numbers import Integral, Real
 
 from ..errors import PlannerError
+from ..models import HULL_MODELS
 
-__all__ = ["Option", "INFLATE", "TRUE_WORDS", "FALSE_WORDS"]
+__all__ = ["Option", "INFLATE", "HULL_MODEL", "TRUE_WORDS", "FALSE_WORDS"]
 
 TRUE_WORDS = ("true", "1", "yes", "on")     # a boolean on the command line, any case
 FALSE_WORDS = ("false", "0", "no", "off")
@@ -107,6 +108,11 @@ class Option:
 
 INFLATE = Option("inflate", bool, True, "grow the obstacles by the robot's clearance (§3.3); "
                                        "false plans for a point robot, unsafe for a disc")
+
+
+HULL_MODEL = Option("model", str, "hull_cut", "PST's inflated hull: the mitre offset cut by "
+                   "the 64-gon VCT plans on (hull_cut), or the spec's plain mitre offset "
+                   "(hull, §3.3)", choices=HULL_MODELS)
 
 
 def _spell(value) -> str:

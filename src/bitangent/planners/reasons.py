@@ -241,7 +241,11 @@ def _gap_words(model: Model, sep: Separation) -> str:
 def tree_incomplete(model: Model, options: dict) -> dict:
     """The tree found nothing though its model's free space joins start and goal."""
     hint = ""
-    if options.get("blocked") == "drop":
+    if options.get("blocking") == "paper_line":
+        hint = (" (blocking=paper_line, eqs. 1-4 as printed: the infinite line from a corner "
+                "of an obstacle always meets that obstacle's own circle, so no branch that "
+                "turns at an obstacle ever sees the goal)")
+    elif options.get("blocked") == "drop":
         hint = " (blocked=drop drops tangent points that are themselves blocked)"
     elif options.get("blocked") == "wrap_cluster":
         hint = " (blocked=wrap_cluster swings round a blocking cluster on one side only)"
@@ -250,7 +254,7 @@ def tree_incomplete(model: Model, options: dict) -> dict:
               f"does not try every way round{hint}; the exact planner `{EXACT}` finds a path "
               f"whenever one exists")
     return {"reason": reason, "cause": "tree_incomplete", "model": model.shape,
-            "blocked": options.get("blocked")}
+            "blocked": options.get("blocked"), "blocking": options.get("blocking")}
 
 
 def search_failed(model: Model) -> dict:

@@ -62,6 +62,7 @@ class TangentMap:
         self.repairs = 0  # paper-rule tangents that had to be repaired (§4.5)
         self._crowded: dict[int, bool] = {}  # does obstacle i's circle meet another's?
         self._circle_list = list(zip(self._cx.tolist(), self._cy.tolist(), self._cr.tolist()))
+        self._all_shapes = False  # every shape made (the paper's line test needs each circle)
 
     def _shape(self, i: int):
         if i not in self._shapes:
@@ -130,7 +131,38 @@ class TangentMap:
             self._memo[key] = self._blockers(p, q)
         return self._memo[key]
 
+    def segment_blockers(self, p: Point, q: Point):
+        """`blockers` by the exact segment test, whichever test the search uses (§4.9)."""
+        if self.opt.get("blocking", "segment") == "segment":
+            return self.blockers(p, q)
+        return self._segment_blockers(p, q)
+
     def _blockers(self, p: Point, q: Point):
+        if self.opt.get("blocking", "segment") == "paper_line":
+            return self._line_blockers(p, q)
+        return self._segment_blockers(p, q)
+
+    def _line_blockers(self, p: Point, q: Point):
+        """Eqs. 1-4 as printed: (t, i) for every obstacle whose circle comes nearer than its
+        radius to the infinite line through p and q (behind p and beyond q too), t where
+        the line enters it; the circle alone decides. The circles are made on first use."""
+        if not self._all_shapes:
+            for i in range(self.n):
+                self._shape(i)
+            self._all_shapes = True
+        dx, dy = q[0] - p[0], q[1] - p[1]
+        length = math.hypot(dx, dy)
+        if length == 0:
+            return []
+        hits = []
+        for i, (cx, cy, cr) in enumerate(self._circle_list):
+            h = abs(dx * (cy - p[1]) - dy * (cx - p[0])) / length
+            if h < cr:
+                along = ((cx - p[0]) * dx + (cy - p[1]) * dy) / length
+                hits.append(((along - math.sqrt(cr * cr - h * h)) / length, i))
+        return hits
+
+    def _segment_blockers(self, p: Point, q: Point):
         hits = []
         near = self._broad(p, q)
         if self._boxes is not None:  # a cheap box test before the polygon's
@@ -196,7 +228,7 @@ class TangentMap:
     # -- tangents and children (§4.5, §4.6) ------------------------------------------------
     def tangent_points(self, p: Point, g: Point, index: int):
         poly = self.polygon(index)
-        if self.opt["tangent_rule"] == "paper_perpendicular":
+        if self.opt["tangent_rule"] in ("paper_perpendicular", "paper_printed"):
             sides = perpendicular_tangents(p, g, poly, self.eps)
         else:
             sides = angular_tangents(p, (g[0] - p[0], g[1] - p[1]), poly)
@@ -207,6 +239,9 @@ class TangentMap:
         blocking = self.first_blocking(p, g)
         if blocking is None:
             return [g]
+        if self.opt["tangent_rule"] == "paper_printed":  # as printed: no check, no repair
+            return [t for t, _ in self.tangent_points(p, g, blocking)
+                    if t != p and self.in_box(t)]
         paper = self.opt["tangent_rule"] == "paper_perpendicular"
         # angular tangents of a polygon from p are the same whatever ray they are measured
         # from, so each occluder needs expanding once per call

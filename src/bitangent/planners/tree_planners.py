@@ -14,15 +14,20 @@ from ..models import as_shapes, free_parts, part_of, prepare_obstacle, regular_n
 from ..scenario import Scenario
 from . import reasons
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
-from .options import INFLATE, Option
+from .options import HULL_MODEL, INFLATE, Option
 from .tangent_tree import TangentMap
 from .tree_search import search_tree, shortcut
 
 __all__ = ["PSTPlanner", "VCTPlanner"]
 
 _TREE_OPTIONS = (
-    Option("tangent_rule", str, "angular", "which tangent points a branch aims at (§4.5)",
-           choices=("angular", "paper_perpendicular")),
+    Option("tangent_rule", str, "angular", "which tangent points a branch aims at (§4.5): "
+           "paper_perpendicular is the paper's rule, its blocked picks repaired; "
+           "paper_printed takes them as printed, unrepaired (a path may cross an obstacle, "
+           "and says so)", choices=("angular", "paper_perpendicular", "paper_printed")),
+    Option("blocking", str, "segment", "which obstacles block P->Q (§4.3): segment is the "
+           "exact test on the polygon; paper_line is eqs. 1-4 as printed, any circle nearer "
+           "than its radius to the infinite line P-Q", choices=("segment", "paper_line")),
     Option("order", str, "first_hit", "which blocking obstacle is turned around (eq. 5)",
            choices=("first_hit", "paper_center")),
     Option("blocked", str, "branch", "what a blocked tangent does (§4.6)",
@@ -64,12 +69,10 @@ class TreeMap(PreparedMap):
         found = search_tree(self.tmap, start, goal, self.opt)
         path = found.path
         info = {"tree_length": _length(path), "paper_rule_repairs": self.tmap.repairs,
-                "direct_blocked": not self.tmap.is_free(start, goal)}
+                "direct_blocked": bool(self.tmap.segment_blockers(start, goal))}
         if path and self.opt["shortcut"]:
             path = shortcut(self.tmap, path)
-        for a, b in zip(path, path[1:]):  # §4.9 self-check: a failure here is a bug
-            if not self.tmap.is_free(a, b):
-                raise RuntimeError(f"{name} produced a blocked segment {a} -> {b}")
+        info |= self._self_check(path)
         if found.exhausted:
             status = Status.BUDGET_EXHAUSTED
             info |= reasons.budget_ran_out(self.model, found.budgets, bool(path))
@@ -80,6 +83,21 @@ class TreeMap(PreparedMap):
             info |= self._why_no_path(start, goal)
         return PlanResult(status, name, tuple(path), nodes_expanded=found.nodes_expanded,
                           tree=tuple(found.edges), info=info)
+
+    def _self_check(self, path) -> dict:
+        """§4.9: every segment passes the exact test. A failure is a bug, except under the
+        paper's tangent rule as printed, whose crossings are the result: named, and warned."""
+        crossings = [{"segment": k, "obstacle": self.model.scenario.obstacles[i].id}
+                     for k, (a, b) in enumerate(zip(path, path[1:]))
+                     for _, i in self.tmap.segment_blockers(a, b)]
+        if not crossings:
+            return {}
+        if self.opt["tangent_rule"] != "paper_printed":
+            raise RuntimeError(f"{self.planner_name} produced a blocked segment: {crossings}")
+        names = sorted({c["obstacle"] for c in crossings})
+        return {"crossings": crossings, "warnings": [
+            f"tangent_rule=paper_printed: the path crosses obstacle(s) {', '.join(names)}: the "
+            f"paper's tangent point, taken as printed, is not always visible from P (§4.5)"]}
 
     def _why_no_path(self, start, goal) -> dict:
         """The model's free space cut in two, or the tree's own incompleteness."""
@@ -133,7 +151,8 @@ class _TreePlanner(Planner):
 
         def record(i):
             if i not in records:
-                records[i] = prepare_obstacle(scenario.obstacles[i], clearance, rng)
+                records[i] = prepare_obstacle(scenario.obstacles[i], clearance, rng,
+                                              self.options.get("model", "hull_cut"))
             return records[i]
 
         def shape_of(i):
@@ -159,6 +178,7 @@ class PSTPlanner(_TreePlanner):
 
     name = "pst"
     capabilities = Capabilities(exact=False, obstacle_model="convex hulls")
+    option_specs = _TREE_OPTIONS + (HULL_MODEL,)
 
     def _model_vertices(self, scenario) -> int:
         return 2 * sum(len(o.polygon) for o in scenario.obstacles)  # a bevel adds one a corner
@@ -168,8 +188,10 @@ class PSTPlanner(_TreePlanner):
         return _rough_bounds(scenario, 2 * clearance)
 
     def _shape_of(self, obstacle, clearance, record):
-        if clearance <= 0:  # the hull alone; its circle only if the order rule asks
-            return [tuple(v) for v in chan_hull(obstacle.polygon).tolist()], None
+        if clearance <= 0:  # the hull alone; its circle only if a paper rule asks
+            hull = [tuple(v) for v in chan_hull(obstacle.polygon).tolist()]
+            paper = self.options["blocking"] == "paper_line"
+            return hull, record().mec_raw if paper else None
         rec = record()
         return rec.inflated, rec.mec_inflated
 

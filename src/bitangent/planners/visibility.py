@@ -18,7 +18,7 @@ from ..models import free_space, holding, separation
 from ..scenario import Scenario
 from . import reasons
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
-from .options import INFLATE
+from .options import HULL_MODEL, INFLATE
 
 __all__ = ["VisibilityPlanner"]
 
@@ -210,11 +210,13 @@ class VisibilityPlanner(Planner):
 
     name = "visibility"
     capabilities = Capabilities(exact=True, obstacle_model="polygons")
-    option_specs = (INFLATE,)
+    # the exact model is the polygon's mitre offset cut by PST's model: `model` says which
+    # of PST's, so that a gap to the optimum is measured on the model PST planned on
+    option_specs = (INFLATE, HULL_MODEL)
 
     def _prepare(self, scenario: Scenario) -> VisibilityMap:
         clearance = scenario.robot.clearance if self.options["inflate"] else 0.0
-        space = free_space(scenario, clearance)
+        space = free_space(scenario, clearance, self.options["model"])
         comps = [_Component(rings, space.eps) for rings in space.component_rings]
         return VisibilityMap(space, comps, space.eps,
                              reasons.Model(self.name, scenario, clearance))

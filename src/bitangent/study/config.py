@@ -3,16 +3,17 @@
 >>> ExperimentConfig(policies=("delay", "teleport"))
 Traceback (most recent call last):
 ...
-bitangent.errors.ConfigError: unknown policy(ies) ['teleport']; known: delay, wait, paper, paper_fixed
+bitangent.errors.ConfigError: unknown policy(ies) ['teleport']; known: delay, wait, paper, paper_fixed, paper_straight
 """
 
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field, fields
 
-from ..errors import ConfigError, ScenarioError
+from ..errors import BitangentError, ConfigError, ScenarioError
 from ..motion import POLICIES
-from ..planners import PLANNERS
+from ..planners import PLANNERS, get_planner
+from ..run import PAPER_LITERAL_POLICY, literal_options
 from ..scenario.checks import size
 from ..scenario.documents import DocumentError, parse_yaml
 from .scenes import SceneConfig, count
@@ -28,6 +29,7 @@ ABLATIONS = {
     "blocked=wrap_cluster": {"blocked": "wrap_cluster"},
     "shortcut=false": {"shortcut": False},
     "inflate=false": {"inflate": False},
+    "model=hull": {"model": "hull"},  # PST and the exact planner on the spec's mitre hull
     "dyn_check=paper_fixed": None,  # the 'paper' policy with fixes D2-D5, default paths
 }
 TREE_PLANNERS = ("pst", "vct")  # the planners the static ablations apply to
@@ -47,6 +49,10 @@ class ExperimentConfig:
     people_margin: float = 0.0  # clearance demanded from people beyond touching
     figures: bool = True
     scene: dict = field(default_factory=dict)  # SceneConfig overrides
+    # {planner: {option: value}} for every plan of the study; the exact planner's `model`
+    # follows PST's unless given, so a gap to the optimum is on PST's own obstacle model
+    planner_options: dict = field(default_factory=dict)
+    paper_literal: bool = False  # the paper as printed (run.literal), under planner_options
 
     def __post_init__(self):
         for name in ("n_static", "n_dynamic", "planners", "policies", "ablations"):
@@ -76,11 +82,48 @@ class ExperimentConfig:
         bad = set(self.policies) - set(POLICIES)
         if bad:
             raise ConfigError(f"unknown policy(ies) {sorted(bad)}; known: {', '.join(POLICIES)}")
+        if not isinstance(self.paper_literal, bool):
+            raise ConfigError(f"paper_literal: expected true or false, got {self.paper_literal!r}")
+        self._check_planner_options()
+        if self.paper_literal and PAPER_LITERAL_POLICY not in self.policies:
+            object.__setattr__(self, "policies", self.policies + (PAPER_LITERAL_POLICY,))
         sc = self.scene_config
         if max(self.n_static) > sc.max_static or max(self.n_dynamic) > sc.max_people:
             raise ConfigError(f"grid needs up to {max(self.n_static)} obstacles and "
                              f"{max(self.n_dynamic)} people; scene.max_static={sc.max_static}, "
                              f"scene.max_people={sc.max_people}")
+
+    def _check_planner_options(self) -> None:
+        if not isinstance(self.planner_options, dict):
+            raise ConfigError(f"planner_options: expected a mapping of planner names, got "
+                              f"{self.planner_options!r}")
+        for name, options in self.planner_options.items():
+            if name not in PLANNERS:
+                raise ConfigError(f"planner_options: unknown planner {name!r}; known: "
+                                  f"{', '.join(PLANNERS)}")
+            if not isinstance(options, dict):
+                raise ConfigError(f"planner_options.{name}: expected a mapping of options, "
+                                  f"got {options!r}")
+            try:
+                get_planner(name, **options)
+            except BitangentError as e:
+                raise ConfigError(f"planner_options.{name}: {e}") from None
+
+    def options_for(self, planner: str, changes: dict | None = None) -> dict:
+        """The options `planner` plans with: the literal preset (if asked), the config's,
+        then `changes` (an ablation), each kept only if the planner takes it. The exact
+        planner takes PST's `model` unless its own is given."""
+        specs = PLANNERS[planner].specs()
+        given = dict(self.planner_options.get(planner, {}))
+        if planner == "visibility" and "model" not in given:
+            given["model"] = self.options_for("pst").get("model", "hull_cut")
+        merged = {**(literal_options(planner) if self.paper_literal else {}), **given,
+                  **(changes or {})}
+        return {k: v for k, v in merged.items() if k in specs}
+
+    def point_robot(self, variant: str) -> bool:
+        """Do the tree planners plan for a point in this variant (their paths may graze)?"""
+        return not self.options_for("pst", ABLATIONS.get(variant)).get("inflate", True)
 
     @property
     def scene_config(self) -> SceneConfig:

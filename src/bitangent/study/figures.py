@@ -115,7 +115,7 @@ def example_panels(cfg, seed: int, path, moments: int = 4):
     axes = fig.subplots(len(cfg.n_static), len(cfg.n_dynamic), squeeze=False)
     for i, ns in enumerate(cfg.n_static):
         static = study.scenario(ns, 0)
-        plans = [get_planner(p).plan(static) for p in ("pst", "vct")]
+        plans = [get_planner(p, **cfg.options_for(p)).plan(static) for p in ("pst", "vct")]
         for j, nd in enumerate(cfg.n_dynamic):
             ax, scenario = axes[i, j], study.scenario(ns, nd)
             plot_scenario(static, ax=ax, hulls=False, circles=False, labels=False)

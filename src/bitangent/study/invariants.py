@@ -35,15 +35,19 @@ def _check(name, violations, checked, asserted=True) -> dict:
             "violations": len(violations), "examples": violations[:5], "name": name}
 
 
-def check_invariants(rows, tol: float) -> dict:
-    """The §7.6 checks; `tol` is the scenes' tolerance (lengths within it are equal)."""
+def check_invariants(rows, tol: float, point_robot=lambda variant: variant == "inflate=false",
+                     policies=("delay", "wait", "paper")) -> dict:
+    """The §7.6 checks; `tol` is the scenes' tolerance (lengths within it are equal);
+    `point_robot(variant)` says whether a variant's paths were planned for a point."""
     out = {"length_independent_of_people": length_invariant(rows)}
-    for policy in ("delay", "wait", "paper"):  # asserted for delay; reported for the others
+    for policy in policies:  # asserted for delay; reported for the others
         out[f"T_arr_monotone_{policy}"] = monotone_invariant(rows, policy)
-    # a point-robot plan (inflate=false) grazes the walls by design: its collisions are real
-    # and reported in its cells, but say nothing about the timing policies
+    # a point-robot plan (inflate=false) grazes the walls by design, and a path that crosses
+    # an obstacle (the paper's tangent rule as printed) runs into it: their collisions are
+    # real and reported in their cells, but say nothing about the timing policies
     exact = [r for r in rows if r["policy"] in ("delay", "wait")
-             and r["dynamic_status"] == "arrived" and r["variant"] != "inflate=false"]
+             and r["dynamic_status"] == "arrived" and not point_robot(r["variant"])
+             and not r.get("n_crossings")]
     out["no_collision_when_arrived"] = _check(
         "no collision when arrived (delay, wait)", [_where(r) for r in exact if r["collided"]],
         len(exact))
@@ -79,7 +83,7 @@ def monotone_invariant(rows, policy: str) -> dict:
 def optimum_invariant(rows, tol: float) -> dict:
     """No tree planner's path is shorter than the exact planner's (beyond `tol`)."""
     trees = [r for r in rows if r["planner"] != "visibility" and r["variant"] != "inflate=false"
-             and r["opt_gap"] is not None]
+             and r["opt_gap"] is not None and not r.get("n_crossings")]
     # Λ − Λ_opt, recovered from the row's gap Λ/Λ_opt − 1
     bad = [_where(r) for r in trees
            if r["path_length"] - r["path_length"] / (1 + r["opt_gap"]) < -tol]

@@ -9,21 +9,23 @@ from dataclasses import asdict
 from ..errors import OutputError, require
 from .config import ABLATIONS, ExperimentConfig
 from .outputs import write_outputs
-from .runner import run_experiment
+from .runner import check_executor, run_experiment
 from .scenes import count
 from .stats import headline
 
-__all__ = ["run_study", "main_experiment", "check_run"]
+__all__ = ["run_study", "main_experiment", "check_run", "check_executor"]
 
 
 def run_study(cfg: ExperimentConfig, out_dir, jobs: int | None = None,
-              progress: bool = True) -> tuple[list[dict], dict]:
+              progress: bool = True, executor: str = "local",
+              scheduler: str | None = None) -> tuple[list[dict], dict]:
     """Run the grid and write every output into `out_dir`; returns (rows, summary).
 
-    `jobs` (None: all cores) and `out_dir` are checked before any work."""
+    `jobs` (None: all cores), `out_dir` and the executor are checked before any work."""
     check_run(jobs, out_dir)
+    check_executor(executor, scheduler)
     _require_study_extra(cfg)
-    rows = run_experiment(cfg, jobs, progress)
+    rows = run_experiment(cfg, jobs, progress, executor=executor, scheduler=scheduler)
     return rows, write_outputs(rows, cfg, out_dir)
 
 
@@ -49,18 +51,21 @@ def _require_study_extra(cfg: ExperimentConfig) -> None:
 
 
 def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_results",
-                    ablations: bool = False) -> int:
+                    ablations: bool = False, paper_literal: bool = False,
+                    executor: str = "local", scheduler: str | None = None) -> int:
     """The `bitangent experiment` command: run, write, print a short summary; exit code 0/1.
     Every argument is checked, named by its flag, before any work."""
     if seeds is not None:
         count(seeds, "--seeds", 1)
     check_run(jobs, out_dir, ("--jobs", "--out"))
+    check_executor(executor, scheduler)
     cfg = ExperimentConfig.from_file(config_path) if config_path else ExperimentConfig()
     changes = {**asdict(cfg), **({"seeds": seeds} if seeds is not None else {}),
-               **({"ablations": tuple(ABLATIONS)} if ablations else {})}
+               **({"ablations": tuple(ABLATIONS)} if ablations else {}),
+               **({"paper_literal": True} if paper_literal else {})}
     cfg = ExperimentConfig(**changes)
     t0 = time.perf_counter()
-    rows, summary = run_study(cfg, out_dir, jobs)
+    rows, summary = run_study(cfg, out_dir, jobs, executor=executor, scheduler=scheduler)
     print(headline(summary))
     print(f"{len(rows)} rows in {time.perf_counter() - t0:.1f} s -> {os.path.abspath(out_dir)}")
     return 0 if all(c["holds"] for c in summary["invariants"].values()) else 1

@@ -21,19 +21,20 @@ import os
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
-from ..errors import require
-from ..planners import get_planner
+from ..errors import ConfigError, require
+from ..planners import PLANNERS, get_planner
 from ..run import SimulationResult, execute, static_clearance
 from . import scenes
 from .config import ABLATIONS, TREE_PLANNERS, ExperimentConfig
 
-__all__ = ["run_experiment", "seed_rows", "scene_for", "row_of", "COLUMNS", "CPU_COLUMNS"]
+__all__ = ["run_experiment", "seed_rows", "scene_for", "row_of", "check_executor", "COLUMNS",
+           "CPU_COLUMNS", "EXECUTORS"]
 
 COLUMNS = ("base_seed", "seed", "n_static", "n_dynamic", "planner", "variant", "policy",
            "static_status", "path_length", "n_waypoints", "direct_blocked",
            "min_static_clearance", "opt_gap", "delay_steps", "T_arr_steps", "T_arr_s",
            "collided", "min_dyn_clearance", "dynamic_status", "cpu_ms_static",
-           "cpu_ms_dynamic", "nodes_expanded", "n_paper_rule_repairs")
+           "cpu_ms_dynamic", "nodes_expanded", "n_paper_rule_repairs", "n_crossings")
 CPU_COLUMNS = ("cpu_ms_static", "cpu_ms_dynamic")
 
 
@@ -43,11 +44,15 @@ def scene_for(index: int, cfg: ExperimentConfig) -> scenes.StudyScenes:
 
 
 def _static_runs(cfg: ExperimentConfig):
-    """(planner, variant, options) for every static plan of one scene."""
-    runs = [(p, "default", {}) for p in cfg.planners]
+    """(planner, variant, options) for every static plan of one scene. An ablation runs the
+    tree planners, and the exact planner too where it takes one of the ablation's options."""
+    runs = [(p, "default", cfg.options_for(p)) for p in cfg.planners]
     for name in cfg.ablations:
-        if ABLATIONS[name] is not None:
-            runs += [(p, name, ABLATIONS[name]) for p in cfg.planners if p in TREE_PLANNERS]
+        changes = ABLATIONS[name]
+        if changes is None:
+            continue
+        runs += [(p, name, cfg.options_for(p, changes)) for p in cfg.planners
+                 if p in TREE_PLANNERS or set(changes) & set(PLANNERS[p].specs())]
     return runs
 
 
@@ -73,6 +78,7 @@ def row_of(run: SimulationResult, optimum: float, cpu_ms_dynamic: float | None) 
         "cpu_ms_static": 1e3 * plan.cpu_seconds,
         "nodes_expanded": plan.nodes_expanded,
         "n_paper_rule_repairs": plan.info.get("paper_rule_repairs", 0),
+        "n_crossings": len(plan.info.get("crossings", ())),  # tangent_rule=paper_printed
     }
     if run.schedule is None:
         return {**out, "dynamic_status": "not_run"}
@@ -120,9 +126,9 @@ def seed_rows(index: int, cfg: ExperimentConfig) -> list[dict]:
                    for nd in sorted({fewest, most})}
         for nd in cfg.n_dynamic:
             scenario, plans = study.scenario(ns, nd), planned[most if nd == most else fewest]
-            exact = plans.get(("visibility", "default"))
-            optimum = exact[0].length if exact is not None else math.nan
             for (planner, variant), (plan, static) in plans.items():
+                exact = plans.get(("visibility", variant), plans.get(("visibility", "default")))
+                optimum = exact[0].length if exact is not None else math.nan
                 for row_variant, policy, run, cpu_ms in _runs_of_plan(
                         scenario, plan, static, cfg, variant):
                     key = {"base_seed": cfg.base_seed, "seed": index, "n_static": ns,
@@ -141,24 +147,76 @@ def _sort_key(row: dict):
     return tuple(row[k] for k in ("seed", "n_static", "n_dynamic", "planner", "variant", "policy"))
 
 
-def run_experiment(cfg: ExperimentConfig, jobs: int | None = None,
-                   progress: bool = True) -> list[dict]:
-    """All rows of the grid, sorted by seed, cell, planner, variant and policy."""
+EXECUTORS = ("local", "dask")
+
+
+def check_executor(executor: str, scheduler=None) -> None:
+    """Refuse an unknown executor, a scheduler without dask, and dask without its extra."""
+    if executor not in EXECUTORS:
+        raise ConfigError(f"executor {executor!r}: expected one of {', '.join(EXECUTORS)}")
+    if scheduler is not None and executor != "dask":
+        raise ConfigError("--scheduler needs --executor dask")
+    if executor == "dask":
+        require("dask.distributed", "dask", "the Dask executor")
+
+
+def run_experiment(cfg: ExperimentConfig, jobs: int | None = None, progress: bool = True,
+                   executor: str = "local", scheduler=None, done=None,
+                   skip=frozenset()) -> list[dict]:
+    """All rows of the grid, sorted by seed, cell, planner, variant and policy.
+
+    `executor="local"` runs `jobs` processes (None: all cores); `"dask"` sends the same
+    chunks of seeds to a Dask cluster: `scheduler` is its address or a `Client` (None: a
+    LocalCluster of `jobs` workers). `done(rows)` is called with each chunk's rows as it
+    comes in (to save them); the seeds in `skip` are not run (they are done already)."""
+    check_executor(executor, scheduler)
     tqdm = require("tqdm", "study", "the study's progress bar").tqdm
     jobs = max(1, jobs or os.cpu_count() or 1)
-    size = max(1, min(8, cfg.seeds // (4 * jobs)))  # small chunks keep both cores busy to the end
-    chunks = [range(a, min(a + size, cfg.seeds)) for a in range(0, cfg.seeds, size)]
+    todo = [i for i in range(cfg.seeds) if i not in skip]
+    size = max(1, min(8, len(todo) // (4 * jobs)))  # small chunks keep both cores busy to the end
+    chunks = [todo[a:a + size] for a in range(0, len(todo), size)]
     rows = []
-    with tqdm(total=cfg.seeds, unit="seed", disable=not progress, desc="study") as bar:
-        if jobs == 1:
-            for chunk in chunks:
-                rows += _chunk_rows(chunk, cfg)
-                bar.update(len(chunk))
-        else:
-            with ProcessPoolExecutor(max_workers=jobs) as pool:
-                futures = {pool.submit(_chunk_rows, c, cfg): len(c) for c in chunks}
-                for done in as_completed(futures):
-                    rows += done.result()
-                    bar.update(futures[done])
+    run = _on_dask if executor == "dask" else _on_processes
+    with tqdm(total=len(todo), unit="seed", disable=not progress, desc="study") as bar:
+        for chunk_rows, n in run(chunks, cfg, jobs, scheduler):
+            rows += chunk_rows
+            if done is not None:
+                done(chunk_rows)
+            bar.update(n)
     rows.sort(key=_sort_key)
     return rows
+
+
+def _on_processes(chunks, cfg, jobs, _scheduler):
+    """(rows, seeds) per chunk, in this process (jobs=1) or a pool of `jobs` processes."""
+    if jobs == 1:
+        for chunk in chunks:
+            yield _chunk_rows(chunk, cfg), len(chunk)
+        return
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        futures = {pool.submit(_chunk_rows, c, cfg): len(c) for c in chunks}
+        for finished in as_completed(futures):
+            yield finished.result(), futures[finished]
+
+
+def _on_dask(chunks, cfg, jobs, scheduler):
+    """(rows, seeds) per chunk, from a Dask cluster (dask.distributed)."""
+    distributed = require("dask.distributed", "dask", "the Dask executor")
+    owned = []
+    if isinstance(scheduler, distributed.Client):
+        client = scheduler
+    elif scheduler:
+        client = distributed.Client(scheduler)
+        owned.append(client)
+    else:
+        cluster = distributed.LocalCluster(n_workers=jobs, threads_per_worker=1,
+                                           dashboard_address=None)
+        client = distributed.Client(cluster)
+        owned += [client, cluster]
+    try:
+        futures = {client.submit(_chunk_rows, c, cfg, pure=False): len(c) for c in chunks}
+        for finished in distributed.as_completed(list(futures)):
+            yield finished.result(), futures[finished]
+    finally:
+        for thing in owned:
+            thing.close()

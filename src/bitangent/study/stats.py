@@ -188,7 +188,10 @@ def summarise(rows, cfg) -> dict:
             "cells": [_cell_summary(k, g, seed, resamples)
                       for k, g in groups_by(rows, CELL).items()],
             "paired_vct_minus_pst": _paired_summaries(rows, seed, resamples, sc.step, tol),
-            "opt_gap": _opt_gaps(rows), "invariants": check_invariants(rows, tol), "cpu": _cpu(rows)}
+            "opt_gap": _opt_gaps(rows), "invariants": check_invariants(
+                rows, tol, cfg.point_robot,
+                ("delay", "wait", "paper")
+                + (("paper_straight",) if "paper_straight" in cfg.policies else ())), "cpu": _cpu(rows)}
 
 
 def _fmt(x, digits=1):
