@@ -64,3 +64,27 @@ def test_experiment_paper_literal_runs_and_reports_its_failures(tmp_path, capsys
     summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
     assert all(c["holds"] for c in summary["invariants"].values())
     assert "paper_literal: true" in (out / "config.yaml").read_text(encoding="utf-8")
+
+
+def test_an_interrupted_study_resumes_without_redoing_its_rows(tmp_path, monkeypatch):
+    from bitangent.study import main as study_main, runner
+
+    cfg = ExperimentConfig(**{**SMALL, "seeds": 4})
+    real, ran = runner.seed_rows, []
+
+    def flaky(index, c):
+        if index == 2 and not ran.count("stop"):
+            ran.append("stop")
+            raise KeyboardInterrupt
+        ran.append(index)
+        return real(index, c)
+
+    monkeypatch.setattr(runner, "seed_rows", flaky)
+    out = tmp_path / "study"
+    with pytest.raises(KeyboardInterrupt):
+        study_main.run_study(cfg, out, jobs=1, progress=False)
+    assert (out / "rows.partial.jsonl").exists() and ran == [0, 1, "stop"]
+    rows, _ = study_main.run_study(cfg, out, jobs=1, progress=False)
+    assert ran[3:] == [2, 3]  # seeds 0 and 1 were not run again
+    assert not (out / "rows.partial.jsonl").exists()
+    assert _without_cpu(rows) == _without_cpu(run_experiment(cfg, jobs=1, progress=False))

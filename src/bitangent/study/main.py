@@ -9,7 +9,8 @@ from dataclasses import asdict
 from ..errors import OutputError, require
 from .config import ABLATIONS, ExperimentConfig
 from .outputs import write_outputs
-from .runner import check_executor, run_experiment
+from .resume import Progress
+from .runner import check_executor, run_experiment, sort_key
 from .scenes import count
 from .stats import headline
 
@@ -25,8 +26,15 @@ def run_study(cfg: ExperimentConfig, out_dir, jobs: int | None = None,
     check_run(jobs, out_dir)
     check_executor(executor, scheduler)
     _require_study_extra(cfg)
-    rows = run_experiment(cfg, jobs, progress, executor=executor, scheduler=scheduler)
-    return rows, write_outputs(rows, cfg, out_dir)
+    os.makedirs(out_dir, exist_ok=True)
+    saved = Progress(out_dir, cfg.to_dict())  # rows of an interrupted run are not redone
+    rows = saved.rows + run_experiment(cfg, jobs, progress, executor=executor,
+                                       scheduler=scheduler, done=saved.add,
+                                       skip=saved.seeds_done)
+    rows.sort(key=sort_key)
+    summary = write_outputs(rows, cfg, out_dir)
+    saved.finish()
+    return rows, summary
 
 
 def check_run(jobs, out_dir, flags: tuple[str, str] = ("jobs", "out_dir")) -> None:

@@ -28,7 +28,7 @@ from . import scenes
 from .config import ABLATIONS, TREE_PLANNERS, ExperimentConfig
 
 __all__ = ["run_experiment", "seed_rows", "scene_for", "row_of", "check_executor", "COLUMNS",
-           "CPU_COLUMNS", "EXECUTORS"]
+           "CPU_COLUMNS", "EXECUTORS", "sort_key"]
 
 COLUMNS = ("base_seed", "seed", "n_static", "n_dynamic", "planner", "variant", "policy",
            "static_status", "path_length", "n_waypoints", "direct_blocked",
@@ -143,7 +143,7 @@ def _chunk_rows(indices, cfg):
     return [row for i in indices for row in seed_rows(i, cfg)]
 
 
-def _sort_key(row: dict):
+def sort_key(row: dict):
     return tuple(row[k] for k in ("seed", "n_static", "n_dynamic", "planner", "variant", "policy"))
 
 
@@ -183,7 +183,7 @@ def run_experiment(cfg: ExperimentConfig, jobs: int | None = None, progress: boo
             if done is not None:
                 done(chunk_rows)
             bar.update(n)
-    rows.sort(key=_sort_key)
+    rows.sort(key=sort_key)
     return rows
 
 
