@@ -17,7 +17,7 @@ import bitangent
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SRC = pathlib.Path(bitangent.__file__).resolve().parent
-OPTIONAL = ("matplotlib", "PIL", "scipy", "tqdm")
+OPTIONAL = ("matplotlib", "PIL", "scipy", "tqdm", "dask", "distributed")
 
 # python -c PRELUDE BLOCKED [ARGS...]: hide the comma-separated packages, then run the CLI
 PRELUDE = """
@@ -120,6 +120,14 @@ def test_experiment_names_the_study_extra(tmp_path, missing):
     out = bitangent_without([missing], "experiment", "--config", "examples/study_small.yaml",
                             "--seeds", 2, "--out", tmp_path / "study")
     assert_names_extra(out, "study")
+    assert not (tmp_path / "study").exists()
+
+
+def test_the_dask_executor_names_the_dask_extra(tmp_path):
+    out = bitangent_without(["dask", "distributed"], "experiment", "--config",
+                            "examples/study_small.yaml", "--seeds", 2, "--executor", "dask",
+                            "--out", tmp_path / "study")
+    assert_names_extra(out, "dask")
     assert not (tmp_path / "study").exists()
 
 
