@@ -29,7 +29,8 @@ from .. import __version__
 from ..errors import BitangentError, OutputError
 from ..planners import PLANNERS, Planner, Status, get_planner
 from ..online import PREDICTORS
-from ..run import POLICIES, POLICY_HELP, REPLAN, simulate
+from ..run import (PAPER_LITERAL_POLICY, POLICIES, POLICY_HELP, REPLAN, literal_options,
+                   simulate)
 from ..scenario import load
 from .crowds import add_crowd_commands
 from .view import cmd_serve, cmd_view
@@ -67,9 +68,11 @@ def _number(low: float, whole: bool = False):
     return read
 
 
-def _planner(name: str, pairs: list[str] | None) -> tuple[Planner, dict]:
+def _planner(name: str, pairs: list[str] | None,
+             literal: bool = False) -> tuple[Planner, dict]:
     """The planner configured by `-o KEY=VALUE` pairs, each value read and checked by the
-    planner's option specs (before any work), and the options it was given."""
+    planner's option specs (before any work), and the options it was given; with `literal`
+    (--paper-literal) over the paper's literal choices."""
     texts: dict[str, str] = {}
     for pair in pairs or []:
         key, sep, value = pair.partition("=")
@@ -78,7 +81,8 @@ def _planner(name: str, pairs: list[str] | None) -> tuple[Planner, dict]:
         if key in texts:
             raise BitangentError(f"--option {key} is given twice")
         texts[key] = value
-    options = PLANNERS[name].read_options(texts)
+    options = {**(literal_options(name) if literal else {}),
+               **PLANNERS[name].read_options(texts)}
     return get_planner(name, **options), options
 
 
@@ -127,7 +131,7 @@ def cmd_plan(args) -> int:
     viz = _viz() if args.plot else None
     if viz:
         viz.picture_path(args.plot, "--plot")
-    planner, _ = _planner(args.planner, args.option)
+    planner, _ = _planner(args.planner, args.option, args.paper_literal)
     scenario = load(args.scenario)
     result = planner.plan(scenario)
     _warn(result.info.get("warnings", ()))
@@ -150,11 +154,12 @@ def cmd_simulate(args) -> int:
         viz.animation_path(args.gif, "--gif")
     if args.frames:
         viz.picture_path(args.frames, "--frames")
-    _, options = _planner(args.planner, args.option)
+    _, options = _planner(args.planner, args.option, args.paper_literal)
     if args.online and args.policy not in (None, REPLAN):
         raise BitangentError(f"--online replans every step: it is --policy {REPLAN}, not "
                              f"--policy {args.policy}")
-    policy = REPLAN if args.online else args.policy or "delay"
+    policy = (REPLAN if args.online else
+              args.policy or (PAPER_LITERAL_POLICY if args.paper_literal else "delay"))
     if args.predictor and policy != REPLAN:
         raise BitangentError("--predictor is for the online mode; give --online too")
     result = simulate(load(args.scenario), args.planner, policy, d_max=args.d_max,
@@ -191,7 +196,9 @@ def cmd_demo(args) -> int:
 def cmd_experiment(args) -> int:
     from ..study import main_experiment  # the study extra
 
-    return main_experiment(args.config, args.seeds, args.jobs, args.out, args.ablations)
+    return main_experiment(args.config, args.seeds, args.jobs, args.out, args.ablations,
+                           paper_literal=args.paper_literal, executor=args.executor,
+                           scheduler=args.scheduler)
 
 
 def _options_help() -> str:
@@ -233,6 +240,7 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
         p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
                        help="planner option (listed below), e.g. -o shortcut=false")
+        _literal_flag(p)
         return p
 
     p = with_scenario("plan", "plan a path around a scenario's static obstacles", cmd_plan)
@@ -242,8 +250,8 @@ def _parser() -> argparse.ArgumentParser:
 
     s = with_scenario("simulate", "plan a path and time it among moving people", cmd_simulate)
     s.add_argument("--policy", choices=POLICIES,
-                   help="; ".join(f"{k}: {v}" for k, v in POLICY_HELP.items()) +
-                        " (default delay)")
+                   help="; ".join(f"{k}: {v}" for k, v in POLICY_HELP.items())
+                   + f" (default: delay; {PAPER_LITERAL_POLICY} with --paper-literal)")
     s.add_argument("--online", action="store_true",
                    help=f"drive online, replanning every step (--policy {REPLAN})")
     s.add_argument("--predictor", choices=sorted(PREDICTORS),
@@ -276,6 +284,13 @@ def _parser() -> argparse.ArgumentParser:
                    help="folder for rows, stats, figures (made if missing; its parent must "
                         "exist)")
     e.add_argument("--ablations", action="store_true", help="also run the ablations")
+    _literal_flag(e)
+    e.add_argument("--executor", choices=("local", "dask"), default="local",
+                   help="where the seeds run: local processes (--jobs), or a Dask cluster "
+                        "(the dask extra)")
+    e.add_argument("--scheduler", metavar="ADDRESS",
+                   help="with --executor dask: the scheduler to connect to (default: start "
+                        "a LocalCluster)")
 
     v = command("serve", "the viewer in the browser: drag, replan, edit, replay", cmd_serve)
     v.add_argument("scenario", nargs="?", help="scenario file to open (.json, .yaml)")
@@ -292,6 +307,13 @@ def _parser() -> argparse.ArgumentParser:
                    help="the planner whose path the embedded run follows")
     add_crowd_commands(command, _number)
     return parser
+
+
+def _literal_flag(p) -> None:
+    p.add_argument("--paper-literal", action="store_true",
+                   help="the paper as printed: every option's literal choice (docs/method.md, "
+                        "the departures) and, for timing, the paper's rule on the straight "
+                        "start-goal line; -o still overrides")
 
 
 def _fail(message: str, as_json: bool, code: int) -> int:

@@ -1,6 +1,7 @@
 """The run: plan, time among people, verify. The one path that `simulate`, the CLI and the
 study share."""
 
+from .literal import PAPER_LITERAL, PAPER_LITERAL_POLICY, literal_options
 from .people import movers_of, predicted_motion
 from .online import REPLAN
 from .simulation import (POLICIES, POLICY_HELP, SimulationResult, execute, execute_online,
@@ -9,4 +10,4 @@ from .verify import StaticClearance, static_clearance
 
 __all__ = ["POLICIES", "POLICY_HELP", "REPLAN", "SimulationResult", "simulate", "execute",
            "execute_online", "movers_of", "predicted_motion", "StaticClearance",
-           "static_clearance"]
+           "static_clearance", "PAPER_LITERAL", "PAPER_LITERAL_POLICY", "literal_options"]
