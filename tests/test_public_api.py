@@ -13,6 +13,7 @@ PUBLIC = {
     "load", "loads", "plan", "simulate", "execute", "SimulationResult", "POLICIES",
     "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
     "PlanResult", "Status", "PLANNERS", "get_planner",
+    "from_occupancy", "load_map", "OccupancyMap",
     "BitangentError", "ScenarioError", "PlannerError", "MotionError", "GeometryError",
     "ConfigError", "OutputError", "MissingExtraError",
 }

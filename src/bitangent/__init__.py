@@ -17,6 +17,7 @@ __version__ = "0.1.0"
 
 from .errors import (BitangentError, ConfigError, GeometryError, MissingExtraError, MotionError,
                      OutputError, PlannerError, ScenarioError)
+from .maps import OccupancyMap, from_occupancy, load_map
 from .motion import POLICIES
 from .planners import PLANNERS, PlanResult, Status, get_planner
 from .run import SimulationResult, execute, simulate
@@ -26,6 +27,7 @@ __all__ = [
     "load", "loads", "plan", "simulate", "execute", "SimulationResult", "POLICIES",
     "Scenario", "Workspace", "Robot", "Obstacle", "MovingObstacle",
     "PlanResult", "Status", "PLANNERS", "get_planner",
+    "from_occupancy", "load_map", "OccupancyMap",
     "BitangentError", "ScenarioError", "PlannerError", "MotionError", "GeometryError",
     "ConfigError", "OutputError", "MissingExtraError",
 ]

@@ -31,6 +31,7 @@ from ..motion import POLICIES, POLICY_HELP
 from ..planners import PLANNERS, Planner, Status, get_planner
 from ..run import simulate
 from ..scenario import load
+from .import_map import add_import_map
 
 __all__ = ["main"]
 
@@ -245,6 +246,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--gif", metavar="GIF", help="write an animation of the run (.gif; .mp4 "
                                                 "with ffmpeg on PATH)")
     s.add_argument("--frames", metavar="PNG", help="write a panel of six instants of the run")
+
+    add_import_map(command, _number)
 
     d = command("demo", "plan a built-in scenario with every planner and draw it", cmd_demo)
     d.add_argument("--out", default="bitangent_demo",

@@ -8,6 +8,7 @@ Like `shapely.testing`, this is for checking bitangent, not for planning with it
 * `polyline_length`, `brute_force_length`: lengths measured without bitangent's planners;
 * `make_scenario`, `rect`, `random_star`, `random_disjoint_scene`, `random_mixed_scene`: the
   tests' scene builders; `benchmark_scene`: the static benchmarks' seeded workspaces;
+* `grid_violations`: a path against the raw cells of an occupancy grid (ROS's layout);
 * `moved`, `mirrored`, `resolution`: a scene at another scale and place, built so that the
   comparison with the original is exact.
 
@@ -27,6 +28,7 @@ function that needs it.
 
 from .collision import (RELATIVE_TOL, assert_collision_free, obstacle_core, obstacle_polygons,
                         path_violations, polyline_length, raw_union)
+from .grid import cell_squares, grid_violations
 from .scenes import (benchmark_scene, make_scenario, random_disjoint_scene, random_mixed_scene,
                      random_star, rect)
 from .shortest import brute_force_length, point_free_space
@@ -39,4 +41,5 @@ __all__ = [
     "benchmark_scene",
     "brute_force_length", "point_free_space",
     "moved", "mirrored", "resolution",
+    "grid_violations", "cell_squares",
 ]

@@ -10,7 +10,9 @@ require("matplotlib", "plot", "drawing")
 
 from .animation import animate, draw_run, frames_figure  # noqa: E402
 from .outputs import animation_path, picture_path  # noqa: E402
-from .plotting import PLANNER_COLORS, compare_figure, plot_result, plot_scenario  # noqa: E402
+from .grids import plot_grid  # noqa: E402
+from .plotting import (PLANNER_COLORS, compare_figure, map_figure, plot_result,  # noqa: E402
+                       plot_scenario)
 
-__all__ = ["plot_scenario", "plot_result", "compare_figure", "draw_run", "animate",
+__all__ = ["plot_scenario", "plot_result", "compare_figure", "map_figure", "plot_grid", "draw_run", "animate",
            "frames_figure", "PLANNER_COLORS", "picture_path", "animation_path"]

@@ -11,12 +11,18 @@ from matplotlib.patches import Polygon as PolygonPatch
 from matplotlib.patches import Rectangle
 
 from ..models import prepare_obstacle
-from .canvas import axes_or_new
+from .canvas import aspect_of, axes_or_new, new_figure
+from .grids import plot_grid
 from .outputs import picture_path
 
-__all__ = ["plot_scenario", "plot_result", "compare_figure", "PLANNER_COLORS"]
+__all__ = ["plot_scenario", "plot_result", "compare_figure", "map_figure", "PLANNER_COLORS",
+           "MODEL_LAYERS"]
 
 PLANNER_COLORS = {"pst": "tab:blue", "vct": "tab:orange", "visibility": "tab:green"}
+# what each planner plans round, as plot_scenario's layers: its own model and nothing else
+MODEL_LAYERS = {"pst": {"hulls": True, "circles": False, "inflated": True},
+                "vct": {"hulls": False, "circles": True, "inflated": False},
+                "visibility": {"hulls": False, "circles": False, "inflated": False}}
 
 
 def plot_scenario(scenario, ax=None, hulls: bool = True, circles: bool = True,
@@ -48,6 +54,8 @@ def plot_scenario(scenario, ax=None, hulls: bool = True, circles: bool = True,
                                         "ec": "none", "alpha": 0.7})
     for p, mark, name in ((robot.start, "o", "start"), (robot.goal, "*", "goal")):
         ax.plot(*p, mark, color="black", ms=9 if mark == "o" else 14, zorder=5, label=name)
+        if robot.radius > 0:  # the robot's own disc, to judge its clearance by eye
+            ax.add_patch(CirclePatch(p, robot.radius, fc="none", ec="black", lw=1, zorder=5))
     ax.set_xlim(ws.min[0] - 0.02 * ws.diagonal, ws.max[0] + 0.02 * ws.diagonal)
     ax.set_ylim(ws.min[1] - 0.02 * ws.diagonal, ws.max[1] + 0.02 * ws.diagonal)
     ax.set_aspect("equal")
@@ -70,14 +78,53 @@ def plot_result(result, ax=None, color=None, tree: bool = False, label: str | No
 
 
 def compare_figure(scenario, results, path, tree: bool = False, title: str | None = None):
-    """One picture of the scenario with every result's path; saved to `path`."""
+    """One picture of the scenario with every result's path; saved to `path`. The figure
+    has the workspace's shape, the legend sits outside the map, and with one result only
+    that planner's model is drawn and its status is in the title."""
     path = picture_path(path)
-    ax = plot_scenario(scenario)
+    ax = _map_axes(scenario)
+    layers = MODEL_LAYERS.get(results[0].planner, {}) if len(results) == 1 else {}
+    plot_scenario(scenario, ax=ax, **layers)
     for r in results:
         plot_result(r, ax=ax, tree=tree)
-    ax.legend(loc="best", fontsize=8)
-    ax.set_title(title or scenario.name)
+    _finish(ax, title or _title(scenario, results), path)
+    return path
+
+
+def map_figure(grid, scenario, path, results=(), title: str | None = None):
+    """An imported grid (`OccupancyMap`) with its polygons over it, and any paths."""
+    path = picture_path(path)
+    ax = _map_axes(scenario)
+    plot_grid(grid, ax=ax)
+    plot_scenario(scenario, ax=ax, hulls=False, circles=False, inflated=False, labels=False)
+    for patch in ax.patches[1:]:  # the polygons tinted, so the cells show through them
+        if patch.get_fill() and patch.get_facecolor()[0] < 0.9:
+            patch.set_facecolor((0.84, 0.15, 0.16, 0.35))
+            patch.set_edgecolor("tab:red")
+    for r in results:
+        plot_result(r, ax=ax)
+    _finish(ax, title or _title(scenario, results), path)
+    return path
+
+
+def _map_axes(scenario, width: float = 8.0):
+    """Axes on a figure shaped like the workspace (room on the right for the legend)."""
+    aspect = aspect_of(scenario)
+    height = min(max(width * aspect, 2.5), 2.2 * width)
+    return new_figure(figsize=(width + 2.2, height + 0.8)).subplots()
+
+
+def _title(scenario, results) -> str:
+    if len(results) != 1:
+        return scenario.name
+    r = results[0]
+    found = f", length {r.length:.4g}" if r.path else ""
+    return f"{scenario.name}: {r.planner} {r.status.value}{found}"
+
+
+def _finish(ax, title: str, path: str) -> None:
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, borderaxespad=0)
+    ax.set_title(title, fontsize=10)
     fig = ax.figure
     fig.tight_layout()
     fig.savefig(path, dpi=120)
-    return path

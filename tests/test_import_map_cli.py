@@ -1,0 +1,105 @@
+"""`bitangent import-map`: a map_server map to a scenario file; malformed maps exit 2 with a
+message naming the file and the key, never a traceback."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import bitangent
+from bitangent.cli import main
+from bitangent.testing import assert_collision_free, grid_violations
+
+from test_maps import FREE_PX, OCCUPIED_PX, write_map, yard
+
+ARGS = ["--start", "-1.8", "9.8", "--goal", "2.5", "9.6", "--robot-radius", "0.12"]
+
+
+def run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_import_then_plan(tmp_path, capsys):
+    yaml_path = write_map(tmp_path, yard(), 0.1, (-2.0, 7.0, 0.0))
+    out = tmp_path / "s.json"
+    code, printed, err = run(capsys, "import-map", yaml_path, *ARGS, "--out", out, "--json")
+    assert code == 0, err
+    stats = json.loads(printed)
+    assert stats["polygons"] == 3 and stats["out"] == str(out)
+    scenario = bitangent.load(out)
+    assert scenario.robot.radius == 0.12 and len(scenario.obstacles) == 3
+    code, printed, err = run(capsys, "plan", out, "--planner", "visibility", "--json")
+    assert code == 0, err
+    path = json.loads(printed)["path"]
+    assert_collision_free(path, scenario)
+    grid = np.asarray(yard()) != FREE_PX  # occupied and unknown: both blocked by default
+    assert grid_violations(path, grid, 0.1, (-2.0, 7.0, 0.0), radius=0.12) == []
+
+
+def test_unknown_free_frees_the_unknown_patch(tmp_path, capsys):
+    yaml_path = write_map(tmp_path, yard(), 0.1, (-2.0, 7.0, 0.0))
+    out = tmp_path / "s.json"
+    assert run(capsys, "import-map", yaml_path, *ARGS, "--out", out, "--unknown", "free")[0] == 0
+    assert len(bitangent.load(out).obstacles) == 2
+
+
+BAD = [
+    ("image: map.pgm\nresolution: 0.1\n", "'origin' is missing"),
+    ("image: map.pgm\nresolution: -1\norigin: [0, 0, 0]\n", "resolution"),
+    ("image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nmode: fancy\n", "mode"),
+    ("image: map.pgm\nresolution: 0.1\norigin: [0, 0]\nnegate: 2\n", "negate"),
+    ("image: map.pgm\nresolution: 0.1\norigin: [0, 0, x]\n", "origin[2]"),
+    ("image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nfree_thresh: 0.9\n", "free_thresh"),
+    ("image: nowhere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n", "does not exist"),
+    ("image: [map.pgm\n", "not valid YAML"),
+    ("- just\n- a list\n", "expected a mapping"),
+]
+
+
+@pytest.mark.parametrize("text, named", BAD)
+def test_a_bad_map_exits_2_naming_the_key(tmp_path, capsys, text, named):
+    write_map(tmp_path, yard(), 0.1)
+    (tmp_path / "map.yaml").write_text(text)
+    code, out, err = run(capsys, "import-map", tmp_path / "map.yaml", *ARGS,
+                         "--out", tmp_path / "s.json")
+    assert code == 2 and out == ""
+    assert err.startswith("bitangent: error: ") and err.count("\n") == 1, err
+    assert named in err and "map.yaml" in err
+    assert not (tmp_path / "s.json").exists()
+
+
+def import_error(tmp_path, capsys, *extra) -> str:
+    """The one line on stderr of an import of the yard that must exit 2."""
+    code, _, err = run(capsys, "import-map", tmp_path / "map.yaml", *ARGS,
+                       "--out", tmp_path / "s.json", *extra)
+    assert code == 2 and err.count("\n") == 1, err
+    return err
+
+
+def test_an_image_that_is_not_one(tmp_path, capsys):
+    write_map(tmp_path, yard(), 0.1)
+    (tmp_path / "map.pgm").write_text("not an image")
+    assert "cannot read the image" in import_error(tmp_path, capsys)
+
+
+def test_a_huge_map_is_refused_before_decoding(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr("bitangent.maps.images.MAX_CELLS", 1000)
+    write_map(tmp_path, yard(), 0.1)
+    assert "30 x 50 cells exceed the limit of 1000" in import_error(tmp_path, capsys)
+
+
+def test_too_many_vertices_says_simplify(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr("bitangent.maps.occupancy.MAX_VERTICES", 10)
+    write_map(tmp_path, yard(), 0.1)
+    assert "simplify" in import_error(tmp_path, capsys, "--simplify", "0")
+
+
+def test_the_out_path_is_checked_first(tmp_path, capsys):
+    yaml_path = write_map(tmp_path, yard(), 0.1)
+    for out, named in ((tmp_path / "s.yaml", ".json"), (tmp_path / "no" / "s.json", "folder")):
+        code, _, err = run(capsys, "import-map", yaml_path, *ARGS, "--out", out)
+        assert code == 2 and named in err
