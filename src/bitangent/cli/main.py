@@ -220,7 +220,7 @@ def _parser() -> argparse.ArgumentParser:
         """A subcommand on a scenario file, with the planner choice, options and --json."""
         p = command(name, help_text, func, epilog=f"{_options_help()}\n\n{EXIT_HELP}",
                     formatter_class=argparse.RawDescriptionHelpFormatter)
-        p.add_argument("scenario", help="scenario file (.json, .yaml)")
+        p.add_argument("scenario", help="scenario file (.json, .yaml, or a .geojson FeatureCollection)")
         p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
         p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
         p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",

@@ -54,6 +54,15 @@ class PlanResult:
         return path_length(self.path) if self.path else math.inf
 
     @property
+    def geometry(self):
+        """The path as a shapely LineString (an empty one when there is no path)."""
+        from shapely.geometry import LineString
+
+        if len(self.path) == 1:
+            return LineString([self.path[0], self.path[0]])
+        return LineString(self.path)
+
+    @property
     def ok(self) -> bool:
         """A usable path came back (solved, or the best found before a budget ran out)."""
         return bool(self.path)

@@ -1,5 +1,6 @@
 """Reading scenario files: JSON or YAML (a strict safe loader, see `documents`), with a
-size cap."""
+size cap; a GeoJSON FeatureCollection (any of them, .geojson by custom) is mapped onto a
+scenario document first (`geojson`)."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import os
 
 from ..errors import ScenarioError
 from .documents import DocumentError, RepeatedKeyError, parse_json, parse_yaml
+from .geojson import geojson_document, is_geojson
 from .model import Scenario
 
 __all__ = ["load", "loads", "MAX_FILE_BYTES"]
@@ -40,11 +42,20 @@ def loads(text: str, source: str = "<string>") -> Scenario:
     if not isinstance(data, dict):
         raise ScenarioError(f"expected a mapping at the top level, got {type(data).__name__}",
                             source)
+    if is_geojson(data):
+        try:
+            data = geojson_document(data)
+        except ScenarioError as e:
+            raise ScenarioError(e.problem, f"{source}: {e.where}" if e.where else source) \
+                from None
+    elif source.lower().endswith(".geojson"):
+        raise ScenarioError(f"expected a GeoJSON FeatureCollection, got type "
+                            f"{data.get('type')!r}", source)
     return Scenario.from_dict(data, source)  # a refused value is located in `source`
 
 
 def load(path: str | os.PathLike) -> Scenario:
-    """Read a scenario file (.json, .yaml or .yml)."""
+    """Read a scenario file (.json, .yaml or .yml, or a .geojson FeatureCollection)."""
     path = os.fspath(path)
     try:
         size = os.path.getsize(path)

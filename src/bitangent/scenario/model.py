@@ -23,6 +23,7 @@ from dataclasses import dataclass, field, replace
 from ..errors import ScenarioError
 from ..geometry import REL_EPS, extent_tolerance
 from .checks import holes_inside, point, ring, sequence, show, size
+from .geojson import geojson_document, shapely_collection
 from .moving import MovingObstacle
 from .schema import structure_errors
 
@@ -206,6 +207,28 @@ class Scenario:
     def tolerance(self) -> float:
         """The scene tolerance: REL_EPS times the workspace diagonal."""
         return self.workspace.tolerance
+
+    @classmethod
+    def from_shapely(cls, geometries, start, goal, workspace=None, name: str = "scenario",
+                     **robot) -> Scenario:
+        """A robot going from `start` to `goal` among shapely Polygons and MultiPolygons
+        (holes kept), as obstacles.
+        `workspace` is (xmin, ymin, xmax, ymax), by default the bounds of everything, padded
+        (see `scenario.geojson`); `robot` takes Robot's other fields.
+
+        >>> from shapely.geometry import box
+        >>> s = Scenario.from_shapely([box(4, -1, 6, 1)], (0, 0), (10, 0), radius=0.5)
+        >>> len(s.obstacles), s.workspace.max
+        (1, (11.0, 2.0))
+        """
+        return cls.from_geojson(shapely_collection(geometries, workspace, name), start, goal,
+                                **robot)
+
+    @classmethod
+    def from_geojson(cls, data, start=None, goal=None, **robot) -> Scenario:
+        """A parsed GeoJSON FeatureCollection (`scenario.geojson` says how it is read);
+        `start`, `goal` and the robot's fields given here win over the file's."""
+        return cls.from_dict(geojson_document(data, start, goal, **robot))
 
     def with_robot(self, **changes) -> Scenario:
         return replace(self, robot=replace(self.robot, **changes))
