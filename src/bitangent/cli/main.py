@@ -27,6 +27,7 @@ import textwrap
 
 from .. import __version__
 from ..errors import BitangentError, OutputError
+from ..exports import export_path, export_plan, export_run
 from ..motion import POLICIES, POLICY_HELP
 from ..planners import PLANNERS, Planner, Status, get_planner
 from ..run import simulate
@@ -126,9 +127,13 @@ def cmd_plan(args) -> int:
     viz = _viz() if args.plot else None
     if viz:
         viz.picture_path(args.plot, "--plot")
+    if args.export:
+        export_path(args.export)
     planner, _ = _planner(args.planner, args.option)
     scenario = load(args.scenario)
     result = planner.plan(scenario)
+    if args.export:
+        export_plan(scenario, result, args.export)
     _warn(result.info.get("warnings", ()))
     if args.json:
         print(json.dumps(result.to_json()))
@@ -140,6 +145,8 @@ def cmd_plan(args) -> int:
         viz.compare_figure(scenario, [result], args.plot, tree=args.tree)
         if not args.json:
             print(f"picture: {args.plot}")
+    if args.export and not args.json:
+        print(f"export: {args.export}")
     return _exit_code(result)
 
 
@@ -149,6 +156,8 @@ def cmd_simulate(args) -> int:
         viz.animation_path(args.gif, "--gif")
     if args.frames:
         viz.picture_path(args.frames, "--frames")
+    if args.export:
+        export_path(args.export)
     _, options = _planner(args.planner, args.option)
     result = simulate(load(args.scenario), args.planner, args.policy, d_max=args.d_max,
                       max_delay=args.max_delay, people_margin=args.people_margin, **options)
@@ -159,12 +168,16 @@ def cmd_simulate(args) -> int:
     elif viz:
         pictures += [viz.animate(result, args.gif)] if args.gif else []
         pictures += [viz.frames_figure(result, args.frames)] if args.frames else []
+    if args.export:
+        export_run(result, args.export)
     if args.json:
         print(json.dumps(result.to_json()))
     else:
         print(result.summary())
         for picture in pictures:
             print(f"picture: {picture}")
+        if args.export:
+            print(f"export: {args.export}")
     return _exit_code(result.plan, result.ok)
 
 
@@ -220,11 +233,15 @@ def _parser() -> argparse.ArgumentParser:
         """A subcommand on a scenario file, with the planner choice, options and --json."""
         p = command(name, help_text, func, epilog=f"{_options_help()}\n\n{EXIT_HELP}",
                     formatter_class=argparse.RawDescriptionHelpFormatter)
-        p.add_argument("scenario", help="scenario file (.json, .yaml, or a .geojson FeatureCollection)")
+        p.add_argument("scenario",
+                       help="scenario file (.json, .yaml, or a .geojson FeatureCollection)")
         p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
         p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
         p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
                        help="planner option (listed below), e.g. -o shortcut=false")
+        p.add_argument("--export", metavar="FILE",
+                       help="write the result for other tools: .geojson (QGIS), .csv "
+                            "(kind,id,t,x,y), .mcap (Foxglove; the maps extra)")
         return p
 
     p = with_scenario("plan", "plan a path around a scenario's static obstacles", cmd_plan)

@@ -9,6 +9,8 @@ import shutil
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 
 from ..errors import OutputError
+from ..exports import known_format as _known_format
+from ..exports import writable_path as _writable
 
 __all__ = ["picture_path", "animation_path", "PICTURE_FORMATS", "ANIMATION_FORMATS"]
 
@@ -34,24 +36,3 @@ def animation_path(path, flag: str = "path") -> str:
 
 def has_ffmpeg() -> bool:
     return shutil.which("ffmpeg") is not None
-
-
-def _writable(path, flag: str) -> str:
-    path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
-    if os.path.isdir(path):
-        raise OutputError(f"{flag} {path}: is a folder; give a file name")
-    if not os.path.isdir(folder):
-        raise OutputError(f"{flag} {path}: the folder {folder} does not exist")
-    if not os.access(folder, os.W_OK):
-        raise OutputError(f"{flag} {path}: cannot write into the folder {folder}")
-    return path
-
-
-def _known_format(path: str, flag: str, formats: tuple[str, ...], what: str) -> str:
-    ext = os.path.splitext(path)[1].lower().lstrip(".")
-    if ext not in formats:
-        got = f"cannot write .{ext} {what}" if ext else "has no extension"
-        raise OutputError(f"{flag} {path}: {got}; use one of "
-                          f"{', '.join('.' + f for f in formats)}")
-    return ext
