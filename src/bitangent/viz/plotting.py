@@ -15,8 +15,8 @@ from .canvas import aspect_of, axes_or_new, new_figure
 from .grids import plot_grid
 from .outputs import picture_path
 
-__all__ = ["plot_scenario", "plot_result", "compare_figure", "map_figure", "PLANNER_COLORS",
-           "MODEL_LAYERS"]
+__all__ = ["plot_scenario", "plot_result", "compare_figure", "compare_axes", "map_figure",
+           "map_axes", "PLANNER_COLORS", "MODEL_LAYERS"]
 
 PLANNER_COLORS = {"pst": "tab:blue", "vct": "tab:orange", "visibility": "tab:green"}
 # what each planner plans round, as plot_scenario's layers: its own model and nothing else
@@ -82,18 +82,30 @@ def compare_figure(scenario, results, path, tree: bool = False, title: str | Non
     has the workspace's shape, the legend sits outside the map, and with one result only
     that planner's model is drawn and its status is in the title."""
     path = picture_path(path)
+    _save(compare_axes(scenario, results, tree, title), path)
+    return path
+
+
+def compare_axes(scenario, results, tree: bool = False, title: str | None = None):
+    """The axes `compare_figure` draws (not saved)."""
     ax = _map_axes(scenario)
     layers = MODEL_LAYERS.get(results[0].planner, {}) if len(results) == 1 else {}
     plot_scenario(scenario, ax=ax, **layers)
     for r in results:
         plot_result(r, ax=ax, tree=tree)
-    _finish(ax, title or _title(scenario, results), path)
-    return path
+    _finish(ax, title or _title(scenario, results))
+    return ax
 
 
 def map_figure(grid, scenario, path, results=(), title: str | None = None):
-    """An imported grid (`OccupancyMap`) with its polygons over it, and any paths."""
+    """An imported grid (`OccupancyMap`) with its polygons over it, and any paths; saved."""
     path = picture_path(path)
+    _save(map_axes(grid, scenario, results, title), path)
+    return path
+
+
+def map_axes(grid, scenario, results=(), title: str | None = None):
+    """The axes `map_figure` draws (not saved)."""
     ax = _map_axes(scenario)
     plot_grid(grid, ax=ax)
     plot_scenario(scenario, ax=ax, hulls=False, circles=False, inflated=False, labels=False)
@@ -103,8 +115,8 @@ def map_figure(grid, scenario, path, results=(), title: str | None = None):
             patch.set_edgecolor("tab:red")
     for r in results:
         plot_result(r, ax=ax)
-    _finish(ax, title or _title(scenario, results), path)
-    return path
+    _finish(ax, title or _title(scenario, results))
+    return ax
 
 
 def _map_axes(scenario, width: float = 8.0):
@@ -122,9 +134,11 @@ def _title(scenario, results) -> str:
     return f"{scenario.name}: {r.planner} {r.status.value}{found}"
 
 
-def _finish(ax, title: str, path: str) -> None:
+def _finish(ax, title: str) -> None:
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, borderaxespad=0)
     ax.set_title(title, fontsize=10)
-    fig = ax.figure
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    ax.figure.tight_layout()
+
+
+def _save(ax, path: str) -> None:
+    ax.figure.savefig(path, dpi=120)
