@@ -169,6 +169,21 @@ def test_the_exact_planner_goes_through_the_door(tmp_path):
     assert bitangent.plan(s, "pst").status is bitangent.Status.INVALID_START
 
 
+def test_tiles_cover_the_same_cells_and_let_pst_into_the_rooms(tmp_path):
+    whole = load_map(write_map(tmp_path, rooms(), 0.1, (5.0, 5.0, 0.0)))
+    tiled = load_map(tmp_path / "map.yaml", tile=0.5)
+    union = shapely.union_all([Polygon(o.polygon, o.holes) for o in whole.obstacles])
+    pieces = [Polygon(o.polygon, o.holes) for o in tiled.obstacles]
+    assert len(pieces) > 4 * len(whole.obstacles)
+    assert max(max(p.bounds[2] - p.bounds[0], p.bounds[3] - p.bounds[1]) for p in pieces) <= 0.5 + 1e-9
+    assert shapely.union_all(pieces).symmetric_difference(union).area < 1e-9
+    s = tiled.scenario((5.6, 8.4), (10.4, 5.6), radius=0.15)
+    r = bitangent.plan(s, "pst")
+    assert r.ok, r
+    assert_collision_free(r.path, s)
+    assert grid_violations(r.path, tiled.blocked, 0.1, (5.0, 5.0, 0.0), radius=0.15) == []
+
+
 def test_the_grid_check_can_fail():
     blocked = np.zeros((5, 5), bool)
     blocked[2, 2] = True

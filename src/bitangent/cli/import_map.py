@@ -30,6 +30,10 @@ def add_import_map(command, number) -> None:
     p.add_argument("--min-area", type=number(0), default=0.0, metavar="A",
                    help="fill holes and drop obstacles smaller than A square metres "
                         "(default 0: keep everything)")
+    p.add_argument("--tile", type=number(0), default=0.0, metavar="SIZE",
+                   help="cut the obstacles along a grid of SIZE metres, so that PST and VCT "
+                        "(which plan round convex hulls) see walls, not a building that "
+                        "fills its rooms (default 0: off)")
     p.add_argument("--unknown", choices=("occupied", "free"), default="occupied",
                    help="what unknown cells are (default: occupied, obstacles)")
     p.add_argument("--out", required=True, metavar="JSON", help="the scenario file to write")
@@ -45,7 +49,7 @@ def cmd_import_map(args) -> int:
 
         viz.picture_path(args.plot, "--plot")
     grid = load_map(args.map, unknown=args.unknown, simplify=args.simplify,
-                    min_area=args.min_area)
+                    min_area=args.min_area, tile=args.tile)
     scenario = grid.scenario(tuple(args.start), tuple(args.goal), radius=args.robot_radius)
     with open(out, "w", encoding="utf-8") as f:
         json.dump(scenario.to_dict(), f)

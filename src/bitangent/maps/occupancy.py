@@ -29,7 +29,7 @@ from ..errors import ScenarioError
 from ..scenario import MAX_VERTICES, Obstacle, Robot, Scenario, Workspace
 from ..scenario.checks import point, size
 from .cells import MAX_CELLS, OCCUPIED, UNKNOWN, blocked, classify
-from .polygons import BOUND, cell_union, polygons_of, simplified
+from .polygons import BOUND, cell_union, polygons_of, simplified, tiled
 
 __all__ = ["OccupancyMap", "from_occupancy", "MAX_CELLS"]
 
@@ -70,7 +70,7 @@ def from_occupancy(image, resolution: float, origin=(0.0, 0.0, 0.0), *, negate: 
                    occupied_thresh: float = 0.65, free_thresh: float = 0.196,
                    mode: str = "trinary", unknown: str = "occupied",
                    simplify: float | None = None, min_area: float = 0.0,
-                   name: str = "map") -> OccupancyMap:
+                   tile: float = 0.0, name: str = "map") -> OccupancyMap:
     """Polygons holding every blocked cell of an occupancy grid, in world coordinates.
 
     `image` is an array of pixels (H x W grey, or H x W x C colour) or a path to an image
@@ -84,6 +84,9 @@ def from_occupancy(image, resolution: float, origin=(0.0, 0.0, 0.0), *, negate: 
     `min_area` (square metres): holes smaller than it are filled (a safe change), and
     obstacles smaller than it are dropped (specks of sensor noise; the one change that frees
     blocked cells, so it is off by default and the count is in `stats["dropped"]`).
+    `tile` (metres, default 0: off): cut the obstacles along a square grid of that size, so
+    that PST and VCT, which plan round each obstacle's convex hull (or enclosing circle),
+    see walls rather than a building (the pieces cover exactly the same cells).
     """
     t0 = time.perf_counter()
     resolution = size(resolution, "resolution", allow_zero=False)
@@ -96,10 +99,11 @@ def from_occupancy(image, resolution: float, origin=(0.0, 0.0, 0.0), *, negate: 
     exact = cell_union(mask)
     simple, vertex_error = simplified(exact, tol / resolution)
     kept, dropped = _by_area(simple, min_area / resolution ** 2)
+    kept = tiled(kept, size(tile, "tile", allow_zero=True) / resolution)
     world = _in_world(kept, resolution, origin)
     workspace, outside = _workspace(cells.shape, resolution, origin)
     if unknown == "occupied" and outside is not None:
-        world = polygons_of(shapely.union_all(world + [outside]))
+        world = world + [outside] if tile else polygons_of(shapely.union_all(world + [outside]))
     obstacles = _obstacles(world)
     stats = {"cells": int(cells.size), "occupied": int((cells == OCCUPIED).sum()),
              "unknown": int((cells == UNKNOWN).sum()), "exact_polygons": len(exact),
@@ -190,4 +194,5 @@ def _obstacles(polygons: list[Polygon]) -> list[Obstacle]:
 
 
 def _vertices(polygons: list[Polygon]) -> int:
-    return int(sum(shapely.get_num_coordinates(p) for p in polygons))
+    """Vertices as an Obstacle counts them: a ring's closing repeat not counted."""
+    return int(sum(shapely.get_num_coordinates(p) - 1 - len(p.interiors) for p in polygons))

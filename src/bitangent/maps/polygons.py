@@ -35,7 +35,7 @@ from shapely.geometry import MultiPolygon, Polygon
 from ..errors import ScenarioError
 
 __all__ = ["cell_union", "simplified", "polygons_of", "row_runs", "GROW", "SIMPLIFY",
-           "MAX_RUNS", "BOUND"]
+           "MAX_RUNS", "BOUND", "tiled"]
 
 GROW, SIMPLIFY = 0.4, 0.38  # SIMPLIFY < GROW keeps the cells in
 BOUND = GROW * 2 ** 0.5 + SIMPLIFY  # a mitre corner is GROW x sqrt(2) out: 0.946
@@ -94,3 +94,22 @@ def simplified(exact: list[Polygon], tol: float) -> tuple[list[Polygon], float]:
         vertex_error = max(vertex_error, float(shapely.distance(vertices, cells).max()))
         out.append(simple)
     return polygons_of(shapely.union_all(out)), vertex_error
+
+
+def tiled(polygons: list[Polygon], size: float) -> list[Polygon]:
+    """The polygons cut along a square grid of `size` (cell units) into pieces, which cover
+    exactly what the polygons did. The hull-based planners (PST, VCT) plan round each piece's
+    hull, so walls cut into pieces stay walls, where a wall round a room would fill it."""
+    if size <= 0 or not polygons:
+        return polygons
+    x0, y0, x1, y1 = shapely.total_bounds(polygons)
+    xs = np.arange(np.floor(x0 / size) * size, x1, size)
+    ys = np.arange(np.floor(y0 / size) * size, y1, size)
+    gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
+    tiles = shapely.box(gx, gy, gx + size, gy + size)
+    tree = shapely.STRtree(tiles)
+    pieces = []
+    for polygon in polygons:
+        for tile in tiles[tree.query(polygon, predicate="intersects")]:
+            pieces += polygons_of(shapely.intersection(polygon, tile))
+    return [p for p in pieces if p.area > 0]

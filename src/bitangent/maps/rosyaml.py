@@ -69,7 +69,7 @@ def read_map_yaml(path) -> dict:
 
 
 def load_map(path, *, unknown: str = "occupied", simplify: float | None = None,
-             min_area: float = 0.0) -> OccupancyMap:
+             min_area: float = 0.0, tile: float = 0.0) -> OccupancyMap:
     """A map_server map (its YAML file) imported as polygons; see `from_occupancy`."""
     path = os.fspath(path)
     settings = read_map_yaml(path)
@@ -78,6 +78,7 @@ def load_map(path, *, unknown: str = "occupied", simplify: float | None = None,
         if not os.path.isfile(settings["image"]):
             raise ScenarioError(f"the image file {settings['image']} does not exist", "image")
         return from_occupancy(settings.pop("image"), unknown=unknown, simplify=simplify,
-                              min_area=min_area, name=name, **settings)
+                              min_area=min_area, tile=tile, name=name,
+                              **settings)
     except ScenarioError as e:
         raise ScenarioError(e.problem, f"{path}: {e.where}" if e.where else path) from None

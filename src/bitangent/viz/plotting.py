@@ -16,7 +16,7 @@ from .grids import plot_grid
 from .outputs import picture_path
 
 __all__ = ["plot_scenario", "plot_result", "compare_figure", "compare_axes", "map_figure",
-           "map_axes", "PLANNER_COLORS", "MODEL_LAYERS"]
+           "map_axes", "tint_obstacles", "PLANNER_COLORS", "MODEL_LAYERS"]
 
 PLANNER_COLORS = {"pst": "tab:blue", "vct": "tab:orange", "visibility": "tab:green"}
 # what each planner plans round, as plot_scenario's layers: its own model and nothing else
@@ -109,14 +109,19 @@ def map_axes(grid, scenario, results=(), title: str | None = None):
     ax = _map_axes(scenario)
     plot_grid(grid, ax=ax)
     plot_scenario(scenario, ax=ax, hulls=False, circles=False, inflated=False, labels=False)
-    for patch in ax.patches[1:]:  # the polygons tinted, so the cells show through them
-        if patch.get_fill() and patch.get_facecolor()[0] < 0.9:
-            patch.set_facecolor((0.84, 0.15, 0.16, 0.35))
-            patch.set_edgecolor("tab:red")
+    tint_obstacles(ax)
     for r in results:
         plot_result(r, ax=ax)
     _finish(ax, title or _title(scenario, results))
     return ax
+
+
+def tint_obstacles(ax) -> None:
+    """The filled obstacle polygons made see-through red, so a grid under them shows."""
+    for patch in ax.patches[1:]:  # the first is the workspace's box; holes are white
+        if patch.get_fill() and patch.get_facecolor()[0] < 0.9:
+            patch.set_facecolor((0.84, 0.15, 0.16, 0.35))
+            patch.set_edgecolor("tab:red")
 
 
 def _map_axes(scenario, width: float = 8.0):
