@@ -8,6 +8,7 @@ import json
 import math
 
 import jsonschema
+import jsonschema.validators
 import pytest
 from mcap.reader import make_reader
 
@@ -28,10 +29,14 @@ def cli_json(capsys, *argv) -> dict:
 def read_mcap(path) -> dict:
     """topic -> [(log_time, schema name, message)], each message checked by its schema."""
     out: dict = {}
+    validators: dict = {}  # one per schema: compiling it per message is slow
     with open(path, "rb") as f:
         for schema, channel, message in make_reader(f).iter_messages():
             body = json.loads(message.data)
-            jsonschema.validate(body, json.loads(schema.data))
+            if schema.name not in validators:
+                document = json.loads(schema.data)
+                validators[schema.name] = jsonschema.validators.validator_for(document)(document)
+            validators[schema.name].validate(body)
             assert channel.message_encoding == "json" and schema.encoding == "jsonschema"
             out.setdefault(channel.topic, []).append((message.log_time, schema.name, body))
     return out
