@@ -27,12 +27,14 @@ import textwrap
 
 from .. import __version__
 from ..errors import BitangentError, OutputError
+from ..exports import export_path, export_plan, export_run
 from ..planners import PLANNERS, Planner, Status, get_planner
 from ..online import PREDICTORS
 from ..run import (PAPER_LITERAL_POLICY, POLICIES, POLICY_HELP, REPLAN, literal_options,
                    simulate)
 from ..scenario import load
 from .crowds import add_crowd_commands
+from .import_map import add_import_map
 from .view import cmd_serve, cmd_view
 
 __all__ = ["main"]
@@ -131,9 +133,13 @@ def cmd_plan(args) -> int:
     viz = _viz() if args.plot else None
     if viz:
         viz.picture_path(args.plot, "--plot")
+    if args.export:
+        export_path(args.export)
     planner, _ = _planner(args.planner, args.option, args.paper_literal)
     scenario = load(args.scenario)
     result = planner.plan(scenario)
+    if args.export:
+        export_plan(scenario, result, args.export)
     _warn(result.info.get("warnings", ()))
     if args.json:
         print(json.dumps(result.to_json()))
@@ -145,6 +151,8 @@ def cmd_plan(args) -> int:
         viz.compare_figure(scenario, [result], args.plot, tree=args.tree)
         if not args.json:
             print(f"picture: {args.plot}")
+    if args.export and not args.json:
+        print(f"export: {args.export}")
     return _exit_code(result)
 
 
@@ -154,6 +162,8 @@ def cmd_simulate(args) -> int:
         viz.animation_path(args.gif, "--gif")
     if args.frames:
         viz.picture_path(args.frames, "--frames")
+    if args.export:
+        export_path(args.export)
     _, options = _planner(args.planner, args.option, args.paper_literal)
     if args.online and args.policy not in (None, REPLAN):
         raise BitangentError(f"--online replans every step: it is --policy {REPLAN}, not "
@@ -172,12 +182,16 @@ def cmd_simulate(args) -> int:
     elif viz:
         pictures += [viz.animate(result, args.gif)] if args.gif else []
         pictures += [viz.frames_figure(result, args.frames)] if args.frames else []
+    if args.export:
+        export_run(result, args.export)
     if args.json:
         print(json.dumps(result.to_json()))
     else:
         print(result.summary())
         for picture in pictures:
             print(f"picture: {picture}")
+        if args.export:
+            print(f"export: {args.export}")
     return _exit_code(result.plan, result.ok)
 
 
@@ -235,12 +249,16 @@ def _parser() -> argparse.ArgumentParser:
         """A subcommand on a scenario file, with the planner choice, options and --json."""
         p = command(name, help_text, func, epilog=f"{_options_help()}\n\n{EXIT_HELP}",
                     formatter_class=argparse.RawDescriptionHelpFormatter)
-        p.add_argument("scenario", help="scenario file (.json, .yaml)")
+        p.add_argument("scenario",
+                       help="scenario file (.json, .yaml, or a .geojson FeatureCollection)")
         p.add_argument("--planner", choices=sorted(PLANNERS), default="pst")
         p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
         p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
                        help="planner option (listed below), e.g. -o shortcut=false")
         _literal_flag(p)
+        p.add_argument("--export", metavar="FILE",
+                       help="write the result for other tools: .geojson (QGIS), .csv "
+                            "(kind,id,t,x,y), .mcap (Foxglove; the maps extra)")
         return p
 
     p = with_scenario("plan", "plan a path around a scenario's static obstacles", cmd_plan)
@@ -268,6 +286,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--gif", metavar="GIF", help="write an animation of the run (.gif; .mp4 "
                                                 "with ffmpeg on PATH)")
     s.add_argument("--frames", metavar="PNG", help="write a panel of six instants of the run")
+
+    add_import_map(command, _number)
 
     d = command("demo", "plan a built-in scenario with every planner and draw it", cmd_demo)
     d.add_argument("--out", default="bitangent_demo",
