@@ -7,11 +7,14 @@ import http.client
 import json
 import math
 
+import numpy as np
 import pytest
 
 from bitangent import get_planner
+from bitangent.online import PREDICTORS, predict_people, sightings_of
 from bitangent.scenario import load
 from bitangent.testing import assert_collision_free, benchmark_scene, polyline_length
+from bitangent.viewer.replay import LOOK_AHEADS
 from bitangent.viewer.standalone import precomputed
 from viewer_helpers import CRATE, CROSSING, cli, request, running_server
 
@@ -121,6 +124,27 @@ def test_simulate_replays_the_run_with_its_closest_approach(server):
     person = next(p for p in run["people"] if p["id"] == run["clearance"]["mover"])
     gap = math.dist(robot[k], person["xy"][k]) - run["robot"]["radius"] - person["radius"]
     assert gap == pytest.approx(run["clearance"]["gap"], abs=1e-6)
+
+
+def test_an_online_replay_brings_the_predictions_of_every_step(server):
+    scenario = load(CROSSING)
+    status, run = request(server, "/api/simulate", {"scenario": scenario.to_dict(),
+                                                    "policy": "replan"})
+    assert status == 200 and run["status"] == "arrived" and run["policy"] == "replan"
+    steps, dt = run["predictions"], run["dt"]
+    assert len(steps) == math.ceil(run["arrival_time"] / dt - 1e-9)  # one per control step
+    sightings = sightings_of(scenario, run["arrival_time"] + dt)
+    margin = scenario.robot.people_margin
+    for k in (0, 1, len(steps) // 2, len(steps) - 1):  # what the robot saw at k * dt
+        then = predict_people(sightings, k * dt, PREDICTORS["smooth"], margin)
+        t = k * dt + LOOK_AHEADS
+        assert [p["id"] for p in steps[k]] == list(then.ids)
+        for person, centres, radii in zip(steps[k], then.centres(t[None]), then.radii(t[None])):
+            discs = np.array(person["discs"])
+            assert discs[:, :2] == pytest.approx(centres, abs=1e-4)
+            assert discs[:, 2] == pytest.approx(radii, abs=1e-4)
+            assert np.all(np.diff(discs[:, 2]) > 0)  # growing with look-ahead
+    assert all(p["predicted"] == [] for p in run["people"])
 
 
 @pytest.mark.parametrize("headers, status", [

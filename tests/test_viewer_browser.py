@@ -215,6 +215,31 @@ def test_a_replay_plays_to_the_end_and_finds_the_closest_approach(page, shots):
     page.screenshot(path=shots / "6-closest-approach.png")
 
 
+def test_an_online_replay_shows_the_predictions_of_each_step(page, server, shots):
+    page.set_input_files("#file", str(CROSSING))
+    idle(page)
+    page.select_option("#policy", "replan")
+    with page.expect_response("**/api/simulate") as reply:
+        page.click("#simulate")
+    run = reply.value.json()
+    idle(page)
+    times, dt = run["times"], run["dt"]
+    seen = []
+    for frame in (0, len(times) - 1, len(times) // 2):
+        page.evaluate("(k) => { const s = document.getElementById('slider'); s.value = k; "
+                      "s.dispatchEvent(new Event('input')); }", frame)
+        step = min(math.floor(times[frame] / dt + 1e-9), len(run["predictions"]) - 1)
+        assert int(page.get_attribute("g.seen", "data-step")) == step
+        discs = page.locator("circle.seen-disc")
+        drawn = [[float(discs.nth(k).get_attribute(a)) for a in ("cx", "cy", "r")]
+                 for k in range(discs.count())]
+        assert drawn == [d for person in run["predictions"][step] for d in person["discs"]]
+        assert f"predictions made at {step * dt:.2f} s" in page.inner_text("#clock")
+        seen.append(drawn)
+    assert seen[0] != seen[1] != seen[2] != seen[0]
+    page.screenshot(path=shots / "6b-online-predictions.png")  # the middle of the run
+
+
 def test_a_broken_file_shows_the_cli_message(page, tmp_path, shots, capsys):
     broken = tmp_path / "broken.yaml"
     broken.write_text("workspace: {min: [0, 0], max: [10, 10]}\nrobot: {start: [1, 1], "

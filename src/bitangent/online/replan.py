@@ -37,12 +37,14 @@ _SIDESTEPS = 8  # directions of the one-step evasion
 @dataclass
 class OnlineRun:
     """The executed motion: knot times (s) and positions, whether it arrived, planning
-    milliseconds per step, and how each step was decided."""
+    milliseconds per step, how each step was decided, and (when asked) the people as they
+    were predicted at each step (`Predicted`, one per step)."""
     times: list = field(default_factory=list)
     xy: list = field(default_factory=list)
     arrived: bool = False
     planning_ms: list = field(default_factory=list)
     decisions: dict = field(default_factory=dict)
+    predictions: list | None = None
 
 
 @dataclass
@@ -64,15 +66,18 @@ class _Plan:
 
 
 def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float = HORIZON,
-               people_margin: float | None = None, max_time: float | None = None) -> OnlineRun:
+               people_margin: float | None = None, max_time: float | None = None,
+               record_predictions: bool = False) -> OnlineRun:
     """Drive the scenario's robot from start to goal by replanning every step; `prepared` is
-    the exact planner's map of its static obstacles (`VisibilityPlanner().prepare`)."""
+    the exact planner's map of its static obstacles (`VisibilityPlanner().prepare`).
+    `record_predictions` keeps what the robot predicted at each step (`run.predictions`)."""
     robot = scenario.robot
     dt, speed, radius = robot.dt, robot.max_speed, robot.radius
     margin = robot.people_margin if people_margin is None else people_margin
     goal = np.asarray(robot.goal, float)
     first = prepared.query(robot.start, robot.goal)
-    run = OnlineRun([0.0], [np.asarray(robot.start, float)])
+    run = OnlineRun([0.0], [np.asarray(robot.start, float)],
+                    predictions=[] if record_predictions else None)
     if not first.path:
         return run
     max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
@@ -84,6 +89,8 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
         clock = time.perf_counter()
         plan, how = choose(sightings, now, here, plan)
         run.planning_ms.append((time.perf_counter() - clock) * 1e3)
+        if run.predictions is not None:
+            run.predictions.append(choose.people)
         run.decisions[how] = run.decisions.get(how, 0) + 1
         arrive = (plan.leave + arc_lengths(plan.path)[-1] / speed if plan and plan.to_goal
                   else math.inf)
@@ -103,10 +110,11 @@ class _Chooser:
         self.prepared, self.goal, self.speed, self.radius = prepared, goal, speed, radius
         self.dt, self.horizon, self.predictor, self.margin = dt, horizon, predictor, margin
         self.delays = np.arange(0, int(round(horizon / dt)) + 1)
+        self.people = None  # the last call's predictions
 
     def __call__(self, sightings, now, here, plan):
         """(the plan to follow from now, or None to stand still; how it was chosen)."""
-        people = predict_people(sightings, now, self.predictor, self.margin)
+        people = self.people = predict_people(sightings, now, self.predictor, self.margin)
         if plan is not None and plan.to_goal:
             path = plan.rest(now, self.speed)
             wait = max(0, math.ceil((plan.leave - now) / self.dt - 1e-9))

@@ -21,16 +21,18 @@ REPLAN = "replan"
 
 
 def drive_online(scenario: Scenario, predictor: str = "smooth", *,
-                 people_margin: float | None = None, horizon: float | None = None) -> dict:
+                 people_margin: float | None = None, horizon: float | None = None,
+                 record_predictions: bool = False) -> dict:
     """Drive the robot by replanning every step (the exact planner's paths, the people
     predicted by `predictor`), and verify the driven motion against the true people: the
-    fields of a `SimulationResult`."""
+    fields of a `SimulationResult` (with `predictions`, per step, when asked)."""
     if predictor not in PREDICTORS:
         raise MotionError(f"unknown predictor {predictor!r}; choose one of "
                           f"{', '.join(PREDICTORS)}")
     prepared = get_planner("visibility").prepare(scenario)
     options = {} if horizon is None else {"horizon": horizon}
-    run = run_online(scenario, prepared, predictor, people_margin=people_margin, **options)
+    run = run_online(scenario, prepared, predictor, people_margin=people_margin,
+                     record_predictions=record_predictions, **options)
     movers = movers_of(scenario)
     if len(run.times) < 2:
         plan = prepared.query(scenario.robot.start, scenario.robot.goal)
@@ -44,7 +46,8 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
     schedule = verified("arrived" if run.arrived else "not_arrived", REPLAN,
                         traj.arrival - free_steps, traj, movers, robot.radius)
     return {"status": schedule.status, "plan": plan, "schedule": schedule, "movers": movers,
-            "static": static_clearance(scenario, driven), "planning_ms": tuple(run.planning_ms)}
+            "static": static_clearance(scenario, driven), "planning_ms": tuple(run.planning_ms),
+            "predictions": tuple(run.predictions or ())}
 
 
 def _polyline(xy: np.ndarray) -> np.ndarray:

@@ -64,6 +64,7 @@ class SimulationResult:
     scenario: Scenario = field(repr=False)
     static: StaticClearance | None = None
     planning_ms: tuple[float, ...] = ()  # per control step, online runs only
+    predictions: tuple = ()  # per control step, online runs asked to record them
 
     @property
     def crowd(self) -> dict | None:
@@ -234,12 +235,14 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
 
 
 def execute_online(scenario: Scenario, predictor: str = "smooth", *,
-                   people_margin: float | None = None,
-                   horizon: float | None = None) -> SimulationResult:
+                   people_margin: float | None = None, horizon: float | None = None,
+                   record_predictions: bool = False) -> SimulationResult:
     """Drive online (policy `replan`): the exact planner replans the path and its timing
     every step among the people as `predictor` predicts them from their past; the run is
-    verified against the true people."""
-    fields = drive_online(scenario, predictor, people_margin=people_margin, horizon=horizon)
+    verified against the true people. `record_predictions` keeps, in `predictions`, the
+    people as predicted at each step (`online.Predicted`), for a replay."""
+    fields = drive_online(scenario, predictor, people_margin=people_margin, horizon=horizon,
+                          record_predictions=record_predictions)
     return SimulationResult(planner="visibility", policy=REPLAN, scenario=scenario, **fields)
 
 

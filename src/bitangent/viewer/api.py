@@ -16,9 +16,8 @@ from collections import OrderedDict
 
 from ..errors import BitangentError
 from ..planners import PLANNERS, PlanResult, PreparedMap, get_planner
-from ..run import simulate
+from ..run import POLICIES, execute_online, simulate
 from ..scenario import Scenario, loads
-from ..motion import POLICIES
 from .replay import replay
 from .shapes import scene_shapes
 
@@ -122,13 +121,16 @@ def plan(body: dict, cache: Prepared) -> dict:
 
 
 def simulate_run(body: dict) -> dict:
-    """{scenario, planner?, policy?} -> the run as frames (see `replay`)."""
+    """{scenario, planner?, policy?} -> the run as frames (see `replay`); policy `replan`
+    drives online (the exact planner) and brings the predictions of every step."""
     scenario = _scenario(body)
     planner = _planners({"planners": [_field(body, "planner", str, "pst")]})[0]
     policy = _field(body, "policy", str, "delay")
     if policy not in POLICIES:
         raise BitangentError(f"request field 'policy': unknown {policy!r}; choose from "
                              f"{', '.join(POLICIES)}")
+    if policy == "replan":
+        return replay(execute_online(scenario, record_predictions=True))
     return replay(simulate(scenario, planner, policy))
 
 

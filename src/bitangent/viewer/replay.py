@@ -2,16 +2,20 @@
 
 Frames fall on every robot step and on the moment of minimum clearance, so the slider can
 stop exactly there. Each person comes with its predicted motion over the run (what the
-timing policy planned against).
+timing policy planned against); an online run instead brings, for every step, the people as
+the robot predicted them then: discs growing with look-ahead, sampled over its horizon.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..online import HORIZON
 from ..run import SimulationResult, predicted_motion
 
-__all__ = ["replay"]
+__all__ = ["replay", "LOOK_AHEADS"]
+
+LOOK_AHEADS = np.linspace(0.0, HORIZON, 7)  # seconds ahead at which a prediction is drawn
 
 
 def _frame_times(result: SimulationResult) -> np.ndarray:
@@ -30,6 +34,14 @@ def _person(mover, steps: np.ndarray, arrival_steps: float, dt: float) -> dict:
             "predicted": [] if motion is None else motion.tolist()}
 
 
+def _seen(predicted, now: float) -> list[dict]:
+    """One step's predictions: each person's discs [x, y, r] at now + LOOK_AHEADS."""
+    t = now + LOOK_AHEADS[None]
+    centres, radii = predicted.centres(t), predicted.radii(t)
+    return [{"id": pid, "discs": np.round(np.column_stack([c, r]), 4).tolist()}
+            for pid, c, r in zip(predicted.ids, centres, radii)]
+
+
 def replay(result: SimulationResult) -> dict:
     """{status, summary, ...}; with a run also {times, robot, people, clearance}."""
     out = {"status": result.status, "planner": result.planner, "policy": result.policy,
@@ -43,6 +55,7 @@ def replay(result: SimulationResult) -> dict:
         "times": times.tolist(),
         "robot": {"radius": result.scenario.robot.radius,
                   "xy": trajectory.position(steps).tolist()},
+        "dt": dt,
         "people": [_person(m, steps, trajectory.arrival, dt) for m in result.movers],
         "clearance": {"gap": result.people_clearance, "time": result.clearance_time,
                       "mover": result.clearance_mover,
@@ -51,4 +64,8 @@ def replay(result: SimulationResult) -> dict:
         "collided": result.collided, "arrival_time": result.arrival_time,
         "delay_time": result.delay_time,
     }
+    if result.predictions:  # step k's predictions, made at k * dt
+        out["predictions"] = [_seen(p, k * dt) for k, p in enumerate(result.predictions)]
+        for person in out["people"]:
+            person["predicted"] = []  # an online run has no one prediction over the run
     return out

@@ -1,5 +1,6 @@
 // The replay of a run: people with their predicted motion, the robot and its trail, a time
-// slider, play and pause, and the moment of minimum clearance marked.
+// slider, play and pause, and the moment of minimum clearance marked. An online run shows,
+// at each step, the people as the robot predicted them then (discs growing with look-ahead).
 "use strict";
 (function (BT) {
   const $ = (id) => document.getElementById(id);
@@ -7,12 +8,27 @@
 
   function fmt(x, digits) { return x == null ? "—" : Number(x).toFixed(digits); }
 
+  // the step whose predictions hold at time t: the last one made at or before t
+  function stepAt(t) { return Math.min(Math.floor(t / run.dt + 1e-9), run.predictions.length - 1); }
+
+  function drawPredictions(g, step) {
+    const seen = BT.el("g", { class: "seen", "data-step": step }, g);
+    for (const person of run.predictions[step]) {
+      const n = person.discs.length;
+      person.discs.forEach(([x, y, r], k) => BT.el("circle", {
+        cx: x, cy: y, r, class: "seen-disc", "data-id": person.id, "data-ahead": k,
+        "fill-opacity": (0.22 * (n - k)) / n }, seen));
+    }
+  }
+
   function show(k) {
     frame = Math.max(0, Math.min(k, run.times.length - 1));
     clock = run.times[frame];
     $("slider").value = frame;
     const g = BT.clear("replay");
     const closest = run.clearance.frame;
+    const step = run.predictions ? stepAt(clock) : null;
+    if (step != null) drawPredictions(g, step);
     run.people.forEach((p) => {
       if (p.predicted.length > 1)
         BT.el("polyline", { points: BT.pointsText(p.predicted), class: "predicted" }, g);
@@ -32,6 +48,7 @@
                       class: "robot" }, g);
     const atClosest = frame === closest;
     $("clock").textContent = `t = ${fmt(clock, 2)} s of ${fmt(run.arrival_time, 2)} s` +
+      (step != null ? ` — predictions made at ${fmt(step * run.dt, 2)} s` : "") +
       (atClosest ? ` — closest approach: ${fmt(run.clearance.gap, 3)} to ${run.clearance.mover}` : "");
     document.body.dataset.replay = frame === run.times.length - 1 ? "end" : (playing ? "playing" : "paused");
   }

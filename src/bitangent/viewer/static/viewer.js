@@ -247,7 +247,8 @@
     if (S.precomputed) return BT.replay.load(S.precomputed.run);
     const planner = $("planner").value === "all" ? "pst" : $("planner").value;
     return busyWith(async () => {
-      BT.replay.load(await api("/api/simulate", { scenario: document_(), planner }));
+      BT.replay.load(await api("/api/simulate", { scenario: document_(), planner,
+                                                   policy: $("policy").value }));
       showError("");
     });
   }
@@ -297,9 +298,11 @@
       $("planner").value = "all";
       $("mode").textContent = "precomputed: the plans for the file's own start and goal; " +
                               "`bitangent serve` to drag and edit";
-      for (const id of ["add-obstacle", "delete-obstacle", "budget", "file"]) $(id).disabled = true;
+      for (const id of ["add-obstacle", "delete-obstacle", "budget", "file", "policy"])
+        $(id).disabled = true;
       showPrecomputed();
       BT.replay.load(S.precomputed.run);
+      if (S.precomputed.run.policy) $("policy").value = S.precomputed.run.policy;
       return setState();
     }
     $("mode").textContent = "live";
