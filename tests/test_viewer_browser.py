@@ -15,9 +15,10 @@ import os
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from bitangent.scenario import load
+from bitangent.scenario import Scenario, load
 from bitangent.testing import assert_collision_free, benchmark_scene, polyline_length
 from viewer_helpers import CRATE, CROSSING, SHOTS_KEY, cli, request, running_server
 
@@ -179,6 +180,55 @@ def test_an_added_obstacle_changes_the_path_and_saves_as_the_cli_reads(page, tmp
     idle(page)
     assert page.locator(".obstacle").count() == 3
     assert drawn_path(page) == old_path
+
+
+def edited(page, action) -> dict:
+    """The scenario the page last sent to be checked, after `action` (an edit)."""
+    sent = []
+
+    def scene(req):
+        if req.url.endswith("/api/scene"):
+            sent.append(req.post_data_json["scenario"])
+
+    page.on("request", scene)
+    action()
+    idle(page)
+    page.remove_listener("request", scene)
+    return sent[-1]
+
+
+def test_a_drawn_polygon_its_corners_and_a_crossing_one(page, tmp_path, shots, capsys):
+    old_path = drawn_path(page)
+    m = [(a + b) / 2 for a, b in zip(old_path[0], old_path[1])]
+    corners = [(m[0] + dx, m[1] + dy) for dx, dy in ((-3, -3), (3, -3), (3, 3), (-3, 3))]
+
+    def draw():
+        page.click("#draw-polygon")
+        for corner in corners + corners[:1]:  # the first corner again closes it
+            page.mouse.click(*to_screen(page, corner))
+
+    doc = edited(page, draw)
+    assert np.array(doc["obstacles"][-1]["polygon"]) == pytest.approx(np.array(corners), abs=0.3)
+    path = drawn_path(page)
+    assert path != old_path
+    assert_collision_free(path, Scenario.from_dict(doc).with_robot(start=tuple(path[0])))
+    moved = (m[0] + 5, m[1] + 5)
+    doc = edited(page, lambda: drag(page, '.vertex[data-vertex="2"]', to_screen(page, moved)))
+    assert doc["obstacles"][-1]["polygon"][2] == pytest.approx(moved, abs=0.3)
+    assert doc["obstacles"][-1]["polygon"][0] == pytest.approx(corners[0], abs=0.3)
+    assert drawn_path(page) != path
+    crossing = (m[0] + 6, m[1])  # corner 3 beyond the edge 1-2: the edges cross
+    doc = edited(page, lambda: drag(page, '.vertex[data-vertex="3"]', to_screen(page, crossing)))
+    bad = tmp_path / "crossing.json"
+    bad.write_text(json.dumps(doc))
+    code, _, err = cli("plan", bad, capsys=capsys)
+    assert code == 2 and "cross" in err
+    assert page.inner_text("#error").strip() == err.strip().replace(str(bad), "scenario")
+    page.screenshot(path=shots / "3b-crossing-polygon.png")
+    page.focus(".obstacle.selected")
+    page.keyboard.press("Delete")
+    idle(page)
+    assert page.inner_text("#error") == "" and drawn_path(page) == old_path
 
 
 def test_all_three_planners_side_by_side_with_their_models(page, shots):

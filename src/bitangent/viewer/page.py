@@ -8,7 +8,7 @@ from importlib.resources import files
 
 __all__ = ["asset", "index_page", "standalone_page"]
 
-_SCRIPTS = ("draw.js", "replay.js", "viewer.js")  # in this order: each uses the one before
+_SCRIPTS = ("draw.js", "replay.js", "sketch.js", "viewer.js")  # in this order: each uses the one before
 _ASSETS = {**{name: "text/javascript; charset=utf-8" for name in _SCRIPTS},
            "viewer.css": "text/css; charset=utf-8"}
 

@@ -32,7 +32,7 @@ window.BT = window.BT || {};
   // The layers, bottom to top, made once so that redrawing one keeps the order.
   BT.makeLayers = function () {
     for (const name of ["border", "exact", "pst", "vct", "obstacles", "tree", "paths",
-                        "replay", "handles"]) BT.layer(name);
+                        "replay", "handles", "sketch"]) BT.layer(name);
   };
 
   // Fit the view to the workspace; `scale` is one percent of its diagonal.
@@ -69,6 +69,21 @@ window.BT = window.BT || {};
                                    "aria-label": `obstacle ${o.id}; arrow keys move it, Delete removes it` }, g);
       if (i === selected) node.classList.add("selected");
     });
+    if (selected != null && obstacles[selected]) {  // the selected one's corners, to drag
+      const r = BT.scale * 0.7;
+      obstacles[selected].polygon.forEach(([x, y], k) => BT.el("circle", {
+        cx: x, cy: y, r, class: "vertex", tabindex: 0, role: "button", "data-vertex": k,
+        "aria-label": `corner ${k + 1}; arrow keys move it, Delete removes it` }, g));
+    }
+  };
+
+  // The polygon being drawn: its corners so far, the first one larger (click it to close).
+  BT.drawSketch = function (points) {
+    const g = BT.clear("sketch");
+    if (!points) return;
+    if (points.length > 1) BT.el("polyline", { points: BT.pointsText(points), class: "sketch" }, g);
+    points.forEach(([x, y], k) => BT.el("circle", { cx: x, cy: y, r: BT.scale * (k ? 0.5 : 1.0),
+                                                   class: "sketch-corner" + (k ? "" : " first") }, g));
   };
 
   function drawTree(g, name, tree) {

@@ -110,6 +110,7 @@
       showResults(reply.results);
       showError("");
     } catch (e) {
+      Q.planDirty = false;  // an invalid scene: its message stays until the next edit
       showError(e.message);
     } finally {
       Q.inFlight = false;
@@ -119,6 +120,7 @@
 
   // -- a scene ---------------------------------------------------------------------------
   function setScene(scene) {
+    BT.sketch.cancel();
     S.scenario = scene.scenario; S.shapes = scene.shapes; S.selected = null;
     S.start = S.scenario.robot.start.slice(); S.goal = S.scenario.robot.goal.slice();
     $("scene-name").textContent = S.scenario.name;
@@ -147,17 +149,29 @@
     if (target === "start" || target === "goal") {
       S[target] = [S[target][0] + dx, S[target][1] + dy];
       drawHandles(); ask("plan");
-    } else {
-      translate(S.scenario.obstacles[target], dx, dy);
-      BT.drawObstacles(S.scenario.obstacles, S.selected); ask("scene");
+      return;
     }
+    if (typeof target === "number") translate(S.scenario.obstacles[target], dx, dy);
+    else {  // one corner of the selected obstacle
+      const ring = S.scenario.obstacles[S.selected].polygon, [x, y] = ring[target.vertex];
+      ring[target.vertex] = [x + dx, y + dy];
+    }
+    BT.drawObstacles(S.scenario.obstacles, S.selected); ask("scene");
+  }
+
+  // what an event is about: "start", "goal", an obstacle's index, {vertex}, or null
+  function targetOf(t) {
+    if (t.id === "start" || t.id === "goal") return t.id;
+    if (!t.classList) return null;
+    if (t.classList.contains("obstacle")) return Number(t.dataset.index);
+    if (t.classList.contains("vertex")) return { vertex: Number(t.dataset.vertex) };
+    return null;
   }
 
   function onPointerDown(event) {
     if (S.precomputed) return;
-    const t = event.target;
-    const target = t.id === "start" || t.id === "goal" ? t.id
-      : t.classList.contains("obstacle") ? Number(t.dataset.index) : null;
+    if (BT.sketch.active()) { BT.sketch.click(toWorld(event)); event.preventDefault(); return; }
+    const target = targetOf(event.target);
     if (target === null) { if (S.selected != null) { S.selected = null; drawScene(); } return; }
     if (typeof target === "number" && S.selected !== target) { S.selected = target; drawScene(); }
     drag = { target, at: toWorld(event) };
@@ -177,9 +191,7 @@
 
   function onKey(event) {
     if (S.precomputed) return;
-    const t = event.target;
-    const target = t.id === "start" || t.id === "goal" ? t.id
-      : t.classList && t.classList.contains("obstacle") ? Number(t.dataset.index) : null;
+    const target = targetOf(event.target);
     if (target === null) return;
     const step = BT.scale * (event.shiftKey ? 10 : 1);
     const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
@@ -187,29 +199,51 @@
       moveBy(target, ...moves[event.key]);
       event.preventDefault();
       refocus(target);
-    } else if ((event.key === "Delete" || event.key === "Backspace") && typeof target === "number") {
-      S.selected = target; deleteSelected(); event.preventDefault();
+    } else if (event.key === "Delete" || event.key === "Backspace") {
+      if (typeof target === "number") { S.selected = target; deleteSelected(); }
+      else if (typeof target === "object") deleteVertex(target.vertex);
+      event.preventDefault();
     }
   }
 
   function refocus(target) {  // the redrawn element takes the focus back
     const node = typeof target === "number"
-      ? document.querySelector(`.obstacle[data-index="${target}"]`) : $(target);
+      ? document.querySelector(`.obstacle[data-index="${target}"]`)
+      : typeof target === "object" ? document.querySelector(`.vertex[data-vertex="${target.vertex}"]`)
+      : $(target);
     if (node) node.focus();
   }
 
   // -- editing, saving, loading ------------------------------------------------------------
+  function addObstacle(polygon) {
+    const ids = new Set(S.scenario.obstacles.map((o) => o.id));
+    let id; do { id = `added-${++S.added}`; } while (ids.has(id));
+    S.scenario.obstacles.push({ id, polygon });
+    S.selected = S.scenario.obstacles.length - 1;
+    drawScene();
+    ask("scene");
+    refocus(S.selected);
+  }
+
   function addSquare() {
     const ws = S.scenario.workspace;
     const side = 0.08 * Math.min(ws.max[0] - ws.min[0], ws.max[1] - ws.min[1]);
     const cx = (ws.min[0] + ws.max[0]) / 2, cy = (ws.min[1] + ws.max[1]) / 2, h = side / 2;
-    const ids = new Set(S.scenario.obstacles.map((o) => o.id));
-    let id; do { id = `added-${++S.added}`; } while (ids.has(id));
-    S.scenario.obstacles.push({ id, polygon: [[cx - h, cy - h], [cx + h, cy - h], [cx + h, cy + h], [cx - h, cy + h]] });
-    S.selected = S.scenario.obstacles.length - 1;
-    BT.drawObstacles(S.scenario.obstacles, S.selected);
-    ask("scene");
-    refocus(S.selected);
+    addObstacle([[cx - h, cy - h], [cx + h, cy - h], [cx + h, cy + h], [cx - h, cy + h]]);
+  }
+
+  function drawPolygon() {
+    if (BT.sketch.active()) return BT.sketch.key({ key: "Enter" });
+    S.selected = null; drawScene();
+    BT.sketch.start(addObstacle);
+  }
+
+  function deleteVertex(k) {  // a polygon keeps three corners at least
+    const ring = S.scenario.obstacles[S.selected].polygon;
+    if (ring.length <= 3) return showError("a polygon needs three corners; Delete the obstacle instead");
+    ring.splice(k, 1);
+    BT.drawObstacles(S.scenario.obstacles, S.selected); ask("scene");
+    refocus({ vertex: Math.min(k, ring.length - 1) });
   }
 
   function deleteSelected() {
@@ -267,6 +301,8 @@
       $(id).addEventListener("change", () => BT.drawModels(S.shapes, shown()));
     $("show-tree").addEventListener("change", () => BT.drawPlans(S.results, $("show-tree").checked));
     $("add-obstacle").addEventListener("click", addSquare);
+    $("draw-polygon").addEventListener("click", drawPolygon);
+    document.addEventListener("keydown", (e) => { if (BT.sketch.active() && BT.sketch.key(e)) e.preventDefault(); });
     $("delete-obstacle").addEventListener("click", deleteSelected);
     $("save").addEventListener("click", save);
     $("simulate").addEventListener("click", simulate);
@@ -298,7 +334,7 @@
       $("planner").value = "all";
       $("mode").textContent = "precomputed: the plans for the file's own start and goal; " +
                               "`bitangent serve` to drag and edit";
-      for (const id of ["add-obstacle", "delete-obstacle", "budget", "file", "policy"])
+      for (const id of ["add-obstacle", "draw-polygon", "delete-obstacle", "budget", "file", "policy"])
         $(id).disabled = true;
       showPrecomputed();
       BT.replay.load(S.precomputed.run);
