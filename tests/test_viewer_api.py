@@ -6,6 +6,7 @@ from __future__ import annotations
 import http.client
 import json
 import math
+import time
 
 import numpy as np
 import pytest
@@ -13,10 +14,11 @@ import pytest
 from bitangent import get_planner
 from bitangent.online import PREDICTORS, predict_people, sightings_of
 from bitangent.scenario import load
-from bitangent.testing import assert_collision_free, benchmark_scene, polyline_length
+from bitangent.testing import assert_collision_free, polyline_length
 from bitangent.viewer.replay import LOOK_AHEADS
 from bitangent.viewer.standalone import precomputed
-from viewer_helpers import CRATE, CROSSING, cli, request, running_server
+from viewer_helpers import (CRATE, CROSSING, cli, request, running_server, slow_scene,
+                            time_limit)
 
 
 @pytest.fixture(scope="module")
@@ -64,10 +66,7 @@ def test_the_tree_says_what_was_expanded_blocked_and_chosen(server, crate_doc):
 
 
 def test_a_slow_scene_returns_budget_exhausted_with_the_reason(server):
-    box, polygons, start, goal = benchmark_scene(200, seed=3)
-    doc = {"workspace": {"min": box[:2], "max": box[2:]},
-           "robot": {"start": start, "goal": goal, "radius": 0.05},
-           "obstacles": [{"polygon": p.tolist()} for p in polygons]}
+    doc = slow_scene(200)
     status, reply = request(server, "/api/plan", {
         "scenario": doc, "planners": ["pst", "vct"],
         "options": {"pst": {"time_limit_s": 1e-6}, "vct": {"max_nodes": 3}}})
@@ -75,6 +74,23 @@ def test_a_slow_scene_returns_budget_exhausted_with_the_reason(server):
     for name, result in reply["results"].items():
         assert result["status"] == "budget_exhausted", name
         assert "budget" in result["reason"], name
+
+
+def test_a_request_past_the_servers_limit_is_stopped_and_the_server_serves_on(server,
+                                                                           crate_doc):
+    doc = slow_scene(60)  # the exact planner: about 0.4 s unloaded, and no budget of its own
+    before = server.worker.pid
+    with time_limit(server, 0.05):
+        clock = time.perf_counter()
+        status, reply = request(server, "/api/plan", {"scenario": doc,
+                                                      "planners": ["visibility"]})
+        waited = time.perf_counter() - clock
+    assert status == 503 and "limit of 0.05 s" in reply["error"]
+    assert reply["error"].startswith("bitangent: error: ")
+    assert waited < 0.3 + 0.25  # the limit, not the plan's time
+    assert server.worker.pid != before  # the computation was stopped with its worker
+    status, reply = request(server, "/api/plan", {"scenario": crate_doc})
+    assert status == 200 and reply["results"]["pst"]["status"] == "solved"
 
 
 def test_a_bad_file_gets_the_cli_message(server, tmp_path, capsys):

@@ -19,8 +19,9 @@ import numpy as np
 import pytest
 
 from bitangent.scenario import Scenario, load
-from bitangent.testing import assert_collision_free, benchmark_scene, polyline_length
-from viewer_helpers import CRATE, CROSSING, SHOTS_KEY, cli, request, running_server
+from bitangent.testing import assert_collision_free, polyline_length
+from viewer_helpers import (CRATE, CROSSING, SHOTS_KEY, cli, request, running_server,
+                            slow_scene, time_limit)
 
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                  "--no-first-run", "--disable-background-networking",
@@ -312,19 +313,27 @@ def test_a_broken_file_shows_the_cli_message(page, tmp_path, shots, capsys):
     assert "workspace" in page.inner_text("#error")
 
 
-def test_a_slow_scene_says_the_budget_ran_out(page, tmp_path, shots):
-    box, polygons, start, goal = benchmark_scene(200, seed=3)
+def test_a_slow_scene_says_the_budget_ran_out_or_the_server_stopped_it(page, server,
+                                                                        tmp_path, shots):
     slow = tmp_path / "slow.json"
-    slow.write_text(json.dumps({
-        "name": "200 polygons, a 1 µs budget", "workspace": {"min": box[:2], "max": box[2:]},
-        "robot": {"start": start, "goal": goal, "radius": 0.05},
-        "obstacles": [{"polygon": p.tolist()} for p in polygons]}))
+    slow.write_text(json.dumps(slow_scene(80, name="80 polygons, a 1 µs budget")))
     page.fill("#budget", "0.000001")
     page.set_input_files("#file", str(slow))
     idle(page)
     assert page.get_attribute("#results tbody tr", "data-status") == "budget_exhausted"
     assert "budget ran out" in page.inner_text("#notice")
     page.screenshot(path=shots / "8-budget-ran-out.png")
+    with time_limit(server, 0.05):  # the exact planner has no budget: the server's limit
+        page.select_option("#planner", "visibility")
+        page.wait_for_function("() => document.getElementById('error').textContent !== ''")
+        idle(page)
+    assert "stopped this request after its limit of 0.05 s" in page.inner_text("#error")
+    assert page.locator("#results tbody tr").count() == 0
+    assert page.locator("polyline.path").count() == 0
+    page.screenshot(path=shots / "8b-server-limit.png")
+    page.select_option("#planner", "pst")  # the server serves on
+    idle(page)
+    assert page.inner_text("#error") == "" and page.locator("#results tbody tr").count() == 1
 
 
 def test_the_html_file_works_without_a_server(browser, tmp_path, shots, capsys):

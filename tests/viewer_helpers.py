@@ -12,6 +12,7 @@ import pytest
 
 from bitangent.cli import main
 from bitangent.scenario import load
+from bitangent.testing import benchmark_scene
 from bitangent.viewer import make_server
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,6 +30,24 @@ def running_server(scenario_path=CRATE, **kwargs):
     finally:
         server.shutdown()
         server.server_close()
+
+
+@contextlib.contextmanager
+def time_limit(server, seconds: float):
+    """The server's limit per request, for a while."""
+    before, server.worker.limit_s = server.worker.limit_s, seconds
+    try:
+        yield
+    finally:
+        server.worker.limit_s = before
+
+
+def slow_scene(polygons: int, **fields) -> dict:
+    """A seeded scene of many polygons (`benchmark_scene`), as a scenario document."""
+    box, shapes, start, goal = benchmark_scene(polygons, seed=3)
+    return {**fields, "workspace": {"min": box[:2], "max": box[2:]},
+            "robot": {"start": start, "goal": goal, "radius": 0.05},
+            "obstacles": [{"polygon": p.tolist()} for p in shapes]}
 
 
 def request(server, path, body=None, headers=None, data: bytes | None = None):

@@ -283,6 +283,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="port on 127.0.0.1 (default 8765; 0 takes a free one)")
     v.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (default 127.0.0.1, this machine only)")
+    v.add_argument("--time-limit", type=_number(1e-3), default=10.0, metavar="S",
+                   help="seconds a request may compute before the server stops it "
+                        "(default 10; the exact planner has no budget of its own)")
     v.add_argument("--verbose", action="store_true", help="log each request on stderr")
 
     w = command("view", "write the viewer as one self-contained HTML file", cmd_view)

@@ -12,7 +12,8 @@ __all__ = ["cmd_serve", "cmd_view"]
 
 def cmd_serve(args) -> int:
     scenario = load(args.scenario) if args.scenario else None
-    server = make_server(scenario, host=args.host, port=args.port, quiet=not args.verbose)
+    server = make_server(scenario, host=args.host, port=args.port, quiet=not args.verbose,
+                         time_limit_s=args.time_limit)
     if args.host not in ("127.0.0.1", "localhost", "::1"):
         print(f"bitangent: warning: listening on {args.host}, beyond this machine; the page "
               f"answers only requests addressed to {args.host} or loopback", file=sys.stderr)

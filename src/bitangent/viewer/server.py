@@ -4,8 +4,10 @@
 no dependency (docs/viewer.md says why). What a server on a developer's machine must still
 guard against: another site in the same browser (a page may send requests to 127.0.0.1, and
 DNS rebinding can give it a name that resolves there), so a request whose Host is not this
-server's, or whose Origin is another site's, is refused (403); and a body too large to be a
-scenario (413). The API answers JSON only, to JSON requests only.
+server's, or whose Origin is another site's, is refused (403); a body too large to be a
+scenario (413); and a scene too slow to plan: the API computes in a worker process with a
+deadline (`worker`), and a request past it gets 503 and a message. The API answers JSON only,
+to JSON requests only.
 """
 
 from __future__ import annotations
@@ -20,16 +22,14 @@ from urllib.parse import urlsplit
 from ..errors import BitangentError
 from . import api
 from .page import asset, index_page
+from .worker import DEFAULT_LIMIT_S, TooSlow, Worker
 
 __all__ = ["ViewerServer", "make_server", "MAX_BODY_BYTES"]
 
 MAX_BODY_BYTES = 4 * 1024 * 1024  # a scenario the page sends, or a file dropped on it
 LOOPBACK_NAMES = ("127.0.0.1", "localhost", "[::1]")
 
-_ROUTES = {"/api/plan": lambda body, server: api.plan(body, server.prepared),
-           "/api/simulate": lambda body, server: api.simulate_run(body),
-           "/api/load": lambda body, server: api.load_text(body),
-           "/api/scene": lambda body, server: api.scene_of(body)}
+_ROUTES = {f"/api/{name}": name for name in ("plan", "simulate", "load", "scene")}
 
 _SECURITY_HEADERS = {
     "X-Content-Type-Options": "nosniff",
@@ -44,10 +44,11 @@ class ViewerServer(ThreadingHTTPServer):
     daemon_threads = True
 
     def __init__(self, host: str, port: int, initial: dict | None, max_body: int,
-                 quiet: bool = True):
+                 quiet: bool = True, time_limit_s: float = DEFAULT_LIMIT_S):
+        self.worker = None  # a socket that cannot be had is closed before there is one
         super().__init__((host, port), _Handler)
         self.initial, self.max_body, self.quiet = initial, max_body, quiet
-        self.prepared = api.Prepared()
+        self.worker = Worker(time_limit_s)
         bound = self.server_address[1]
         names = set(LOOPBACK_NAMES) | {host if ":" not in host else f"[{host}]"}
         self.hosts = {f"{name}:{bound}" for name in names}
@@ -58,6 +59,11 @@ class ViewerServer(ThreadingHTTPServer):
         host, port = self.server_address[:2]
         return f"http://{'127.0.0.1' if host in ('0.0.0.0', '') else host}:{port}/"
 
+    def server_close(self) -> None:
+        super().server_close()
+        if self.worker is not None:
+            self.worker.close()
+
     def serve_in_thread(self) -> threading.Thread:
         thread = threading.Thread(target=self.serve_forever, daemon=True)
         thread.start()
@@ -65,12 +71,14 @@ class ViewerServer(ThreadingHTTPServer):
 
 
 def make_server(scenario=None, host: str = "127.0.0.1", port: int = 0,
-                max_body: int = MAX_BODY_BYTES, quiet: bool = True) -> ViewerServer:
+                max_body: int = MAX_BODY_BYTES, quiet: bool = True,
+                time_limit_s: float = DEFAULT_LIMIT_S) -> ViewerServer:
     """A server for `scenario` (or an empty page), on loopback unless told otherwise; port 0
-    takes a free one (`server.url` says which)."""
+    takes a free one (`server.url` says which). A request may compute `time_limit_s`
+    seconds."""
     initial = api.scene(scenario) if scenario is not None else None
     try:
-        return ViewerServer(host, port, initial, max_body, quiet)
+        return ViewerServer(host, port, initial, max_body, quiet, time_limit_s)
     except (OSError, OverflowError) as e:  # taken, not ours to take, or not a port
         raise BitangentError(f"cannot listen on {host}:{port} "
                              f"({getattr(e, 'strerror', None) or e})") from None
@@ -137,7 +145,9 @@ class _Handler(BaseHTTPRequestHandler):
         if body is None:
             return
         try:
-            self._json(200, route(body, self.server))
+            self._json(200, self.server.worker.call(route, body))
+        except TooSlow as e:
+            self._json(HTTPStatus.SERVICE_UNAVAILABLE, {"error": api.error_line(str(e))})
         except BitangentError as e:
             self._json(HTTPStatus.BAD_REQUEST, {"error": api.error_line(str(e))})
         except Exception as e:  # a bug: the page says so, the server lives on

@@ -110,7 +110,8 @@
       showResults(reply.results);
       showError("");
     } catch (e) {
-      Q.planDirty = false;  // an invalid scene: its message stays until the next edit
+      Q.planDirty = false;  // an invalid scene or a stopped request: no plan to show
+      showResults({});
       showError(e.message);
     } finally {
       Q.inFlight = false;
