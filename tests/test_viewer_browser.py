@@ -67,7 +67,7 @@ def server():
 
 
 @pytest.fixture
-def page(browser, server):
+def page(server, browser):  # the server's worker imports while the browser starts
     context = browser.new_context(viewport=VIEWPORT, accept_downloads=True)
     page = context.new_page()
     errors = []
@@ -97,6 +97,12 @@ def drag(page, selector, to, steps=15) -> None:
     page.mouse.down()
     page.mouse.move(*to, steps=steps)
     page.mouse.up()
+
+
+def seek(page, frame) -> None:
+    """Move the replay's slider to a frame, as a user's input does."""
+    page.evaluate("(k) => { const s = document.getElementById('slider'); s.value = k; "
+                  "s.dispatchEvent(new Event('input')); }", frame)
 
 
 def drawn_path(page, planner="pst") -> list[list[float]]:
@@ -277,13 +283,11 @@ def test_an_online_replay_shows_the_predictions_of_each_step(page, server, shots
     times, dt = run["times"], run["dt"]
     seen = []
     for frame in (0, len(times) - 1, len(times) // 2):
-        page.evaluate("(k) => { const s = document.getElementById('slider'); s.value = k; "
-                      "s.dispatchEvent(new Event('input')); }", frame)
+        seek(page, frame)
         step = min(math.floor(times[frame] / dt + 1e-9), len(run["predictions"]) - 1)
         assert int(page.get_attribute("g.seen", "data-step")) == step
-        discs = page.locator("circle.seen-disc")
-        drawn = [[float(discs.nth(k).get_attribute(a)) for a in ("cx", "cy", "r")]
-                 for k in range(discs.count())]
+        drawn = page.eval_on_selector_all("circle.seen-disc", """(discs) => discs.map(
+            (d) => ["cx", "cy", "r"].map((a) => Number(d.getAttribute(a))))""")
         assert drawn == [d for person in run["predictions"][step] for d in person["discs"]]
         assert f"predictions made at {step * dt:.2f} s" in page.inner_text("#clock")
         seen.append(drawn)
@@ -348,6 +352,8 @@ def test_the_html_file_works_without_a_server(browser, tmp_path, shots, capsys):
     assert "precomputed" in page.inner_text("#mode")
     assert page.locator("#results tbody tr").count() == 3
     page.select_option("#speed", "64")
+    last = int(page.get_attribute("#slider", "max"))
+    seek(page, last - 40)  # 4 s before the end
     page.click("#play")
     page.wait_for_function("() => document.body.dataset.replay === 'end'", timeout=30_000)
     assert asked == [out.as_uri()]  # nothing else: no server, no network

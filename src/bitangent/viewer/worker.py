@@ -9,14 +9,23 @@ request starts a fresh worker. Requests take turns: the page sends one at a time
 
 from __future__ import annotations
 
-import multiprocessing
+import json
+import os
+import subprocess
+import sys
 import threading
+from multiprocessing.connection import Connection
 
 from ..errors import BitangentError
 
-__all__ = ["Worker", "TooSlow", "DEFAULT_LIMIT_S"]
+__all__ = ["Worker", "TooSlow", "DEFAULT_LIMIT_S", "serve"]
 
 DEFAULT_LIMIT_S = 10.0  # seconds a request may compute; `bitangent serve --time-limit`
+
+# A plain subprocess, not multiprocessing: its spawn re-runs the caller's main script (a
+# script without `if __name__ == "__main__"` would start servers without end), and fork is
+# unsafe in a threaded server. Messages are JSON, framed by multiprocessing's Connection.
+_COMMAND = "from bitangent.viewer.worker import serve; serve()"
 
 
 class TooSlow(BitangentError):
@@ -29,23 +38,23 @@ class Worker:
     def __init__(self, limit_s: float = DEFAULT_LIMIT_S):
         self.limit_s = limit_s
         self._lock = threading.Lock()
-        self._process = self._conn = None
-        self._ready = False
         self._start()  # it imports while the server starts; that time is not counted
 
     def _start(self) -> None:
-        context = multiprocessing.get_context("spawn")  # no fork of a threaded server
-        self._conn, child = context.Pipe()
-        self._process = context.Process(target=_serve, args=(child,), daemon=True,
-                                        name="bitangent-viewer-worker")
-        self._process.start()
-        child.close()
+        env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}
+        self._process = subprocess.Popen([sys.executable, "-c", _COMMAND], env=env,
+                                         stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+        self._to = Connection(os.dup(self._process.stdin.fileno()), readable=False)
+        self._from = Connection(os.dup(self._process.stdout.fileno()), writable=False)
+        self._process.stdin.close()
+        self._process.stdout.close()
         self._ready = False
 
     def _stop(self) -> None:
         self._process.kill()
-        self._process.join()
-        self._conn.close()
+        self._process.wait()
+        self._to.close()
+        self._from.close()
 
     @property
     def pid(self) -> int:
@@ -54,20 +63,20 @@ class Worker:
     def call(self, route: str, body: dict) -> dict:
         """The route's reply, or the BitangentError it raised, or TooSlow."""
         with self._lock:
-            if not self._process.is_alive():
+            if self._process.poll() is not None:  # it died (a crash): start another
                 self._stop()
                 self._start()
             if not self._ready:
-                self._ready = self._conn.recv() == "ready"
-            self._conn.send((route, body))
-            if not self._conn.poll(self.limit_s):
+                self._ready = self._from.recv_bytes() == b"ready"
+            self._to.send_bytes(json.dumps([route, body]).encode())
+            if not self._from.poll(self.limit_s):
                 self._stop()
                 self._start()
                 raise TooSlow(f"the server stopped this request after its limit of "
                               f"{self.limit_s:g} s (the exact planner has no budget of its "
                               f"own); try a smaller scene, PST or VCT with a time budget, or "
                               f"`bitangent serve --time-limit`")
-            kind, payload = self._conn.recv()
+            kind, payload = json.loads(self._from.recv_bytes())
         if kind == "refused":
             raise BitangentError(payload)
         if kind == "bug":
@@ -79,22 +88,26 @@ class Worker:
             self._stop()
 
 
-def _serve(conn) -> None:
-    """The worker's loop: (route, body) in, (kind, reply or message) out."""
-    from . import api  # in the worker: the planners are imported here, once
+def serve() -> None:
+    """The worker's loop, in its own process: [route, body] in, [kind, reply] out."""
+    replies = Connection(os.dup(1), readable=False)
+    os.dup2(2, 1)  # a stray print must not break the messages
+    requests = Connection(os.dup(0), writable=False)
+    from . import api  # the planners are imported here, once
 
     prepared = api.Prepared()
     routes = {"plan": lambda body: api.plan(body, prepared), "simulate": api.simulate_run,
               "load": api.load_text, "scene": api.scene_of}
-    conn.send("ready")
+    replies.send_bytes(b"ready")
     while True:
         try:
-            route, body = conn.recv()
+            route, body = json.loads(requests.recv_bytes())
         except EOFError:  # the server closed
             return
         try:
-            conn.send(("ok", routes[route](body)))
+            reply = ["ok", routes[route](body)]
         except BitangentError as e:
-            conn.send(("refused", str(e)))
+            reply = ["refused", str(e)]
         except Exception as e:  # a bug: the server says so and serves on
-            conn.send(("bug", f"{type(e).__name__}: {e}"))
+            reply = ["bug", f"{type(e).__name__}: {e}"]
+        replies.send_bytes(json.dumps(reply).encode())
