@@ -247,6 +247,7 @@ def _untimed(value):
     (["view", CRATE, "--html", "/no/such/folder/x.html"], "does not exist"),
     (["serve", CRATE, "--port", "70000"], "cannot listen"),
     (["serve", "missing.json"], "cannot read the file"),
+    (["serve", CRATE, "--time-limit", "0"], "--time-limit"),
 ])
 def test_viewer_commands_refuse_bad_input_with_exit_2(args, words, capsys):
     code, _, err = cli(*args, capsys=capsys)
