@@ -15,11 +15,13 @@ import os
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from bitangent.scenario import load
-from bitangent.testing import assert_collision_free, benchmark_scene, polyline_length
-from viewer_helpers import CRATE, CROSSING, SHOTS_KEY, cli, request, running_server
+from bitangent.scenario import Scenario, load
+from bitangent.testing import assert_collision_free, polyline_length
+from viewer_helpers import (CRATE, CROSSING, SHOTS_KEY, cli, request, running_server,
+                            slow_scene, time_limit)
 
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                  "--no-first-run", "--disable-background-networking",
@@ -65,7 +67,7 @@ def server():
 
 
 @pytest.fixture
-def page(browser, server):
+def page(server, browser):  # the server's worker imports while the browser starts
     context = browser.new_context(viewport=VIEWPORT, accept_downloads=True)
     page = context.new_page()
     errors = []
@@ -95,6 +97,12 @@ def drag(page, selector, to, steps=15) -> None:
     page.mouse.down()
     page.mouse.move(*to, steps=steps)
     page.mouse.up()
+
+
+def seek(page, frame) -> None:
+    """Move the replay's slider to a frame, as a user's input does."""
+    page.evaluate("(k) => { const s = document.getElementById('slider'); s.value = k; "
+                  "s.dispatchEvent(new Event('input')); }", frame)
 
 
 def drawn_path(page, planner="pst") -> list[list[float]]:
@@ -181,6 +189,55 @@ def test_an_added_obstacle_changes_the_path_and_saves_as_the_cli_reads(page, tmp
     assert drawn_path(page) == old_path
 
 
+def edited(page, action) -> dict:
+    """The scenario the page last sent to be checked, after `action` (an edit)."""
+    sent = []
+
+    def scene(req):
+        if req.url.endswith("/api/scene"):
+            sent.append(req.post_data_json["scenario"])
+
+    page.on("request", scene)
+    action()
+    idle(page)
+    page.remove_listener("request", scene)
+    return sent[-1]
+
+
+def test_a_drawn_polygon_its_corners_and_a_crossing_one(page, tmp_path, shots, capsys):
+    old_path = drawn_path(page)
+    m = [(a + b) / 2 for a, b in zip(old_path[0], old_path[1])]
+    corners = [(m[0] + dx, m[1] + dy) for dx, dy in ((-3, -3), (3, -3), (3, 3), (-3, 3))]
+
+    def draw():
+        page.click("#draw-polygon")
+        for corner in corners + corners[:1]:  # the first corner again closes it
+            page.mouse.click(*to_screen(page, corner))
+
+    doc = edited(page, draw)
+    assert np.array(doc["obstacles"][-1]["polygon"]) == pytest.approx(np.array(corners), abs=0.3)
+    path = drawn_path(page)
+    assert path != old_path
+    assert_collision_free(path, Scenario.from_dict(doc).with_robot(start=tuple(path[0])))
+    moved = (m[0] + 5, m[1] + 5)
+    doc = edited(page, lambda: drag(page, '.vertex[data-vertex="2"]', to_screen(page, moved)))
+    assert doc["obstacles"][-1]["polygon"][2] == pytest.approx(moved, abs=0.3)
+    assert doc["obstacles"][-1]["polygon"][0] == pytest.approx(corners[0], abs=0.3)
+    assert drawn_path(page) != path
+    crossing = (m[0] + 6, m[1])  # corner 3 beyond the edge 1-2: the edges cross
+    doc = edited(page, lambda: drag(page, '.vertex[data-vertex="3"]', to_screen(page, crossing)))
+    bad = tmp_path / "crossing.json"
+    bad.write_text(json.dumps(doc))
+    code, _, err = cli("plan", bad, capsys=capsys)
+    assert code == 2 and "cross" in err
+    assert page.inner_text("#error").strip() == err.strip().replace(str(bad), "scenario")
+    page.screenshot(path=shots / "3b-crossing-polygon.png")
+    page.focus(".obstacle.selected")
+    page.keyboard.press("Delete")
+    idle(page)
+    assert page.inner_text("#error") == "" and drawn_path(page) == old_path
+
+
 def test_all_three_planners_side_by_side_with_their_models(page, shots):
     page.select_option("#planner", "all")
     page.check("#show-vct")
@@ -215,6 +272,29 @@ def test_a_replay_plays_to_the_end_and_finds_the_closest_approach(page, shots):
     page.screenshot(path=shots / "6-closest-approach.png")
 
 
+def test_an_online_replay_shows_the_predictions_of_each_step(page, server, shots):
+    page.set_input_files("#file", str(CROSSING))
+    idle(page)
+    page.select_option("#policy", "replan")
+    with page.expect_response("**/api/simulate") as reply:
+        page.click("#simulate")
+    run = reply.value.json()
+    idle(page)
+    times, dt = run["times"], run["dt"]
+    seen = []
+    for frame in (0, len(times) - 1, len(times) // 2):
+        seek(page, frame)
+        step = min(math.floor(times[frame] / dt + 1e-9), len(run["predictions"]) - 1)
+        assert int(page.get_attribute("g.seen", "data-step")) == step
+        drawn = page.eval_on_selector_all("circle.seen-disc", """(discs) => discs.map(
+            (d) => ["cx", "cy", "r"].map((a) => Number(d.getAttribute(a))))""")
+        assert drawn == [d for person in run["predictions"][step] for d in person["discs"]]
+        assert f"predictions made at {step * dt:.2f} s" in page.inner_text("#clock")
+        seen.append(drawn)
+    assert seen[0] != seen[1] != seen[2] != seen[0]
+    page.screenshot(path=shots / "6b-online-predictions.png")  # the middle of the run
+
+
 def test_a_broken_file_shows_the_cli_message(page, tmp_path, shots, capsys):
     broken = tmp_path / "broken.yaml"
     broken.write_text("workspace: {min: [0, 0], max: [10, 10]}\nrobot: {start: [1, 1], "
@@ -237,19 +317,27 @@ def test_a_broken_file_shows_the_cli_message(page, tmp_path, shots, capsys):
     assert "workspace" in page.inner_text("#error")
 
 
-def test_a_slow_scene_says_the_budget_ran_out(page, tmp_path, shots):
-    box, polygons, start, goal = benchmark_scene(200, seed=3)
+def test_a_slow_scene_says_the_budget_ran_out_or_the_server_stopped_it(page, server,
+                                                                        tmp_path, shots):
     slow = tmp_path / "slow.json"
-    slow.write_text(json.dumps({
-        "name": "200 polygons, a 1 µs budget", "workspace": {"min": box[:2], "max": box[2:]},
-        "robot": {"start": start, "goal": goal, "radius": 0.05},
-        "obstacles": [{"polygon": p.tolist()} for p in polygons]}))
+    slow.write_text(json.dumps(slow_scene(80, name="80 polygons, a 1 µs budget")))
     page.fill("#budget", "0.000001")
     page.set_input_files("#file", str(slow))
     idle(page)
     assert page.get_attribute("#results tbody tr", "data-status") == "budget_exhausted"
     assert "budget ran out" in page.inner_text("#notice")
     page.screenshot(path=shots / "8-budget-ran-out.png")
+    with time_limit(server, 0.05):  # the exact planner has no budget: the server's limit
+        page.select_option("#planner", "visibility")
+        page.wait_for_function("() => document.getElementById('error').textContent !== ''")
+        idle(page)
+    assert "stopped this request after its limit of 0.05 s" in page.inner_text("#error")
+    assert page.locator("#results tbody tr").count() == 0
+    assert page.locator("polyline.path").count() == 0
+    page.screenshot(path=shots / "8b-server-limit.png")
+    page.select_option("#planner", "pst")  # the server serves on
+    idle(page)
+    assert page.inner_text("#error") == "" and page.locator("#results tbody tr").count() == 1
 
 
 def test_the_html_file_works_without_a_server(browser, tmp_path, shots, capsys):
@@ -264,6 +352,8 @@ def test_the_html_file_works_without_a_server(browser, tmp_path, shots, capsys):
     assert "precomputed" in page.inner_text("#mode")
     assert page.locator("#results tbody tr").count() == 3
     page.select_option("#speed", "64")
+    last = int(page.get_attribute("#slider", "max"))
+    seek(page, last - 40)  # 4 s before the end
     page.click("#play")
     page.wait_for_function("() => document.body.dataset.replay === 'end'", timeout=30_000)
     assert asked == [out.as_uri()]  # nothing else: no server, no network
