@@ -6,9 +6,9 @@ from .delay import plan_delay
 from .movers import Mover, Trajectory
 from .paper import plan_paper
 from .policies import POLICIES, POLICY_HELP, check_timing, time_path
-from .schedule import ScheduleResult
+from .schedule import ScheduleResult, reverified
 from .wait import plan_wait
 
 __all__ = ["Mover", "Trajectory", "Clearance", "clearance", "conflicts", "scene_tolerance",
-           "ScheduleResult", "plan_delay", "plan_wait", "plan_paper", "POLICIES",
+           "ScheduleResult", "reverified", "plan_delay", "plan_wait", "plan_paper", "POLICIES",
            "POLICY_HELP", "time_path", "check_timing"]

@@ -54,6 +54,14 @@ def verified(status: str, policy: str, delay: float, traj: Trajectory,
                           c.min_gap, c.time, c.mover_id, bool(c.min_gap < -tol))
 
 
+def reverified(result: ScheduleResult, movers: Sequence[Mover],
+               robot_radius: float) -> ScheduleResult:
+    """The same schedule verified against other movers: the true ones, when the policy
+    timed it against predicted ones (spec D12, D13)."""
+    return verified(result.status, result.policy, result.delay_steps, result.trajectory,
+                    movers, robot_radius)
+
+
 def check_inputs(path, speed: float, robot_radius: float, steps: float, what: str) -> np.ndarray:
     if not (math.isfinite(speed) and speed > 0):
         raise MotionError(f"speed must be finite and > 0, got {speed}")

@@ -28,7 +28,7 @@ import numpy as np
 
 from ..errors import MotionError
 from ..motion import POLICY_HELP as TIMING_HELP
-from ..motion import Mover, ScheduleResult, check_timing, time_path
+from ..motion import Mover, ScheduleResult, check_timing, reverified, time_path
 from ..planners import PlanResult, get_planner
 from ..scenario import Scenario
 from .crowd_metrics import crowd_metrics
@@ -208,7 +208,7 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
             d_max: int | None = None, max_delay: float | None = None,
             people_margin: float | None = None, by_delay: ScheduleResult | None = None,
             static: StaticClearance | None = None,
-            predictor: str = "smooth") -> SimulationResult:
+            predictor: str = "smooth", truth: Scenario | None = None) -> SimulationResult:
     """Time a planned path among the scenario's people by `policy`, and verify the run.
 
     `plan` must come from a planner run on this scenario's static obstacles. The start delay
@@ -217,6 +217,9 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     delay policy's schedule for the same inputs) lets `wait` start from it; `static` is the
     path's static clearance when the caller has it already (it depends on the path only).
     Policy `replan` ignores `plan` and drives online, people predicted by `predictor`.
+    `truth` is the same scene with people as they really move (noisy observations, bounces):
+    the policy times the path against `scenario`'s people, the run is verified against
+    `truth`'s, and the result's movers are the true ones.
     """
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     if policy == REPLAN:
@@ -228,6 +231,9 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     robot = scenario.robot
     timed = time_path(policy, np.asarray(plan.path, dtype=float), robot.speed, robot.radius,
                       movers, d_max=d_max, people_margin=float(people_margin), by_delay=by_delay)
+    if truth is not None:
+        movers = movers_of(truth)
+        timed = reverified(timed, movers, robot.radius)
     static = static if static is not None else static_clearance(scenario, plan.path)
     return SimulationResult(timed.status, plan.planner, policy, plan, timed, movers, scenario,
                             static)

@@ -17,7 +17,7 @@ from ..scenario.checks import size
 from ..scenario.documents import DocumentError, parse_yaml
 from .scenes import SceneConfig, count
 
-__all__ = ["ExperimentConfig", "ABLATIONS", "TREE_PLANNERS"]
+__all__ = ["ExperimentConfig", "ABLATIONS", "TREE_PLANNERS", "DESIGNS"]
 
 
 # Ablations of §7.3: name -> planner options (static) or the paper policy's dyn_check.
@@ -32,6 +32,7 @@ ABLATIONS = {
     "dyn_check=paper_fixed": None,  # the 'paper' policy with fixes D2-D5, default paths
 }
 TREE_PLANNERS = ("pst", "vct")  # the planners the static ablations apply to
+DESIGNS = ("nested", "independent")
 
 
 @dataclass(frozen=True)
@@ -52,6 +53,9 @@ class ExperimentConfig:
     # follows PST's unless given, so a gap to the optimum is on PST's own obstacle model
     planner_options: dict = field(default_factory=dict)
     paper_literal: bool = False  # the paper as printed (run.literal), under planner_options
+    # nested: one scene per seed, its cells nested in it (paired across cells); independent:
+    # a fresh scene per (seed, cell), as one scene per configuration in the paper
+    design: str = "nested"
 
     def __post_init__(self):
         for name in ("n_static", "n_dynamic", "planners", "policies", "ablations"):
@@ -83,6 +87,8 @@ class ExperimentConfig:
             raise ConfigError(f"unknown policy(ies) {sorted(bad)}; known: {', '.join(POLICIES)}")
         if not isinstance(self.paper_literal, bool):
             raise ConfigError(f"paper_literal: expected true or false, got {self.paper_literal!r}")
+        if self.design not in DESIGNS:
+            raise ConfigError(f"design: expected one of {', '.join(DESIGNS)}, got {self.design!r}")
         self._check_planner_options()
         if self.paper_literal and PAPER_LITERAL_POLICY not in self.policies:
             object.__setattr__(self, "policies", self.policies + (PAPER_LITERAL_POLICY,))

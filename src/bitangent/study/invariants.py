@@ -36,12 +36,17 @@ def _check(name, violations, checked, asserted=True) -> dict:
 
 
 def check_invariants(rows, tol: float, point_robot=lambda variant: variant == "inflate=false",
-                     policies=("delay", "wait", "paper")) -> dict:
+                     policies=("delay", "wait", "paper"), nested: bool = True,
+                     exact_sensing: bool = True) -> dict:
     """The §7.6 checks; `tol` is the scenes' tolerance (lengths within it are equal);
-    `point_robot(variant)` says whether a variant's paths were planned for a point."""
-    out = {"length_independent_of_people": length_invariant(rows)}
-    for policy in policies:  # asserted for delay; reported for the others
-        out[f"T_arr_monotone_{policy}"] = monotone_invariant(rows, policy)
+    `point_robot(variant)` says whether a variant's paths were planned for a point. The
+    people-count checks need the nested design (one scene across people counts); with an
+    inexact prediction (noise, bounce) collisions are what is measured, not asserted."""
+    out = {}
+    if nested:
+        out["length_independent_of_people"] = length_invariant(rows)
+        for policy in policies:  # asserted for delay; reported for the others
+            out[f"T_arr_monotone_{policy}"] = monotone_invariant(rows, policy)
     # a point-robot plan (inflate=false) grazes the walls by design, and a path that crosses
     # an obstacle (the paper's tangent rule as printed) runs into it: their collisions are
     # real and reported in their cells, but say nothing about the timing policies
@@ -49,8 +54,9 @@ def check_invariants(rows, tol: float, point_robot=lambda variant: variant == "i
              and r["dynamic_status"] == "arrived" and not point_robot(r["variant"])
              and not r.get("n_crossings")]
     out["no_collision_when_arrived"] = _check(
-        "no collision when arrived (delay, wait)", [_where(r) for r in exact if r["collided"]],
-        len(exact))
+        "no collision when arrived (delay, wait)"
+        + ("" if exact_sensing else ", people predicted inexactly: not asserted"),
+        [_where(r) for r in exact if r["collided"]], len(exact), exact_sensing)
     out["tree_not_shorter_than_optimum"] = optimum_invariant(rows, tol)
     return out
 

@@ -1,11 +1,12 @@
-"""The study's rows (spec §7): seeded, nested scene grids -> one row per run.
+"""The study's rows (spec §7): seeded scene grids -> one row per run.
 
-Each (seed, n_static) static scene is planned per planner and variant among the fewest
-people of the grid, and again among the most; people never change a path (spec §7.6.1), so
-those plans are run for every n_dynamic and policy through `bitangent.run.execute`, the
-same run-and-verify code as `bitangent simulate`: a row says what `simulate --json` says for
-that scene. Seeds are shared out in chunks over processes; rows are sorted, so the CSV does
-not depend on the number of jobs.
+Nested design (the default): each (seed, n_static) static scene is planned per planner and
+variant among the fewest people of the grid, and again among the most; people never change
+a path (spec §7.6.1), so those plans are run for every n_dynamic and policy. Independent
+design: every (seed, cell) has a scene of its own, planned once. Every run goes through
+`bitangent.run.execute`, the same run-and-verify code as `bitangent simulate`: a row says
+what `simulate --json` says for that scene. Seeds are shared out in chunks over processes;
+rows are sorted, so the CSV does not depend on the number of jobs.
 
 >>> cfg = ExperimentConfig(seeds=2, n_static=(2,), n_dynamic=(2,), planners=("pst",),
 ...                        policies=("delay",))
@@ -34,13 +35,16 @@ COLUMNS = ("base_seed", "seed", "n_static", "n_dynamic", "planner", "variant", "
            "static_status", "path_length", "n_waypoints", "direct_blocked",
            "min_static_clearance", "opt_gap", "delay_steps", "T_arr_steps", "T_arr_s",
            "collided", "min_dyn_clearance", "dynamic_status", "cpu_ms_static",
-           "cpu_ms_dynamic", "nodes_expanded", "n_paper_rule_repairs", "n_crossings")
+           "cpu_ms_dynamic", "nodes_expanded", "n_paper_rule_repairs", "n_crossings",
+           "turn_rad", "T_arr_turn_s")
 CPU_COLUMNS = ("cpu_ms_static", "cpu_ms_dynamic")
 
 
-def scene_for(index: int, cfg: ExperimentConfig) -> scenes.StudyScenes:
-    """Seed `index`'s nested scenes alone, equal to study_scenes(base_seed, n)[index]."""
-    return scenes.study_scene(cfg.base_seed, index, cfg.scene_config)
+def scene_for(index: int, cfg: ExperimentConfig, cell=None) -> scenes.StudyScenes:
+    """Seed `index`'s nested scenes alone, equal to study_scenes(base_seed, n)[index]; with
+    `cell` = (n_static, n_dynamic) under the independent design, that cell's own scene."""
+    own = cell if cfg.design == "independent" else None
+    return scenes.study_scene(cfg.base_seed, index, cfg.scene_config, own)
 
 
 def _static_runs(cfg: ExperimentConfig):
@@ -64,10 +68,28 @@ def _timings(cfg: ExperimentConfig, variant: str):
     return pairs
 
 
-def row_of(run: SimulationResult, optimum: float, cpu_ms_dynamic: float | None) -> dict:
-    """The study's columns of one run (the key columns aside), read off the run itself."""
+def turning(path) -> float:
+    """Total |heading change| at the path's inner waypoints, radians (D14).
+
+    >>> round(turning([(0, 0), (1, 0), (1, 1), (2, 1)]), 6)
+    3.141593
+    """
+    turns = 0.0
+    for a, b, c in zip(path, path[1:], path[2:]):
+        h1 = math.atan2(b[1] - a[1], b[0] - a[0])
+        h2 = math.atan2(c[1] - b[1], c[0] - b[0])
+        turns += abs(math.remainder(h2 - h1, 2 * math.pi))
+    return turns
+
+
+def row_of(run: SimulationResult, optimum: float, cpu_ms_dynamic: float | None,
+           turn_rate: float | None = None) -> dict:
+    """The study's columns of one run (the key columns aside), read off the run itself.
+    With `turn_rate` (rad/s), `T_arr_turn_s` adds the turning time to the arrival (after
+    the fact: the schedule among people is not re-timed)."""
     plan, ok = run.plan, bool(run.plan.path)
     static = run.static_clearance
+    turn = turning(plan.path) if ok else None
     out = {
         "static_status": plan.status.value,
         "path_length": run.length,
@@ -79,23 +101,28 @@ def row_of(run: SimulationResult, optimum: float, cpu_ms_dynamic: float | None) 
         "nodes_expanded": plan.nodes_expanded,
         "n_paper_rule_repairs": plan.info.get("paper_rule_repairs", 0),
         "n_crossings": len(plan.info.get("crossings", ())),  # tangent_rule=paper_printed
+        "turn_rad": turn,
     }
     if run.schedule is None:
         return {**out, "dynamic_status": "not_run"}
     return {**out, "delay_steps": run.delay_steps, "T_arr_steps": run.arrival_step,
             "T_arr_s": run.arrival_time, "collided": run.collided,
             "min_dyn_clearance": run.people_clearance, "dynamic_status": run.status,
-            "cpu_ms_dynamic": cpu_ms_dynamic}
+            "cpu_ms_dynamic": cpu_ms_dynamic,
+            "T_arr_turn_s": (run.arrival_time + turn / turn_rate
+                             if turn_rate and run.arrival_time is not None else None)}
 
 
-def _runs_of_plan(scenario, plan, static, cfg: ExperimentConfig, variant: str):
+def _runs_of_plan(scenario, plan, static, cfg: ExperimentConfig, variant: str, truth=None):
     """(row variant, policy, run, cpu ms) for every timing of one plan; `wait` starts from
-    the delay policy's schedule, and its CPU time includes the delay policy's."""
+    the delay policy's schedule, and its CPU time includes the delay policy's. `truth`: the
+    people as they really move, when the robot's prediction is not exact."""
     by_delay, delay_ms = None, 0.0
     for policy, row_variant in _timings(cfg, variant):
         t0 = time.process_time()
         run = execute(scenario, plan, policy, d_max=cfg.d_max, people_margin=cfg.people_margin,
-                      by_delay=by_delay if policy == "wait" else None, static=static)
+                      by_delay=by_delay if policy == "wait" else None, static=static,
+                      truth=truth)
         cpu_ms = 1e3 * (time.process_time() - t0) + (delay_ms if policy == "wait" else 0.0)
         if policy == "delay":
             by_delay, delay_ms = run.schedule, cpu_ms
@@ -115,27 +142,41 @@ def _plans(scenario, cfg: ExperimentConfig, checked: dict) -> dict:
 
 
 def seed_rows(index: int, cfg: ExperimentConfig) -> list[dict]:
-    """Every row of one seed. Each static scene is planned among the fewest people of the grid
-    and again among the most; the most-people rows use the second plan, every other count
-    the first. Planners ignore people, so the two must agree: the length invariant checks it."""
-    study, rows = scene_for(index, cfg), []
-    fewest, most = min(cfg.n_dynamic), max(cfg.n_dynamic)
+    """Every row of one seed. Nested: each static scene is planned among the fewest people
+    of the grid and again among the most; the most-people rows use the second plan, every
+    other count the first (planners ignore people, so the two must agree: the length
+    invariant checks it). Independent: each cell's own scene, planned once."""
+    rows, fewest, most = [], min(cfg.n_dynamic), max(cfg.n_dynamic)
     for ns in cfg.n_static:
-        checked = {}  # static clearance by path, shared by both plannings
-        planned = {nd: _plans(study.scenario(ns, nd), cfg, checked)
-                   for nd in sorted({fewest, most})}
+        checked = {}  # static clearance by path, shared by the plannings of one static scene
+        if cfg.design == "nested":
+            study = scene_for(index, cfg)
+            planned = {nd: _plans(study.scenario(ns, nd), cfg, checked)
+                       for nd in sorted({fewest, most})}
         for nd in cfg.n_dynamic:
-            scenario, plans = study.scenario(ns, nd), planned[most if nd == most else fewest]
-            for (planner, variant), (plan, static) in plans.items():
-                exact = plans.get(("visibility", variant), plans.get(("visibility", "default")))
-                optimum = exact[0].length if exact is not None else math.nan
-                for row_variant, policy, run, cpu_ms in _runs_of_plan(
-                        scenario, plan, static, cfg, variant):
-                    key = {"base_seed": cfg.base_seed, "seed": index, "n_static": ns,
-                           "n_dynamic": nd, "planner": planner, "variant": row_variant,
-                           "policy": "paper" if policy == "paper_fixed" else policy}
-                    rows.append({**dict.fromkeys(COLUMNS), **key,
-                                 **row_of(run, optimum, cpu_ms if run.schedule else None)})
+            if cfg.design == "nested":
+                plans = planned[most if nd == most else fewest]
+            else:
+                study, checked = scene_for(index, cfg, (ns, nd)), {}
+                plans = _plans(study.scenario(ns, nd), cfg, checked)
+            rows += _cell_rows(index, ns, nd, study, plans, cfg)
+    return rows
+
+
+def _cell_rows(index, ns, nd, study, plans, cfg: ExperimentConfig) -> list[dict]:
+    """The rows of one (seed, cell): every plan, timed by every policy."""
+    rows, scenario, truth = [], study.scenario(ns, nd), study.truth(ns, nd)
+    turn_rate = cfg.scene_config.turn_rate
+    for (planner, variant), (plan, static) in plans.items():
+        exact = plans.get(("visibility", variant), plans.get(("visibility", "default")))
+        optimum = exact[0].length if exact is not None else math.nan
+        for row_variant, policy, run, cpu_ms in _runs_of_plan(
+                scenario, plan, static, cfg, variant, truth):
+            key = {"base_seed": cfg.base_seed, "seed": index, "n_static": ns,
+                   "n_dynamic": nd, "planner": planner, "variant": row_variant,
+                   "policy": "paper" if policy == "paper_fixed" else policy}
+            rows.append({**dict.fromkeys(COLUMNS), **key,
+                         **row_of(run, optimum, cpu_ms if run.schedule else None, turn_rate)})
     return rows
 
 

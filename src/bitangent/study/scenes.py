@@ -1,16 +1,21 @@
-"""Seeded, nested random scenes for the paper's study (spec §7.3) and for tests.
+"""Seeded random scenes for the paper's study (spec §7.3) and for tests.
 
 For seed i, `SeedSequence(base_seed).spawn` gives one child per seed, and each child spawns
-separate streams for static obstacles and for people. Scenes are nested: the 4-obstacle
-scene holds the 2-obstacle scene's obstacles, the 6-person scene the 4-person scene's people.
-People are drawn against the largest obstacle set, so they do not depend on the static count.
+separate streams for static obstacles, people, observation noise and (with `random_sg`) the
+start and goal. Scenes are nested: the 4-obstacle scene holds the 2-obstacle scene's
+obstacles, the 6-person scene the 4-person scene's people. People are drawn against the
+largest obstacle set, so they do not depend on the static count. An *independent* design
+draws a fresh scene per grid cell: `study_scene(..., cell=(n_static, n_dynamic))`.
+
+With `obs_noise_px` or `bounce` (`sensing`), `StudyScenes.scenario` is what the robot is
+given (people as predicted) and `StudyScenes.truth` how they really move.
 """
 
 from __future__ import annotations
 
 import math
 import numbers
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from shapely.geometry import LineString, Point, Polygon, box
@@ -20,6 +25,7 @@ from ..errors import ConfigError, ScenarioError
 from ..models import MITRE_LIMIT
 from ..scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
 from ..scenario.checks import point, size
+from .sensing import bounced_walk, observed_walk
 
 __all__ = ["SceneConfig", "StudyScenes", "study_scene", "study_scenes", "star_polygon"]
 
@@ -50,6 +56,10 @@ class SceneConfig:
     d_max: int = 2000
     max_static: int = 4
     max_people: int = 6
+    obs_noise_px: float = 0.0        # D12: sd of the noise on each observed position
+    bounce: bool = False             # D13: people reflect off the border
+    random_sg: bool = False          # start and goal uniform, |SG| >= 0.6 x the diagonal
+    turn_rate: float | None = None   # D14: rad/s; adds |turn|/turn_rate to T_arr_turn_s
 
     def __post_init__(self):
         """Checked on creation, as the scenario values are: the error names `scene.<key>`."""
@@ -68,15 +78,26 @@ class SceneConfig:
         if self.placement not in ("corridor", "uniform"):
             raise ConfigError(f"scene.placement: expected 'corridor' or 'uniform', "
                               f"got {self.placement!r}")
-        if not isinstance(self.people_through_static, bool):
-            raise ConfigError(f"scene.people_through_static: expected true or false, "
-                              f"got {self.people_through_static!r}")
+        for key in ("people_through_static", "bounce", "random_sg"):
+            if not isinstance(getattr(self, key), bool):
+                raise ConfigError(f"scene.{key}: expected true or false, "
+                                  f"got {getattr(self, key)!r}")
+        if self.turn_rate is not None:
+            try:
+                size(self.turn_rate, "scene.turn_rate", allow_zero=False)
+            except ScenarioError as e:
+                raise ConfigError(str(e)) from None
+
+    @property
+    def exact_sensing(self) -> bool:
+        """Does the robot predict people exactly (no noise, no bounce)?"""
+        return self.obs_noise_px == 0 and not self.bounce
 
 
 # the checks of SceneConfig: sizes (True: zero allowed), [low, high] pairs, counts (least)
 _SIZES = {"width": False, "height": False, "robot_radius": True, "step": False, "dt": False,
           "static_margin": True, "gap_extra": True, "sg_clearance": True,
-          "person_radius": True}
+          "person_radius": True, "obs_noise_px": True}
 _SPANS = {"radius": (0, math.inf), "radius_jitter": (0, math.inf), "along": (0, 1),
           "cross": (-math.inf, math.inf), "speed_factor": (0, math.inf),
           "cross_frac": (0, 1), "cross_time_factor": (0, math.inf)}
@@ -150,7 +171,7 @@ def _people(rng, cfg: SceneConfig, grown, tries: int = 200):
     """cfg.max_people crossing the straight S-G segment; flags those that cross walls."""
     s, g = np.array(cfg.start), np.array(cfg.goal)
     sg = float(np.linalg.norm(g - s))
-    horizon = 3 * sg / cfg.step + cfg.d_max
+    horizon = _horizon(cfg)
     walls = unary_union(grown) if grown else None
     people, flagged = [], []
     for _ in range(cfg.max_people):
@@ -180,15 +201,39 @@ class StudyScenes:
     polygons: tuple
     people: tuple
     people_through_walls: tuple = field(default=())
+    observed: tuple = ()  # people as the robot predicts them; () when it sees them exactly
 
     def scenario(self, n_static: int, n_dynamic: int) -> Scenario:
+        """The scene as the robot is given it: its people are the predicted ones."""
         cfg = self.config
-        obstacles = tuple(Obstacle(f"static-{i}", tuple(p))
-                          for i, p in enumerate(self.polygons[:n_static]))
+        seen = self.observed or self.people
         moving = tuple(
             MovingObstacle(f"person-{j}", cfg.person_radius, (0.0, cfg.dt),
                            (p0, (p0[0] + v[0], p0[1] + v[1])), True)
-            for j, (p0, v) in enumerate(self.people[:n_dynamic]))
+            for j, (p0, v) in enumerate(seen[:n_dynamic]))
+        return self._with(n_static, n_dynamic, moving)
+
+    def truth(self, n_static: int, n_dynamic: int) -> Scenario | None:
+        """The scene with people as they really move, or None if the prediction is exact."""
+        cfg = self.config
+        if cfg.exact_sensing:
+            return None
+        if not cfg.bounce:
+            return replace(self, observed=()).scenario(n_static, n_dynamic)
+        horizon = _horizon(cfg)
+        moving = []
+        for j, (p0, v) in enumerate(self.people[:n_dynamic]):
+            times, points = bounced_walk(p0, v, cfg.person_radius, (cfg.width, cfg.height),
+                                         horizon)
+            moving.append(MovingObstacle(f"person-{j}", cfg.person_radius,
+                                         tuple(times * cfg.dt), tuple(map(tuple, points)),
+                                         False, form="track"))
+        return self._with(n_static, n_dynamic, tuple(moving))
+
+    def _with(self, n_static: int, n_dynamic: int, moving: tuple) -> Scenario:
+        cfg = self.config
+        obstacles = tuple(Obstacle(f"static-{i}", tuple(p))
+                          for i, p in enumerate(self.polygons[:n_static]))
         robot = Robot(cfg.start, cfg.goal, cfg.robot_radius, cfg.step, cfg.dt,
                       cfg.static_margin)
         return Scenario(Workspace((0.0, 0.0), (cfg.width, cfg.height)), robot, obstacles,
@@ -196,15 +241,39 @@ class StudyScenes:
                                      f"{n_dynamic} moving")
 
 
-def study_scene(base_seed: int, index: int, cfg: SceneConfig | None = None) -> StudyScenes:
-    """Seed `index`'s nested scenes alone: equal to `study_scenes(base_seed, n)[index]`."""
+def _horizon(cfg: SceneConfig) -> float:
+    """Steps people are generated for (spec §7.3): 3 |SG| / D + d_max."""
+    return 3 * math.dist(cfg.start, cfg.goal) / cfg.step + cfg.d_max
+
+
+def study_scene(base_seed: int, index: int, cfg: SceneConfig | None = None,
+                cell: tuple[int, int] | None = None) -> StudyScenes:
+    """Seed `index`'s nested scenes alone: equal to `study_scenes(base_seed, n)[index]`.
+    With `cell` = (n_static, n_dynamic), that cell's own scene, drawn from a stream of its
+    own (the independent design): no two cells share a scene."""
     cfg = cfg or SceneConfig()
-    child = np.random.SeedSequence(base_seed, spawn_key=(index,))
-    static_seq, people_seq = child.spawn(2)
+    entropy = base_seed if cell is None else [base_seed, *cell]
+    child = np.random.SeedSequence(entropy, spawn_key=(index,))
+    static_seq, people_seq, noise_seq, ends_seq = child.spawn(4)
+    if cfg.random_sg:
+        cfg = replace(cfg, **_ends(np.random.default_rng(ends_seq), cfg))
     polygons, grown = _static_obstacles(np.random.default_rng(static_seq), cfg)
     people, flagged = _people(np.random.default_rng(people_seq), cfg, grown)
+    noise = np.random.default_rng(noise_seq)
+    observed = (tuple(observed_walk(noise, p0, v, cfg.obs_noise_px) for p0, v in people)
+                if cfg.obs_noise_px > 0 else ())
     return StudyScenes(index, cfg, tuple(tuple(p) for p in polygons), tuple(people),
-                       tuple(flagged))
+                       tuple(flagged), observed)
+
+
+def _ends(rng, cfg: SceneConfig) -> dict:
+    """Start and goal uniform in the workspace (margin 2 r_R), |SG| >= 0.6 x the diagonal."""
+    m = 2 * cfg.robot_radius
+    while True:
+        s, g = (tuple(float(rng.uniform(m, side - m)) for side in (cfg.width, cfg.height))
+                for _ in range(2))
+        if math.dist(s, g) >= 0.6 * math.hypot(cfg.width, cfg.height):
+            return {"start": s, "goal": g}
 
 
 def study_scenes(base_seed: int, n_seeds: int, cfg: SceneConfig | None = None):

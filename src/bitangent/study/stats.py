@@ -177,12 +177,32 @@ def _cpu(rows) -> dict:
                                 for k, g in dynamic.items()}}
 
 
+def collisions_by_policy(rows) -> list[dict]:
+    """Collision rate (Wilson 95 %) per planner and policy over every cell, default paths."""
+    out = []
+    ran = [r for r in rows if r["variant"] == "default" and r["dynamic_status"] != "not_run"]
+    for (planner, policy), g in groups_by(ran, ("planner", "policy")).items():
+        k = sum(bool(r["collided"]) for r in g)
+        out.append({"planner": planner, "policy": policy, "k": k, "n": len(g),
+                    "rate": k / len(g), "wilson95": wilson(k, len(g))})
+    return out
+
+
 def summarise(rows, cfg) -> dict:
-    """The whole summary.json: cells, paired comparisons, optimality gaps, invariants, CPU."""
+    """The whole summary.json: cells, paired comparisons, optimality gaps, invariants, CPU,
+    the paper's claims retested and CPU compared (`claims`)."""
+    from .claims import claims, cpu_paired  # claims builds on this module's statistics
+
     seed, resamples = cfg.base_seed, cfg.bootstrap
     sc = cfg.scene_config
     tol = extent_tolerance([(0.0, 0.0), (sc.width, sc.height)])
-    return {"base_seed": cfg.base_seed, "seeds": cfg.seeds,
+    return {"base_seed": cfg.base_seed, "seeds": cfg.seeds, "design": cfg.design,
+            "reading": {"paper_literal": cfg.paper_literal,
+                        "pst_model": cfg.options_for("pst").get("model"),
+                        "obs_noise_px": sc.obs_noise_px, "bounce": sc.bounce,
+                        "random_sg": sc.random_sg, "placement": sc.placement},
+            "claims": claims(rows, cfg, tol=tol), "cpu_paired": cpu_paired(rows, cfg),
+            "collisions_by_policy": collisions_by_policy(rows),
             "bootstrap": {"resamples": resamples, "seed": seed,
                           "generator": "numpy default_rng([seed, crc32(cell label)])"},
             "cells": [_cell_summary(k, g, seed, resamples)
@@ -191,7 +211,8 @@ def summarise(rows, cfg) -> dict:
             "opt_gap": _opt_gaps(rows), "invariants": check_invariants(
                 rows, tol, cfg.point_robot,
                 ("delay", "wait", "paper")
-                + (("paper_straight",) if "paper_straight" in cfg.policies else ())), "cpu": _cpu(rows)}
+                + (("paper_straight",) if "paper_straight" in cfg.policies else ()),
+                cfg.design == "nested", sc.exact_sensing), "cpu": _cpu(rows)}
 
 
 def _fmt(x, digits=1):
