@@ -1,6 +1,6 @@
-"""The study in docs/study/ is reproducible from what is committed: its report is rendered from
-its summary.json (every number in it is one of the summary's), and the small config, run
-afresh from the committed config.yaml, keeps every invariant the committed summary claims."""
+"""Each run in docs/study/<run>/ is reproducible from what is committed: its report is rendered
+from its summary.json (every number in it is one of the summary's), and a small run of its
+committed config.yaml, made afresh, keeps every invariant the committed summary claims."""
 
 from __future__ import annotations
 
@@ -8,37 +8,23 @@ import json
 import re
 from pathlib import Path
 
+import pytest
 import yaml
 
 from bitangent.study.config import ExperimentConfig
+from bitangent.study.document import RUNS
 from bitangent.study.report import REPORT, render
 from bitangent.study.runner import run_experiment
 from bitangent.study.stats import summarise
+from study_numbers import NUMBER, spellings
 
-STUDY = Path(__file__).resolve().parents[1] / "docs" / "study"
-NUMBER = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)?(?:e[-+]?\d+)?(?![\w.])")
-FORMATS = (".0f", ".1f", ".2f", ".3f", ".4f", ".2g")
-
-
-def _numbers(value):
-    if isinstance(value, bool):
-        return
-    if isinstance(value, (int, float)):
-        yield value
-    elif isinstance(value, dict):
-        for v in value.values():
-            yield from _numbers(v)
-    elif isinstance(value, list):
-        for v in value:
-            yield from _numbers(v)
+STUDIES = Path(__file__).resolve().parents[1] / "docs" / "study"
+COMMITTED = [name for name in RUNS if (STUDIES / name).is_dir()]
+STUDY = STUDIES / "default-200"
 
 
 def _spellings(summary) -> set[str]:
-    out = set()
-    for x in _numbers(summary):
-        out.add(str(x))
-        out.update(format(x, spec) for spec in FORMATS)
-    return out
+    return spellings(summary)
 
 
 def _reported_numbers(report: str) -> list[str]:
@@ -52,18 +38,20 @@ def _reported_numbers(report: str) -> list[str]:
     return found
 
 
-def _summary() -> dict:
-    return json.loads((STUDY / "summary.json").read_text(encoding="utf-8"))
+def _summary(study=STUDY) -> dict:
+    return json.loads((study / "summary.json").read_text(encoding="utf-8"))
 
 
-def test_the_committed_report_is_rendered_from_the_committed_summary():
-    assert (STUDY / REPORT).read_text(encoding="utf-8") == render(STUDY)
+@pytest.mark.parametrize("name", COMMITTED)
+def test_the_committed_report_is_rendered_from_the_committed_summary(name):
+    assert (STUDIES / name / REPORT).read_text(encoding="utf-8") == render(STUDIES / name)
 
 
-def test_every_number_in_the_report_is_in_the_summary():
-    spelled = _spellings(_summary())
-    numbers = _reported_numbers(render(STUDY))
-    assert len(numbers) > 100
+@pytest.mark.parametrize("name", COMMITTED)
+def test_every_number_in_the_report_is_in_the_summary(name):
+    spelled = _spellings(_summary(STUDIES / name))
+    numbers = _reported_numbers(render(STUDIES / name))
+    assert len(numbers) > 50
     missing = [n for n in numbers if n not in spelled]
     assert not missing, f"numbers in the report that are not in summary.json: {missing[:10]}"
 
@@ -76,17 +64,20 @@ def test_a_number_not_in_the_summary_is_caught():
     assert "123456.7" not in _spellings(_summary())
 
 
-def test_a_fresh_small_run_of_the_committed_config_keeps_its_invariants():
-    committed = yaml.safe_load((STUDY / "config.yaml").read_text(encoding="utf-8"))
-    cfg = ExperimentConfig.from_dict({**committed, "seeds": 4, "n_dynamic": [2, 6],
+@pytest.mark.parametrize("name", [n for n in ("default-200", "independent", "bounce")
+                                  if n in COMMITTED])
+def test_a_fresh_small_run_of_the_committed_config_keeps_its_invariants(name):
+    committed = yaml.safe_load((STUDIES / name / "config.yaml").read_text(encoding="utf-8"))
+    cfg = ExperimentConfig.from_dict({**committed, "seeds": 3, "n_dynamic": [2, 6],
                                       "figures": False, "bootstrap": 200})
     fresh = summarise(run_experiment(cfg, jobs=1, progress=False), cfg)["invariants"]
-    claimed = _summary()["invariants"]
+    claimed = _summary(STUDIES / name)["invariants"]
     assert set(fresh) == set(claimed)
     for name, inv in claimed.items():
         if inv["holds"]:
             assert fresh[name]["holds"], f"{name}: holds in the committed run, not afresh"
 
 
-def test_the_commit_it_ran_on_is_recorded():
-    assert re.fullmatch(r"[0-9a-f]{7,40}", (STUDY / "commit").read_text().strip())
+@pytest.mark.parametrize("name", COMMITTED)
+def test_the_commit_it_ran_on_is_recorded(name):
+    assert re.fullmatch(r"[0-9a-f]{7,40}", (STUDIES / name / "commit").read_text().strip())

@@ -8,7 +8,7 @@ first bounce. Timing is planned on the prediction and verified against the truth
 
 >>> times, points = bounced_walk((5.0, 5.0), (1.0, 0.0), 1.0, (10.0, 10.0), 20.0)
 >>> times.tolist(), points.tolist()
-[[0.0, 4.0, 12.0, 20.0], [[5.0, 5.0], [9.0, 5.0], [1.0, 5.0], [9.0, 5.0]]]
+([0.0, 4.0, 12.0, 20.0], [[5.0, 5.0], [9.0, 5.0], [1.0, 5.0], [9.0, 5.0]])
 """
 
 from __future__ import annotations

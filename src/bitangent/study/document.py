@@ -1,0 +1,246 @@
+"""docs/study.md, generated from the committed runs under docs/study/<run>/ (each with its
+summary.json, config.yaml, commit and timing.json) and nothing else:
+
+    python -m bitangent.study.document docs/study docs/study.md
+
+Every number it prints is read from those files (tests/test_study_document.py checks it);
+what it says of each of the paper's claims is decided by `claims.verdict`, per design.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+
+import yaml
+
+__all__ = ["load_runs", "render_document", "write_document", "RUNS"]
+
+# run folder -> what it is; the order is the document's
+RUNS = {
+    "default-200": "the default study, nested, 200 seeds (PST model hull_cut)",
+    "nested": "nested design, 100 seeds (PST model hull_cut)",
+    "independent": "independent scenes per cell, 100 seeds (PST model hull_cut)",
+    "hull": "nested, 100 seeds, PST on the spec's mitre hull (model hull), delay policy",
+    "literal": "nested, 50 seeds, `--paper-literal`",
+    "noise1": "nested, 60 seeds, observation noise 1 px",
+    "noise3": "nested, 60 seeds, observation noise 3 px",
+    "bounce": "nested, 60 seeds, people bounce off the border",
+}
+CLAIM_WORDS = {"length_grows_with_static": "path length grows with the static obstacles",
+               "length_grows_with_people": "path length grows with the moving obstacles",
+               "time_grows_with_static": "time of arrival grows with the static obstacles",
+               "time_grows_with_people": "time of arrival grows with the moving obstacles"}
+
+
+def load_runs(folder) -> dict:
+    """{run name: {"summary", "config", "commit", "timing"}} for each run folder present."""
+    runs = {}
+    for name in RUNS:
+        path = os.path.join(folder, name)
+        if not os.path.isdir(path):
+            continue
+        run = {}
+        for key, file, read in (("summary", "summary.json", json.load),
+                                ("config", "config.yaml", yaml.safe_load),
+                                ("timing", "timing.json", json.load)):
+            with open(os.path.join(path, file), encoding="utf-8") as f:
+                run[key] = read(f)
+        with open(os.path.join(path, "commit"), encoding="utf-8") as f:
+            run["commit"] = f.read().strip()
+        runs[name] = run
+    return runs
+
+
+def _ci(x, digits=2) -> str:
+    return f"[{x[0]:.{digits}f}, {x[1]:.{digits}f}]"
+
+
+def _pct(x) -> str:
+    return f"{100 * x:.1f} %"
+
+
+def _runs_table(runs) -> list[str]:
+    out = ["| run | what | rows | wall time | CPU (user + sys) | commit |", "|" + "---|" * 6]
+    for name, run in runs.items():
+        t = run["timing"]
+        out.append(f"| `{name}` | {RUNS[name]} | {t['rows']} | {t['wall_s']:.0f} s | "
+                   f"{t['cpu_s']:.0f} s | `{run['commit']}` |")
+    return out
+
+
+def _length_rows(name, run) -> list[str]:
+    """PST vs VCT path length (VCT − PST, px) per static count, one people count."""
+    s, out = run["summary"], []
+    fewest = min(run["config"]["n_dynamic"])
+    for p in s["paired_vct_minus_pst"]:
+        if (p["metric"], p["subset"], p["variant"], p["n_dynamic"]) != (
+                "path_length", "all", "default", fewest) or p["policy"] != run["config"]["policies"][0]:
+            continue
+        model = s.get("reading", {}).get("pst_model") or "hull_cut"  # older runs: the default
+        if not p["n"]:
+            out.append(f"| `{name}` | {model} | {p['n_static']} | 0 | – | – | – |")
+            continue
+        out.append(f"| `{name}` | {model} | {p['n_static']} | {p['n']} | {p['mean_diff']:+.2f} "
+                   f"{_ci(p['ci95'])} | {p['wilcoxon_p']:.2g} | {_pct(p['pst_better'])} / "
+                   f"{_pct(p['equal'])} / {_pct(p['pst_worse'])} |")
+    return out
+
+
+def _headline(runs) -> list[str]:
+    out = ["## 1. PST against VCT: path length, under each PST model", "",
+           "VCT − PST in px, paired by scene (positive: PST shorter); 95 % bootstrap CI; "
+           "Wilcoxon signed-rank p. `hull_cut` is PST's inflated hull cut by VCT's 64-gon "
+           "(so PST's obstacle is inside VCT's by construction); `hull` is the spec's mitre "
+           "hull alone; `--paper-literal` is the paper as printed.", "",
+           "| run | PST model | static | n | VCT − PST [95 % CI] | p | PST shorter / equal / longer |",
+           "|" + "---|" * 7]
+    for name in ("default-200", "hull", "literal", "independent"):
+        if name in runs:
+            out += _length_rows(name, runs[name])
+    if "literal" in runs:
+        cells = [c for c in runs["literal"]["summary"]["cells"] if c["variant"] == "default"]
+        rates = sorted({(c["planner"], c["static_success"]) for c in cells})
+        out += ["", "Under `--paper-literal` the static planners find a path in this share of "
+                "scenes: " + ", ".join(f"{p} {_pct(r)}" for p, r in rates) + ". From an "
+                "obstacle's corner the paper's infinite-line blocking test always meets that "
+                "obstacle's own circle, so the printed rule cannot leave it: the literal "
+                "reading does not plan, and PST against VCT is not measurable under it."]
+    return out + [""]
+
+
+def _claims(runs) -> list[str]:
+    out = ["## 2. The paper's claims, per design", "",
+           "A claim is tested between the smallest and the largest count of the grid, the "
+           "other count held at each of its levels, for PST and VCT (time: the delay policy). "
+           "Nested: paired by seed (bootstrap CI of the mean difference, Wilcoxon p). "
+           "Independent: unpaired (scipy's two-sample percentile bootstrap, Mann-Whitney p). "
+           "`P(one scene)` is the chance that one scene per count, as the paper ran, shows "
+           "growth. Verdicts: *grows* (CI above 0 and p < 0.05), *no change* (every paired "
+           "difference is 0, by construction), *no evidence*.", ""]
+    for claim, words in CLAIM_WORDS.items():
+        out += [f"### {words.capitalize()}", "",
+                "| design | planner | compared | held at | n | mean diff [95 % CI] | p | "
+                "P(one scene) | verdict |", "|" + "---|" * 9]
+        verdicts = {}
+        for name in ("nested", "independent"):
+            for c in runs.get(name, {}).get("summary", {}).get("claims", []):
+                if c["claim"] != claim:
+                    continue
+                verdicts.setdefault(c["design"], set()).add(c["verdict"])
+                stat = ("–" if not c["n"] else
+                        f"{c['mean_diff']:+.2f} {_ci(c['ci95'])} | {c['p']:.2g} | "
+                        f"{c['p_one_scene']:.2f}")
+                out.append(f"| {c['design']} | {c['planner']} | {c['fewer']} → {c['more']} | "
+                           f"{c['fixed']} = {c['level']} | {c['n']} | {stat} | {c['verdict']} |")
+        out += ["", _claim_sentence(claim, verdicts), ""]
+    return out
+
+
+def _claim_sentence(claim, verdicts) -> str:
+    said = "; ".join(f"{design}: {', '.join(sorted(v))}" for design, v in verdicts.items())
+    every = {d: v == {"grows"} for d, v in verdicts.items()}
+    if all(every.values()) and every:
+        return f"**Holds** on every design run ({said})."
+    if claim == "length_grows_with_people":
+        return (f"**Does not hold** ({said}). On the nested design this is by construction, "
+                "not a finding against the paper: the planners ignore people and the static "
+                "scene is the same for every people count, so every difference is 0. On "
+                "independent scenes the differences are scene-to-scene variation with no "
+                "trend: a single scene per configuration can show growth by chance, which "
+                "is what `P(one scene)` measures.")
+    if any(every.values()):
+        return f"**Holds on one design only** ({said}): the table says where."
+    return f"**Not supported** ({said})."
+
+
+def _cpu(runs) -> list[str]:
+    out = ["## 3. CPU time of static planning, paired", "",
+           "Each planner's CPU time minus PST's on the same scenes (ms), bootstrap CI, "
+           "Wilcoxon p, median ratio. CPU times come from a shared machine and vary run to "
+           "run; the sign and the ratio are what carries over.", "",
+           "| run | static | planner | n | mean ms (PST) | other − PST [95 % CI] | p | "
+           "median ratio | slower in |", "|" + "---|" * 9]
+    for name in ("nested", "independent"):
+        for c in runs.get(name, {}).get("summary", {}).get("cpu_paired", []):
+            out.append(f"| `{name}` | {c['n_static']} | {c['planner']} | {c['n']} | "
+                       f"{c['mean_ms']:.2f} ({c['baseline_mean_ms']:.2f}) | "
+                       f"{c['mean_diff_ms']:+.2f} {_ci(c['ci95'])} | {c['wilcoxon_p']:.2g} | "
+                       f"{c['median_ratio']:.2f} | {_pct(c['share_slower'])} |")
+    return out + [""]
+
+
+def _collisions(runs) -> list[str]:
+    out = ["## 4. Collisions when people are predicted inexactly", "",
+           "The policies time the path on the prediction; the exact check verifies the run "
+           "on the true motion. Collision rate over every cell, Wilson 95 % interval.", "",
+           "| run | planner | policy | collided | rate [95 % CI] |", "|" + "---|" * 5]
+    for name in ("nested", "noise1", "noise3", "bounce"):
+        for c in runs.get(name, {}).get("summary", {}).get("collisions_by_policy", []):
+            if c["planner"] == "visibility":
+                continue
+            out.append(f"| `{name}` | {c['planner']} | {c['policy']} | {c['k']} / {c['n']} | "
+                       f"{_pct(c['rate'])} {_ci([100 * w for w in c['wilson95']], 1)} |")
+    return out + ["", *_collision_sentences(runs), ""]
+
+
+def _collision_sentences(runs) -> list[str]:
+    """How many arrived runs of the exact policies collided, per run (the invariant's count);
+    the table counts every run, also those with no safe start delay within the cap (D8: run
+    with the best delay found and the collision reported)."""
+    out = ["The table counts every run, also those where no start delay within the cap is "
+           "safe (those are run with the best delay found and their collision reported). "
+           "Arrived runs of `delay` and `wait` that collided:"]
+    for name in ("nested", "noise1", "noise3", "bounce"):
+        inv = runs.get(name, {}).get("summary", {}).get("invariants", {})
+        if "no_collision_when_arrived" in inv:
+            c = inv["no_collision_when_arrived"]
+            out.append(f"- `{name}`: {c['violations']} of {c['checked']}.")
+    return out + ["", "So the exact check's zero holds for the people the robot predicts; where "
+                  "the prediction is wrong the true motion decides, and these counts measure "
+                  "it."]
+
+
+def _invariants(runs) -> list[str]:
+    out = ["## 5. Invariants of each run", "", "| run | invariant | violations / checked |",
+           "|" + "---|" * 3]
+    for name, run in runs.items():
+        for inv in run["summary"]["invariants"].values():
+            out.append(f"| `{name}` | {inv['name']} | {inv['violations']} / {inv['checked']} |")
+    return out + [""]
+
+
+def render_document(folder) -> str:
+    runs = load_runs(folder)
+    head = ["<!-- generated by `python -m bitangent.study.document docs/study docs/study.md` "
+            "from the runs under docs/study/; do not edit -->", "",
+            "# The study: PST against VCT, with people", "",
+            "The paper's experiment (its section IV) on seeded random scenes. Each run below is "
+            "committed under `docs/study/<run>/` (summary.json, config.yaml, the source commit, "
+            "timing.json); this page is generated from them alone. Rerun one with "
+            "`bitangent experiment --config docs/study/<run>/config.yaml --out DIR`. Units: "
+            "px and robot steps.", "", *_runs_table(runs), "",
+            "Wall times are on this shared 2-core machine, run under `nice -n 10` beside "
+            "other work, so they are upper bounds. `--executor dask --scheduler "
+            "tcp://HOST:8786` sends the same seeds to a running Dask cluster (start one with "
+            "`dask scheduler` and `dask worker tcp://HOST:8786` on each machine, with "
+            "bitangent installed there; `pip install 'bitangent[dask]'`); without "
+            "`--scheduler` a LocalCluster of `--jobs` workers is started. The rows equal the "
+            "local executor's, and an interrupted run resumes from its `--out` folder.", ""]
+    body = _headline(runs) + _claims(runs) + _cpu(runs) + _collisions(runs) + _invariants(runs)
+    tail = ["## Not run here", "",
+            "Moving polygons (people are discs), the exact-arc VCT, an RRT* comparison and "
+            "the large sweep are not built; `local_wait` is not built either.", ""]
+    return "\n".join(head + body + tail)
+
+
+def write_document(folder, path) -> str:
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(render_document(folder))
+    return path
+
+
+if __name__ == "__main__":  # pragma: no cover - the command line above
+    print(write_document(sys.argv[1] if len(sys.argv) > 1 else "docs/study",
+                         sys.argv[2] if len(sys.argv) > 2 else "docs/study.md"))
