@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+import yaml
 from scipy import stats
 
 from bitangent.errors import ConfigError
@@ -106,3 +107,15 @@ def test_turn_rate_adds_the_turning_time_to_the_arrival():
     row = seed_rows(0, cfg)[0]
     assert row["turn_rad"] > 0
     assert row["T_arr_turn_s"] == pytest.approx(row["T_arr_s"] + row["turn_rad"] / 0.5)
+
+
+def test_the_design_flag_reaches_the_written_config(tmp_path, capsys):
+    from bitangent.cli import main
+
+    config = tmp_path / "small.yaml"
+    config.write_text("seeds: 1\nn_static: [2]\nn_dynamic: [2]\nplanners: [pst]\n"
+                      "policies: [delay]\nfigures: false\nbootstrap: 100\n")
+    out = tmp_path / "out"
+    assert main(["experiment", "--config", str(config), "--design", "independent",
+                 "--jobs", "1", "--out", str(out)]) == 0
+    assert yaml.safe_load((out / "config.yaml").read_text())["design"] == "independent"

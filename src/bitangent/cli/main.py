@@ -198,7 +198,7 @@ def cmd_experiment(args) -> int:
 
     return main_experiment(args.config, args.seeds, args.jobs, args.out, args.ablations,
                            paper_literal=args.paper_literal, executor=args.executor,
-                           scheduler=args.scheduler)
+                           scheduler=args.scheduler, design=args.design)
 
 
 def _options_help() -> str:
@@ -291,6 +291,9 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--scheduler", metavar="ADDRESS",
                    help="with --executor dask: the scheduler to connect to (default: start "
                         "a LocalCluster)")
+    e.add_argument("--design", choices=("nested", "independent"),
+                   help="nested scenes (one per seed, the cells inside it; the default) or a "
+                        "fresh scene per cell (overrides the config's design)")
 
     v = command("serve", "the viewer in the browser: drag, replan, edit, replay", cmd_serve)
     v.add_argument("scenario", nargs="?", help="scenario file to open (.json, .yaml)")

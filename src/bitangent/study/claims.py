@@ -115,6 +115,8 @@ def cpu_paired(rows, cfg, baseline: str = "pst") -> list[dict]:
                 continue
             pairs = [(r["cpu_ms_static"], base[k]) for r in other
                      if (k := (r["seed"], r["n_dynamic"])) in base]
+            if not pairs:
+                continue
             x, y = (np.array(v, float) for v in zip(*pairs))
             rng = _rng(cfg.base_seed, f"cpu/{ns}/{planner}/{baseline}")
             out.append({"n_static": ns, "planner": planner, "baseline": baseline,

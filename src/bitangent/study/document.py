@@ -88,6 +88,36 @@ def _length_rows(name, run) -> list[str]:
     return out
 
 
+def _length_at_most_static(run):
+    """The paired length entry at the most static obstacles and the fewest people."""
+    cfg = run["config"]
+    for p in run["summary"]["paired_vct_minus_pst"]:
+        if (p["metric"], p["subset"], p["variant"], p["policy"], p["n_static"], p["n_dynamic"]) == (
+                "path_length", "all", "default", cfg["policies"][0], max(cfg["n_static"]),
+                min(cfg["n_dynamic"])):
+            return p
+    return None
+
+
+def _summary_lines(runs) -> list[str]:
+    out = ["**In short.**"]
+    if "default-200" in runs:
+        t = runs["default-200"]["timing"]
+        out.append(f"- The default study (`bitangent experiment`, {t['rows']} rows) took "
+                   f"{t['wall_s']:.0f} s of wall clock and {t['cpu_s']:.0f} s of CPU here.")
+    for name, model in (("default-200", "hull_cut"), ("hull", "hull")):
+        p = _length_at_most_static(runs[name]) if name in runs else None
+        if p and p["n"]:
+            out.append(f"- PST model `{model}`, {p['n_static']} static obstacles: VCT is longer "
+                       f"than PST by {p['mean_diff']:.2f} px on average {_ci(p['ci95'])}, PST "
+                       f"shorter in {_pct(p['pst_better'])} of {p['n']} scenes and longer in "
+                       f"{_pct(p['pst_worse'])} (p = {p['wilcoxon_p']:.2g}).")
+    if "literal" in runs:
+        out.append("- `--paper-literal`: no planner finds a path (section 1), so the paper as "
+                   "printed cannot be compared.")
+    return out + [""]
+
+
 def _headline(runs) -> list[str]:
     out = ["## 1. PST against VCT: path length, under each PST model", "",
            "VCT − PST in px, paired by scene (positive: PST shorter); 95 % bootstrap CI; "
@@ -110,6 +140,22 @@ def _headline(runs) -> list[str]:
     return out + [""]
 
 
+def _times(runs) -> list[str]:
+    out = ["Time of arrival (steps, delay policy), VCT − PST paired over scenes where both "
+           "arrive; the gap split into the part from the longer walk and the part from a "
+           "different start delay.", "",
+           "| run | static | people | n | VCT − PST [95 % CI] | p | from length / from delay |",
+           "|" + "---|" * 7]
+    for name in ("default-200", "hull"):
+        for p in runs.get(name, {}).get("summary", {}).get("paired_vct_minus_pst", []):
+            if (p["metric"], p["subset"], p["variant"], p["policy"]) == (
+                    "T_arr_steps", "all", "default", "delay") and p["n"]:
+                out.append(f"| `{name}` | {p['n_static']} | {p['n_dynamic']} | {p['n']} | "
+                           f"{p['mean_diff']:+.2f} {_ci(p['ci95'])} | {p['wilcoxon_p']:.2g} | "
+                           f"{p['length_part']:.2f} / {p['delay_part']:.2f} |")
+    return out + [""]
+
+
 def _claims(runs) -> list[str]:
     out = ["## 2. The paper's claims, per design", "",
            "A claim is tested between the smallest and the largest count of the grid, the "
@@ -123,35 +169,54 @@ def _claims(runs) -> list[str]:
         out += [f"### {words.capitalize()}", "",
                 "| design | planner | compared | held at | n | mean diff [95 % CI] | p | "
                 "P(one scene) | verdict |", "|" + "---|" * 9]
-        verdicts = {}
+        entries = []
         for name in ("nested", "independent"):
             for c in runs.get(name, {}).get("summary", {}).get("claims", []):
                 if c["claim"] != claim:
                     continue
-                verdicts.setdefault(c["design"], set()).add(c["verdict"])
+                entries.append(c)
                 stat = ("–" if not c["n"] else
                         f"{c['mean_diff']:+.2f} {_ci(c['ci95'])} | {c['p']:.2g} | "
                         f"{c['p_one_scene']:.2f}")
                 out.append(f"| {c['design']} | {c['planner']} | {c['fewer']} → {c['more']} | "
                            f"{c['fixed']} = {c['level']} | {c['n']} | {stat} | {c['verdict']} |")
-        out += ["", _claim_sentence(claim, verdicts), ""]
+        out += ["", _claim_sentence(claim, entries), ""]
     return out
 
 
-def _claim_sentence(claim, verdicts) -> str:
-    said = "; ".join(f"{design}: {', '.join(sorted(v))}" for design, v in verdicts.items())
-    every = {d: v == {"grows"} for d, v in verdicts.items()}
-    if all(every.values()) and every:
-        return f"**Holds** on every design run ({said})."
+def _claim_sentence(claim, entries) -> str:
+    """The verdict on one claim, design by design, counted from its table's entries."""
+    parts, holds, rank_more = [], {}, False
+    for design in ("nested", "independent"):
+        mine = [c for c in entries if c["design"] == design and c["n"]]
+        if not mine:
+            continue
+        n = len(mine)
+        grows = sum(c["verdict"] == "grows" for c in mine)
+        rank = sum(c["p"] < 0.05 for c in mine)
+        above = sum(c["ci95"][0] > 0 for c in mine)
+        zero = sum(c["verdict"] == "no change" for c in mine)
+        holds[design] = grows == n
+        rank_more = rank_more or (design == "independent" and rank > above)
+        parts.append(f"{design}: grows in {grows} of {n} comparisons" +
+                     (f", every difference 0 in {zero}" if zero else
+                      f" (p < 0.05 in {rank}, mean's CI above 0 in {above})"))
+    said = "; ".join(parts)
     if claim == "length_grows_with_people":
-        return (f"**Does not hold** ({said}). On the nested design this is by construction, "
+        return (f"**Does not hold** ({said}). On the nested design that is by construction, "
                 "not a finding against the paper: the planners ignore people and the static "
-                "scene is the same for every people count, so every difference is 0. On "
-                "independent scenes the differences are scene-to-scene variation with no "
-                "trend: a single scene per configuration can show growth by chance, which "
-                "is what `P(one scene)` measures.")
-    if any(every.values()):
-        return f"**Holds on one design only** ({said}): the table says where."
+                "scene is the same for every people count. On independent scenes the "
+                "differences are scene-to-scene variation around 0; with one scene per "
+                "configuration, as in the paper, growth shows by chance about as often as "
+                "not (`P(one scene)`).")
+    if holds and all(holds.values()):
+        return f"**Holds** on every design run ({said})."
+    if holds.get("nested"):
+        why = (" (the rank test sees a shift more often than the mean's CI clears 0: a few "
+               "long delays widen the mean's interval)" if rank_more else "")
+        return (f"**Holds on the nested design** ({said}). Pairing removes the scene-to-scene "
+                "variance; on independent scenes the same effect is mostly within it at this "
+                f"number of scenes{why}.")
     return f"**Not supported** ({said})."
 
 
@@ -228,7 +293,7 @@ def render_document(folder) -> str:
             "bitangent installed there; `pip install 'bitangent[dask]'`); without "
             "`--scheduler` a LocalCluster of `--jobs` workers is started. The rows equal the "
             "local executor's, and an interrupted run resumes from its `--out` folder.", ""]
-    body = _headline(runs) + _claims(runs) + _cpu(runs) + _collisions(runs) + _invariants(runs)
+    body = _summary_lines(runs) + _headline(runs) + _times(runs) + _claims(runs) + _cpu(runs) + _collisions(runs) + _invariants(runs)
     tail = ["## Not run here", "",
             "Moving polygons (people are discs), the exact-arc VCT, an RRT* comparison and "
             "the large sweep are not built; `local_wait` is not built either.", ""]

@@ -60,7 +60,8 @@ def _require_study_extra(cfg: ExperimentConfig) -> None:
 
 def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_results",
                     ablations: bool = False, paper_literal: bool = False,
-                    executor: str = "local", scheduler: str | None = None) -> int:
+                    executor: str = "local", scheduler: str | None = None,
+                    design: str | None = None) -> int:
     """The `bitangent experiment` command: run, write, print a short summary; exit code 0/1.
     Every argument is checked, named by its flag, before any work."""
     if seeds is not None:
@@ -70,7 +71,8 @@ def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_resu
     cfg = ExperimentConfig.from_file(config_path) if config_path else ExperimentConfig()
     changes = {**asdict(cfg), **({"seeds": seeds} if seeds is not None else {}),
                **({"ablations": tuple(ABLATIONS)} if ablations else {}),
-               **({"paper_literal": True} if paper_literal else {})}
+               **({"paper_literal": True} if paper_literal else {}),
+               **({"design": design} if design else {})}
     cfg = ExperimentConfig(**changes)
     t0 = time.perf_counter()
     rows, summary = run_study(cfg, out_dir, jobs, executor=executor, scheduler=scheduler)
