@@ -113,9 +113,28 @@ def _summary_lines(runs) -> list[str]:
                        f"shorter in {_pct(p['pst_better'])} of {p['n']} scenes and longer in "
                        f"{_pct(p['pst_worse'])} (p = {p['wilcoxon_p']:.2g}).")
     if "literal" in runs:
-        out.append("- `--paper-literal`: no planner finds a path (section 1), so the paper as "
-                   "printed cannot be compared.")
+        out.append("- `--paper-literal`: the tree planners plan only where the straight "
+                   "start-goal line is free, and there PST and VCT agree (section 1): the "
+                   "paper as printed cannot tell them apart.")
     return out + [""]
+
+
+def _literal_sentence(run) -> str:
+    """What the paper as printed plans: success per static count, and whether any solved
+    scene needed to turn (its straight start-goal segment blocked)."""
+    s, cfg = run["summary"], run["config"]
+    first = (min(cfg["n_dynamic"]), cfg["policies"][0])
+    rates = [f"{c['planner']} {_pct(c['static_success'])} with {c['n_static']} static"
+             for c in s["cells"] if (c["n_dynamic"], c["policy"]) == first
+             and c["variant"] == "default" and c["planner"] in ("pst", "vct")]
+    turned = sum(p["n"] for p in s["paired_vct_minus_pst"] if p["subset"] == "direct_blocked"
+                 and p["metric"] == "path_length" and (p["n_dynamic"], p["policy"]) == first)
+    return ("Under `--paper-literal` the tree planners find a path in " + ", ".join(rates) +
+            f"; solved scenes whose straight start-goal segment is blocked: {turned}. The "
+            "printed rule plans only where no turn is needed: from an obstacle's corner the "
+            "infinite-line blocking test always meets that obstacle's own circle, so no "
+            "tangent point can be left. Where it does plan, PST and VCT return the same "
+            "straight path, so the paper as printed cannot tell the two apart.")
 
 
 def _headline(runs) -> list[str]:
@@ -129,14 +148,18 @@ def _headline(runs) -> list[str]:
     for name in ("default-200", "hull", "literal", "independent"):
         if name in runs:
             out += _length_rows(name, runs[name])
+    if "hull" in runs:
+        inv = runs["hull"]["summary"]["invariants"]["tree_not_shorter_than_optimum"]
+        out += ["", f"Under `hull` a tree path is shorter than the exact planner's on the same "
+                f"hull model in {inv['violations']} of {inv['checked']} rows (the run's one "
+                "failed invariant). Those are VCT's: the mitre hull's sharp corners reach "
+                "beyond VCT's 64-gon, so the hull-model optimum is no lower bound for VCT, "
+                "whose paths still keep the robot's radius from every polygon. Under "
+                "`hull_cut` PST's obstacle lies inside VCT's by construction, which is where "
+                "the near-100 % PST-shorter share comes from; under `hull` PST is still "
+                "shorter on average, but not in every scene."]
     if "literal" in runs:
-        cells = [c for c in runs["literal"]["summary"]["cells"] if c["variant"] == "default"]
-        rates = sorted({(c["planner"], c["static_success"]) for c in cells})
-        out += ["", "Under `--paper-literal` the static planners find a path in this share of "
-                "scenes: " + ", ".join(f"{p} {_pct(r)}" for p, r in rates) + ". From an "
-                "obstacle's corner the paper's infinite-line blocking test always meets that "
-                "obstacle's own circle, so the printed rule cannot leave it: the literal "
-                "reading does not plan, and PST against VCT is not measurable under it."]
+        out += ["", _literal_sentence(runs["literal"])]
     return out + [""]
 
 
