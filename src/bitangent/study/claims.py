@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import require
 from .invariants import groups_by
-from .stats import _rng, _wilcoxon_p, bootstrap_ci
+from .intervals import bootstrap_ci, cell_rng, wilcoxon_p
 
 __all__ = ["claims", "cpu_paired", "verdict", "CLAIMS"]
 
@@ -56,7 +56,7 @@ def claims(rows, cfg, policy: str = "delay", tol: float = 1e-9) -> list[dict]:
             by = {n: {r["seed"]: r[metric] for r in group if r[grows] == n} for n in (fewer, more)}
             label = f"claim/{name}/{planner}/{level}"
             test = _paired if nested else _unpaired
-            stats = test(by[fewer], by[more], _rng(cfg.base_seed, label), cfg.bootstrap, tol)
+            stats = test(by[fewer], by[more], cell_rng(cfg.base_seed, label), cfg.bootstrap, tol)
             out.append({"claim": name, "metric": metric, "planner": planner, "grows": grows,
                         "fewer": fewer, "more": more, "fixed": fixed, "level": level,
                         "policy": policy if metric == "T_arr_steps" else None,
@@ -77,7 +77,7 @@ def _paired(fewer: dict, more: dict, rng, resamples: int, tol: float) -> dict:
         return {"n": 0, "test": "wilcoxon"}
     diff = np.where(np.abs(diff) <= tol, 0.0, diff)
     return {"n": len(diff), "test": "wilcoxon", "mean_diff": float(diff.mean()),
-            "ci95": bootstrap_ci(diff, rng, resamples), "p": _wilcoxon_p(diff, tol),
+            "ci95": bootstrap_ci(diff, rng, resamples), "p": wilcoxon_p(diff, tol),
             "all_zero": bool(np.all(diff == 0)),
             "p_one_scene": float(np.mean(diff > 0) + 0.5 * np.mean(diff == 0))}
 
@@ -118,12 +118,12 @@ def cpu_paired(rows, cfg, baseline: str = "pst") -> list[dict]:
             if not pairs:
                 continue
             x, y = (np.array(v, float) for v in zip(*pairs))
-            rng = _rng(cfg.base_seed, f"cpu/{ns}/{planner}/{baseline}")
+            rng = cell_rng(cfg.base_seed, f"cpu/{ns}/{planner}/{baseline}")
             out.append({"n_static": ns, "planner": planner, "baseline": baseline,
                         "n": len(pairs), "mean_ms": float(x.mean()),
                         "baseline_mean_ms": float(y.mean()), "mean_diff_ms": float((x - y).mean()),
                         "ci95": bootstrap_ci(x - y, rng, cfg.bootstrap),
-                        "wilcoxon_p": _wilcoxon_p(x - y, 0.0),
+                        "wilcoxon_p": wilcoxon_p(x - y, 0.0),
                         "median_ratio": float(np.median(x / y)),
                         "share_slower": float(np.mean(x > y))})
     return out

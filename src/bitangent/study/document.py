@@ -287,7 +287,12 @@ def _collision_sentences(runs) -> list[str]:
             out.append(f"- `{name}`: {c['violations']} of {c['checked']}.")
     return out + ["", "So the exact check's zero holds for the people the robot predicts; where "
                   "the prediction is wrong the true motion decides, and these counts measure "
-                  "it."]
+                  "it. A person's velocity is the difference of two observations one step "
+                  "apart, so noise on each becomes a velocity error carried over the whole "
+                  "run: even the smaller noise voids the prediction, and then no timing policy "
+                  "is safer than another. A bounce voids it only after the bounce, which the "
+                  "exact policies often avoid by passing first; the paper's single-instant "
+                  "rule collides about as often as with exact prediction."]
 
 
 def _invariants(runs) -> list[str]:
