@@ -19,14 +19,14 @@ __all__ = ["load_runs", "render_document", "write_document", "RUNS"]
 
 # run folder -> what it is; the order is the document's
 RUNS = {
-    "default-200": "the default study, nested, 200 seeds (PST model hull_cut)",
-    "nested": "nested design, 100 seeds (PST model hull_cut)",
-    "independent": "independent scenes per cell, 100 seeds (PST model hull_cut)",
-    "hull": "nested, 100 seeds, PST on the spec's mitre hull (model hull), delay policy",
-    "literal": "nested, 50 seeds, `--paper-literal`",
-    "noise1": "nested, 60 seeds, observation noise 1 px",
-    "noise3": "nested, 60 seeds, observation noise 3 px",
-    "bounce": "nested, 60 seeds, people bounce off the border",
+    "default-200": "the default study, nested (PST model hull_cut)",
+    "nested": "nested design (PST model hull_cut)",
+    "independent": "independent scenes per cell (PST model hull_cut)",
+    "hull": "nested, PST on the spec's mitre hull (model hull), delay policy",
+    "literal": "nested, `--paper-literal`",
+    "noise1": "nested, observation noise (px, per observation)",
+    "noise3": "nested, observation noise (px, per observation)",
+    "bounce": "nested, people bounce off the border",
 }
 CLAIM_WORDS = {"length_grows_with_static": "path length grows with the static obstacles",
                "length_grows_with_people": "path length grows with the moving obstacles",
@@ -62,10 +62,13 @@ def _pct(x) -> str:
 
 
 def _runs_table(runs) -> list[str]:
-    out = ["| run | what | rows | wall time | CPU (user + sys) | commit |", "|" + "---|" * 6]
+    out = ["| run | what | seeds | rows | wall time | CPU (user + sys) | commit |",
+           "|" + "---|" * 7]
     for name, run in runs.items():
-        t = run["timing"]
-        out.append(f"| `{name}` | {RUNS[name]} | {t['rows']} | {t['wall_s']:.0f} s | "
+        t, noise = run["timing"], run["config"].get("scene", {}).get("obs_noise_px")
+        what = RUNS[name] + (f": {noise:.0f}" if noise else "")
+        out.append(f"| `{name}` | {what} | {run['config']['seeds']} | {t['rows']} | "
+                   f"{t['wall_s']:.0f} s | "
                    f"{t['cpu_s']:.0f} s | `{run['commit']}` |")
     return out
 
