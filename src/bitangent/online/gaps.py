@@ -24,7 +24,7 @@ from ..motion.clearance import closest_on_pieces
 from ..motion.movers import arc_lengths
 from .sightings import Predicted
 
-__all__ = ["delay_gaps", "PIECE"]
+__all__ = ["delay_gaps", "step_allowed", "PIECE"]
 
 PIECE = 0.25  # seconds: the longest piece on which a disc is taken at its largest
 
@@ -56,3 +56,28 @@ def delay_gaps(path, speed: float, robot_radius: float, people: Predicted, now: 
     dist, _ = closest_on_pieces(np.broadcast_to(piece_grid, (n, d, g - 1, 2)), piece_rel, live)
     gaps = dist - robot_radius - people.radii(grid[None, :, 1:])
     return gaps.min(axis=(0, 2))
+
+
+def step_allowed(here, targets, people: Predicted, now: float, dt: float,
+                 robot_radius: float) -> np.ndarray:
+    """For each straight one-step move (targets (m, 2), reached at now + dt), whether it keeps
+    clear of every predicted disc, taken at its largest (at now + dt) over the whole step, or
+    else moves away from that person wherever inside their uncertainty they truly are (the
+    robot's velocity points strictly away from every centre within `growth * tau` of the
+    predicted one, at both ends of the step, so throughout it). Standing still (a target at `here`) is always allowed."""
+    here, targets = np.asarray(here, float), np.asarray(targets, float).reshape(-1, 2)
+    if not len(people):
+        return np.ones(len(targets), bool)
+    ends = np.array([now, now + dt])
+    centres = people.centres(ends[None])  # (N, 2, 2)
+    start = np.broadcast_to((here - centres[:, 0])[:, None], (len(people), len(targets), 2))
+    rel = np.stack([start, targets[None] - centres[:, 1, None]], axis=2)  # (N, M, 2, 2)
+    grid = np.broadcast_to(ends, rel.shape[:2] + (2,))
+    dist, _ = closest_on_pieces(grid, rel, np.ones(rel.shape[:2] + (1,), bool))
+    clear = dist >= robot_radius + people.radii(ends[None, 1:])  # (N, M)
+    step = targets - here  # (M, 2)
+    length = np.linalg.norm(step, axis=1)
+    unit = step / np.where(length > 0, length, 1.0)[:, None]
+    doubt = np.maximum(ends[None] - people.last_t[:, None], 0.0) * people.growth[:, None]
+    away = np.einsum("nmtk,mk->nmt", rel, unit) > doubt[:, None, :]  # (N, M, 2 ends)
+    return (clear | away.all(axis=2)).all(axis=0) | (length == 0)

@@ -38,11 +38,12 @@ class Predictor:
         return (centred @ (p - p.mean(axis=0))) / (centred @ centred)
 
 
-# sigma: the 95th percentile of error / look-ahead over zara01, zara02 and students03
+# sigma: the largest of the 95 % fits on zara01, zara02 and students03 (docs/crowds.md:
+# last2 0.57 / 0.60 / 0.79, smooth 0.66 / 0.63 / 0.72 m/s)
 # (`bitangent predict-eval` prints it for a recording); refit when the window changes
 PREDICTORS = {
-    "last2": Predictor("last2", 2, 0.35, "the paper's: constant velocity from the last two "
+    "last2": Predictor("last2", 2, 0.79, "the paper's: constant velocity from the last two "
                                          "positions"),
-    "smooth": Predictor("smooth", 4, 0.30, "constant velocity, least squares over the last 4 "
+    "smooth": Predictor("smooth", 4, 0.72, "constant velocity, least squares over the last 4 "
                                            "samples (1.2 s): less noise, same lag on turns"),
 }

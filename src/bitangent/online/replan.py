@@ -9,8 +9,10 @@ tangent idea applied to predicted moving discs). Each candidate path is tried wi
 delay up to the horizon (waiting where the robot stands), vectorised. The robot then moves
 one step of the chosen plan (standing still if it starts later) and repeats.
 
-When no candidate is clear it stands still, unless standing is predicted to be walked into
-and a one-step sidestep keeps a larger predicted gap. Limits, stated: safety is as good as the
+When no candidate is clear it stands still, unless a one-step sidestep keeps a larger
+predicted gap and is itself allowed: clear of every predicted disc over the step, or moving
+away from that person (`gaps.step_allowed`). So the robot never moves into a predicted disc:
+every move it makes is either clear over the whole horizon or over its own step. Limits, stated: safety is as good as the
 predicted discs (95 % coverage each, fitted on UCY), people beyond the horizon are ignored,
 and with instant stops the robot commits to one step at a time only.
 """
@@ -24,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..motion.movers import arc_lengths
-from .gaps import delay_gaps
+from .gaps import delay_gaps, step_allowed
 from .predict import PREDICTORS
 from .sightings import predict_people, sightings_of
 
@@ -146,12 +148,15 @@ class _Chooser:
                 yield "detour", np.vstack([first, rest[1:]])
 
     def _evade(self, people, now, here):
-        """Stand still, or take the one step that keeps the largest predicted gap."""
+        """Stand still, or take the allowed one-step move (`step_allowed`: clear of every
+        predicted disc, or moving away from it) that keeps the largest predicted gap."""
         step = self.speed * self.dt
-        stand = self._gaps(np.array([here]), people, now, np.array([0]), stays=True)[0]
-        best, plan = stand, None
-        for a in np.arange(_SIDESTEPS) * 2 * math.pi / _SIDESTEPS:
-            target = here + step * np.array([math.cos(a), math.sin(a)])
+        angles = np.arange(_SIDESTEPS) * 2 * math.pi / _SIDESTEPS
+        targets = here + step * np.column_stack([np.cos(angles), np.sin(angles)])
+        allowed = step_allowed(here, targets, people, now, self.dt, self.radius)
+        best = self._gaps(np.array([here]), people, now, np.array([0]), stays=True)[0]
+        plan = None
+        for target in targets[allowed]:
             path = self._static(here, target)
             if path is None or arc_lengths(path)[-1] > step * 1.01:
                 continue

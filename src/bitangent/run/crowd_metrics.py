@@ -1,10 +1,14 @@
 """What a run among people did, the same fields for every way of moving (plan once, replan,
 a straight drive, ORCA, social forces): judged against the true motion of the people.
 
-Collisions are exact in continuous time (per piece between breakpoints, `closest_on_pieces`):
-an overlap while the robot moves is *caused*, one while it stands still is *suffered*
-(recorded people do not react). Each person counts once, as caused if any overlap with them
-was. Personal-space time (someone within `PERSONAL` of the robot's disc) is measured on a
+Collisions are exact in continuous time, per piece between breakpoints (on which robot and
+person both move linearly). An overlap is *caused* when at some instant of it the robot moves
+into the person: the gap is closing and the robot's velocity has a positive component along
+the line from its centre to theirs. Otherwise it is *suffered*: the person walked into a
+robot that stood still or was moving away from them, or walked on past it (recorded people
+do not react). Each person counts once, as caused if
+any overlap with them was. Both kinds fail a run (`success` needs neither), so the split
+says who closed the gap, not whether the run was safe. Personal-space time (someone within `PERSONAL` of the robot's disc) is measured on a
 grid of `SAMPLE` seconds.
 """
 
@@ -26,29 +30,48 @@ def _pieces(traj: Trajectory, movers, t1: float) -> np.ndarray:
 
 
 def collisions(traj: Trajectory, movers, radius: float) -> tuple[list[str], list[str]]:
-    """(ids of people the robot ran into while moving, ids who walked into it standing)."""
+    """(ids of people the robot moved into, ids who walked into it while it stood or moved
+    away)."""
     t1 = traj.arrival
     if not movers or t1 <= 0:
         return [], []
     grid = _pieces(traj, movers, t1)
     here = traj.positions[0]
     robot = traj.position(grid, here)
-    moving = np.linalg.norm(np.diff(robot, axis=0), axis=1) > 0
+    velocity = np.diff(robot, axis=0) / np.maximum(np.diff(grid), 1e-300)[:, None]
     tol = scene_tolerance(traj.positions, movers)
     caused, suffered = [], []
-    pieces = np.stack([grid[:-1], grid[1:]], axis=-1)
     for m in movers:
-        rel = robot - m.track(grid, here)
-        both = np.stack([rel[:-1], rel[1:]], axis=-2)
-        live = m.present(0.5 * (grid[:-1] + grid[1:]))[:, None] | (
-            m.present(grid[:-1]) & m.present(grid[1:]))[:, None]
-        dist, _ = closest_on_pieces(pieces, both, live)
-        hit = dist - radius - m.radius < -tol
-        if (hit & moving).any():
+        rel = m.track(grid, here) - robot  # from the robot to the person
+        live = m.present(0.5 * (grid[:-1] + grid[1:])) | (
+            m.present(grid[:-1]) & m.present(grid[1:]))
+        towards = _overlap_towards(rel, velocity, radius + m.radius - tol)
+        if (towards & live).any():
             caused.append(m.id)
-        elif hit.any():
+        elif (_overlap_towards(rel, None, radius + m.radius - tol) & live).any():
             suffered.append(m.id)
     return caused, suffered
+
+
+def _overlap_towards(rel: np.ndarray, velocity, reach: float) -> np.ndarray:
+    """Per piece: the distance drops below `reach` somewhere on it and (with `velocity`, the
+    robot's on each piece) at some instant of that overlap the gap closes while the robot
+    moves towards the person. `rel` (p+1, 2) is linear on each piece, so the overlap is one
+    interval of it, the gap closes on a sub-interval, and the robot's component towards the
+    person is linear there: the sub-interval's ends decide."""
+    a, e = rel[:-1], np.diff(rel, axis=0)
+    ee, ae, aa = (e * e).sum(1), (a * e).sum(1), (a * a).sum(1)
+    moving = ee > 0
+    safe_ee = np.where(moving, ee, 1.0)
+    root = np.sqrt(np.maximum(ae ** 2 - ee * (aa - reach ** 2), 0.0))  # |a + s e| = reach
+    lo = np.clip(np.where(moving, (-ae - root) / safe_ee, 0.0), 0.0, 1.0)
+    hi = np.clip(np.where(moving, (-ae + root) / safe_ee, 1.0), 0.0, 1.0)
+    overlap = np.where(moving, hi > lo, aa < reach ** 2)
+    if velocity is None:
+        return overlap
+    hi = np.minimum(hi, np.clip(np.where(moving, -ae / safe_ee, 0.0), 0.0, 1.0))  # closing
+    va, ve = (velocity * a).sum(1), (velocity * e).sum(1)
+    return overlap & (hi > lo) & (np.maximum(va + lo * ve, va + hi * ve) > 0)
 
 
 def personal_space_steps(traj: Trajectory, movers, radius: float, dt: float) -> float:
