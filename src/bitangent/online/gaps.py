@@ -24,7 +24,7 @@ from ..motion.clearance import closest_on_pieces
 from ..motion.movers import arc_lengths
 from .sightings import Predicted
 
-__all__ = ["delay_gaps", "step_allowed", "PIECE"]
+__all__ = ["delay_gaps", "sidestep_gaps", "step_allowed", "PIECE"]
 
 PIECE = 0.25  # seconds: the longest piece on which a disc is taken at its largest
 
@@ -36,6 +36,9 @@ def delay_gaps(path, speed: float, robot_radius: float, people: Predicted, now: 
     With `stays`, the robot stays at the path's end to the horizon rather than arriving."""
     pts = np.asarray(path, float).reshape(-1, 2)
     cum = arc_lengths(pts)
+    reach = _prefix(pts, cum, speed * horizon)  # where the robot can be within the horizon
+    people = people.near(reach.min(axis=0) - robot_radius, reach.max(axis=0) + robot_radius,
+                         now, now + horizon)
     start = now + np.asarray(delays, float)[:, None] * dt  # (D, 1)
     end = np.full_like(start, now + horizon)
     if not stays:
@@ -49,12 +52,43 @@ def delay_gaps(path, speed: float, robot_radius: float, people: Predicted, now: 
     arc = np.clip((grid - start) * speed, 0.0, cum[-1])
     robot = np.stack([np.interp(arc, cum, pts[:, i] - pts[0, i]) for i in (0, 1)], axis=-1)
     rel = robot[None] - (people.centres(grid[None]) - pts[0])  # (N, D, G, 2)
-    n, d, g = rel.shape[:3]
-    piece_grid = np.stack([grid[:, :-1], grid[:, 1:]], axis=-1)  # each piece on its own
-    piece_rel = np.stack([rel[:, :, :-1], rel[:, :, 1:]], axis=-2)
-    live = np.ones((n, d, g - 1, 1), bool)
-    dist, _ = closest_on_pieces(np.broadcast_to(piece_grid, (n, d, g - 1, 2)), piece_rel, live)
-    gaps = dist - robot_radius - people.radii(grid[None, :, 1:])
+    gaps = _piece_distances(rel) - robot_radius - people.radii(grid[None, :, 1:])
+    return gaps.min(axis=(0, 2))
+
+
+def _piece_distances(rel: np.ndarray) -> np.ndarray:
+    """The least distance on each piece of a relative position linear between its samples
+    (..., g, 2): shape (..., g - 1)."""
+    a, e = rel[..., :-1, :], np.diff(rel, axis=-2)
+    ee = np.einsum("...i,...i->...", e, e)
+    ae = np.einsum("...i,...i->...", a, e)
+    s = np.clip(-ae / np.where(ee > 0, ee, 1.0), 0.0, 1.0)
+    closest = a + s[..., None] * e
+    return np.sqrt(np.einsum("...i,...i->...", closest, closest))
+
+
+def _prefix(pts: np.ndarray, cum: np.ndarray, length: float) -> np.ndarray:
+    """The vertices of the path's first `length` metres (its end cut there)."""
+    inside = pts[cum < length]
+    cut = np.array([np.interp(min(length, cum[-1]), cum, pts[:, i]) for i in (0, 1)])
+    return np.vstack([inside, cut])
+
+
+def sidestep_gaps(here, targets, people: Predicted, now: float, dt: float,
+                  robot_radius: float, horizon: float) -> np.ndarray:
+    """Smallest predicted gap over the horizon for each one-step move (targets (m, 2)): at
+    `here` at now, at the target from now + dt on, standing there. Standing still is a target
+    at `here`; inf without people."""
+    targets = np.asarray(targets, float).reshape(-1, 2)
+    if not len(people):
+        return np.full(len(targets), np.inf)
+    grid = np.unique(np.concatenate([[now, now + dt], now + PIECE * np.arange(
+        1, math.ceil(horizon / PIECE - 1e-9) + 1)]))
+    grid = grid[grid <= now + horizon + 1e-9]
+    robot = np.broadcast_to(targets[:, None], (len(targets), len(grid), 2)).copy()
+    robot[:, 0] = here
+    rel = robot[None] - people.centres(grid[None])[:, None]  # (N, M, G, 2)
+    gaps = _piece_distances(rel) - robot_radius - people.radii(grid[None, 1:])[:, None]
     return gaps.min(axis=(0, 2))
 
 

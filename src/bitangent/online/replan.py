@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..motion.movers import arc_lengths
-from .gaps import delay_gaps, step_allowed
+from .gaps import delay_gaps, sidestep_gaps, step_allowed
 from .predict import PREDICTORS
 from .sightings import predict_people, sightings_of
 
@@ -34,6 +34,7 @@ __all__ = ["OnlineRun", "run_online", "HORIZON"]
 
 HORIZON = 3.0  # seconds of look-ahead
 _SIDESTEPS = 8  # directions of the one-step evasion
+_REMEMBERED = 64  # static paths kept between steps
 
 
 @dataclass
@@ -83,9 +84,9 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
     plan, k = _Plan(np.asarray(first.path, float), 0.0), 0
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
-        clock = time.perf_counter()
+        clock = time.process_time()  # CPU time: the machine may be shared
         plan, how = choose(sightings, now, here, plan)
-        run.planning_ms.append((time.perf_counter() - clock) * 1e3)
+        run.planning_ms.append((time.process_time() - clock) * 1e3)
         run.decisions[how] = run.decisions.get(how, 0) + 1
         arrive = (plan.leave + arc_lengths(plan.path)[-1] / speed if plan and plan.to_goal
                   else math.inf)
@@ -105,6 +106,7 @@ class _Chooser:
         self.prepared, self.goal, self.speed, self.radius = prepared, goal, speed, radius
         self.dt, self.horizon, self.predictor, self.margin = dt, horizon, predictor, margin
         self.delays = np.arange(0, int(round(horizon / dt)) + 1)
+        self._paths = {}
 
     def __call__(self, sightings, now, here, plan):
         """(the plan to follow from now, or None to stand still; how it was chosen)."""
@@ -116,12 +118,13 @@ class _Chooser:
                 return _Plan(path, now + wait * self.dt), "kept"
         best, how = None, "stand"
         for kind, path in self._candidates(people, now, here):
+            drive = arc_lengths(path)[-1] / self.speed
+            if best is not None and drive >= best[0]:
+                continue  # cannot beat the best even without waiting
             gaps = self._gaps(path, people, now, self.delays)
             safe = np.flatnonzero(gaps >= 0)
-            if len(safe):
-                cost = safe[0] * self.dt + arc_lengths(path)[-1] / self.speed
-                if best is None or cost < best[0]:
-                    best, how = (cost, _Plan(path, now + safe[0] * self.dt)), kind
+            if len(safe) and (best is None or safe[0] * self.dt + drive < best[0]):
+                best, how = (safe[0] * self.dt + drive, _Plan(path, now + safe[0] * self.dt)), kind
         if best is not None:
             return best[1], how
         return self._evade(people, now, here)
@@ -131,8 +134,15 @@ class _Chooser:
                           self.horizon, stays)
 
     def _static(self, a, b):
-        result = self.prepared.query(tuple(a), tuple(b))
-        return np.asarray(result.path, float) if result.path else None
+        """The exact shortest path from a to b among the static obstacles, or None; the last
+        few are remembered (a robot standing still asks the same again)."""
+        key = (*map(float, a), *map(float, b))
+        if key not in self._paths:
+            if len(self._paths) > _REMEMBERED:
+                self._paths.clear()
+            result = self.prepared.query(tuple(a), tuple(b))
+            self._paths[key] = np.asarray(result.path, float) if result.path else None
+        return self._paths[key]
 
     def _candidates(self, people, now, here):
         """The shortest static path from here, then detours past the disc that blocks it."""
@@ -152,18 +162,19 @@ class _Chooser:
         predicted disc, or moving away from it) that keeps the largest predicted gap."""
         step = self.speed * self.dt
         angles = np.arange(_SIDESTEPS) * 2 * math.pi / _SIDESTEPS
-        targets = here + step * np.column_stack([np.cos(angles), np.sin(angles)])
-        allowed = step_allowed(here, targets, people, now, self.dt, self.radius)
-        best = self._gaps(np.array([here]), people, now, np.array([0]), stays=True)[0]
-        plan = None
-        for target in targets[allowed]:
-            path = self._static(here, target)
-            if path is None or arc_lengths(path)[-1] > step * 1.01:
-                continue
-            gap = self._gaps(path, people, now, np.array([0]), stays=True)[0]
-            if gap > best + 1e-6:
-                best, plan = gap, _Plan(path, now, to_goal=False)
-        return plan, "stand" if plan is None else "sidestep"
+        targets = np.vstack([here, here + step * np.column_stack([np.cos(angles),
+                                                                  np.sin(angles)])])
+        people = people.near(here - step - self.radius, here + step + self.radius, now,
+                             now + self.horizon)
+        gaps = sidestep_gaps(here, targets, people, now, self.dt, self.radius, self.horizon)
+        gaps[1:][~step_allowed(here, targets[1:], people, now, self.dt, self.radius)] = -np.inf
+        for i in np.argsort(-gaps[1:], kind="stable") + 1:
+            if not gaps[i] > gaps[0] + 1e-6:
+                break
+            path = self._static(here, targets[i])
+            if path is not None and arc_lengths(path)[-1] <= step * 1.01:
+                return _Plan(path, now, to_goal=False), "sidestep"
+        return None, "stand"
 
 
 def _tangent_waypoints(path, people, now, here, speed, radius, spread: float = 1.2):

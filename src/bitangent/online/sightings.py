@@ -40,6 +40,15 @@ class Sighting:
         """How many samples have been seen at time `now`."""
         return int(np.searchsorted(self.times, now + _EPS, side="right"))
 
+    def velocity(self, predictor: Predictor, n: int) -> np.ndarray:
+        """The predictor's velocity from the first `n` samples (n >= 2), remembered: a
+        person's estimate changes only when a new sample is seen."""
+        memo = self.__dict__.setdefault("_memo", {})
+        key = (predictor.name, n)
+        if key not in memo:
+            memo[key] = predictor.velocity(self.times[:n], self.xy[:n])
+        return memo[key]
+
 
 @dataclass(frozen=True, eq=False)
 class Predicted:
@@ -62,6 +71,20 @@ class Predicted:
         shape = (-1,) + (1,) * (t.ndim - 1) + (2,)
         return self.last_xy.reshape(shape) + ahead[..., None] * self.velocity.reshape(shape)
 
+    def subset(self, keep: np.ndarray) -> Predicted:
+        """Only the people where `keep` (a mask over people) is true."""
+        return Predicted(tuple(np.asarray(self.ids, object)[keep]), self.last_t[keep],
+                         self.last_xy[keep], self.velocity[keep], self.radius[keep],
+                         self.growth[keep])
+
+    def near(self, lo, hi, now: float, until: float) -> Predicted:
+        """The people whose predicted disc over [now, until] may touch the box lo..hi: each
+        one's swept box (its centre's segment, grown by its largest radius) against it."""
+        ends = self.centres(np.array([[now, until]]))  # (n, 2, 2)
+        grow = self.radii(np.array([[until]]))[:, 0, None]
+        keep = ((ends.min(axis=1) - grow <= hi) & (ends.max(axis=1) + grow >= lo)).all(axis=1)
+        return self if keep.all() else self.subset(keep)
+
     def radii(self, t) -> np.ndarray:
         t = np.asarray(t, float)
         lead = (-1,) + (1,) * (t.ndim - 1)
@@ -82,7 +105,7 @@ def sightings_of(scenario, until: float) -> list[Sighting]:
             times = np.asarray(m.times, float)
             xy = np.asarray(m.positions, float) + offset
         out.append(Sighting(m.id, m.radius, times, xy))
-    return out
+    return Sightings(out)
 
 
 def _linear(m, times: np.ndarray) -> np.ndarray:
@@ -94,18 +117,36 @@ def predict_people(sightings, now: float, predictor: Predictor = PREDICTORS["smo
                    margin: float = 0.0) -> Predicted:
     """Everyone seen by `now` and not forgotten, predicted from their samples so far."""
     ids, rows = [], []
-    for s in sightings:
+    for s in _in_view(sightings, now):
         n = s.seen_by(now)
         if n == 0 or now - s.times[n - 1] > FORGET:
             continue
         if n == 1:
             v, growth = np.zeros(2), UNKNOWN_SPEED
         else:
-            v, growth = predictor.velocity(s.times[:n], s.xy[:n]), predictor.sigma
+            v, growth = s.velocity(predictor, n), predictor.sigma
         ids.append(s.id)
         rows.append((s.times[n - 1], *s.xy[n - 1], *v, s.radius + margin, growth))
     a = np.array(rows, float).reshape(-1, 7)
     return Predicted(tuple(ids), a[:, 0], a[:, 1:3], a[:, 3:5], a[:, 5], a[:, 6])
+
+
+def _in_view(sightings, now: float):
+    """The sightings whose first sample is seen and whose last is not yet forgotten: a cheap
+    filter over the whole recording (its first and last times, kept per list)."""
+    if not isinstance(sightings, Sightings):
+        return sightings
+    keep = (sightings.first <= now + _EPS) & (sightings.last >= now - FORGET - _EPS)
+    return [sightings[i] for i in np.flatnonzero(keep)]
+
+
+class Sightings(list):
+    """A list of sightings that knows each one's first and last sample time."""
+
+    def __init__(self, items):
+        super().__init__(items)
+        self.first = np.array([s.times[0] for s in self], float)
+        self.last = np.array([s.times[-1] for s in self], float)
 
 
 def no_people() -> Predicted:
