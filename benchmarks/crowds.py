@@ -7,8 +7,9 @@ Pairs are seeded (the seed is printed and written): a recording time t0 and a st
 at least 6 m apart in the crowd's box; a pair is kept only when a straight drive at top speed
 would come within 0.5 m of at least two people. Robot radius 0.3 m, top speed 1.2 m/s, person
 radius 0.25 m, dt 0.1 s, 40 s of recording. ORCA (`pyrvo`) and social forces
-(`pysocialforce`) run when installed (`pip install -e '.[crowds]'`); the recorded people are
-replayed, and do not react to the robot.
+(`pysocialforce`) run when installed (`pip install -e '.[crowds]'`, adapters in
+crowd_peers.py); the recorded people are replayed, and do not react to the robot. Planning
+milliseconds are CPU time per step (the machine may be shared).
 
 Data: UCY "Crowds by Example" (Lerner, Chrysanthou, Lischinski, Eurographics 2007), obsmat and
 walls from OpenTraj (Amirian et al., ACCV 2020); /work/shared/data/README.md.
@@ -107,9 +108,9 @@ def judged(scenario, traj, arrived, ms) -> dict:
 
 
 def table(rows) -> str:
-    head = ("| method | runs | success | caused coll. (runs) | suffered (runs) | time to goal "
-            "median / p90 s | path m | personal space s | planning ms median / p95 |")
-    lines = [head, "|" + "---|" * 9]
+    head = ("| method | runs | success | collided (runs) | caused (runs) | suffered (runs) | "
+            "time to goal median / p90 s | path m | personal space s | planning ms median / p95 |")
+    lines = [head, "|" + "---|" * 10]
     for method in dict.fromkeys(r["method"] for r in rows):
         mine = [r for r in rows if r["method"] == method]
         ok = [r for r in mine if r["arrived"] and not r["caused_collisions"]
@@ -119,6 +120,7 @@ def table(rows) -> str:
         pct = lambda xs, q: f"{np.percentile(xs, q):.1f}" if xs else "-"  # noqa: E731
         lines.append(
             f"| {method} | {len(mine)} | {100 * len(ok) / len(mine):.0f} % | "
+            f"{sum(r['caused_collisions'] + r['suffered_collisions'] > 0 for r in mine)} | "
             f"{sum(r['caused_collisions'] > 0 for r in mine)} | "
             f"{sum(r['suffered_collisions'] > 0 for r in mine)} | "
             f"{pct(times, 50)} / {pct(times, 90)} | "
