@@ -281,10 +281,15 @@ def test_an_online_replay_shows_the_predictions_of_each_step(page, server, shots
     run = reply.value.json()
     idle(page)
     times, dt = run["times"], run["dt"]
+    def step_of(frame):
+        return min(math.floor(times[frame] / dt + 1e-9), len(run["predictions"]) - 1)
+
+    # three moments with someone in view (at the ends of a run there may be nobody)
+    shown = [f for f in range(len(times)) if run["predictions"][step_of(f)]]
     seen = []
-    for frame in (0, len(times) - 1, len(times) // 2):
+    for frame in (shown[0], shown[-1], shown[len(shown) // 2]):
         seek(page, frame)
-        step = min(math.floor(times[frame] / dt + 1e-9), len(run["predictions"]) - 1)
+        step = step_of(frame)
         assert int(page.get_attribute("g.seen", "data-step")) == step
         drawn = page.eval_on_selector_all("circle.seen-disc", """(discs) => discs.map(
             (d) => ["cx", "cy", "r"].map((a) => Number(d.getAttribute(a))))""")
