@@ -53,3 +53,77 @@ def test_static_clearance_touching_is_zero_depth_and_outside_is_the_distance():
     assert static_clearance(_box_scene(0.5), [(0.0, 2.0), (20.0, 2.0)]).gap == pytest.approx(-0.5)
     c = static_clearance(_box_scene(0.5), [(0.0, 3.0), (20.0, 3.0)])
     assert (c.to, c.gap) == ("obstacle-0", pytest.approx(0.5))
+
+
+# --- geometry.frame: when a map is shifted, and by what -----------------------------------------
+
+@pytest.mark.parametrize("lo, hi, origin", [
+    ((20.0, 0.0), (30.0, 10.0), (20.0, 0.0)),       # exactly twice its width from 0: shifted
+    ((19.0, 0.0), (30.0, 10.0), (0.0, 0.0)),        # nearer: kept
+    ((-30.0, -30.0), (-20.0, -20.0), (-20.0, -20.0)),  # the same below 0, by its high corner
+    ((-30.0, 0.0), (-19.0, 10.0), (0.0, 0.0)),
+    ((0.0, 1e6), (0.0, 1e6), (0.0, 1e6)),           # a point: every axis far from 0 is shifted
+])
+def test_the_local_origin_is_the_near_corner_once_the_box_is_twice_its_width_away(lo, hi, origin):
+    from bitangent.geometry import local_origin
+
+    assert local_origin(lo, hi) == origin
+
+
+def test_shifted_adds_the_offset_to_each_coordinate_as_floats():
+    from bitangent.geometry import shifted
+
+    out = shifted([(1, 2), (3, 4)], (10.5, -20.0))
+    assert out == ((11.5, -18.0), (13.5, -16.0))
+    assert all(type(v) is float for p in out for v in p)
+
+
+# --- geometry.primitives: which vertex is a tangent, on ties and on no side ----------------------
+# Two vertices on one supporting line through p: the nearer one is the tangent (what a path
+# turns round first). Each scene is off the origin, horizontal and vertical, with the farther
+# vertex listed first, so no coordinate or order can stand in for the distance.
+
+TIED = [  # p, a point ahead (direction p->ahead, or the line p->ahead), polygon, (left, right)
+    ((10.0, 5.0), (5.0, 6.0), [(2.0, 5.0), (8.0, 5.0), (5.0, 8.0)], (1, 2)),
+    ((5.0, 10.0), (6.0, 5.0), [(5.0, 2.0), (5.0, 8.0), (8.0, 5.0)], (2, 1)),
+]
+
+
+@pytest.mark.parametrize("p, ahead, polygon, expected", TIED)
+def test_angular_tangents_break_a_tie_for_the_nearer_vertex(p, ahead, polygon, expected):
+    from bitangent.geometry.primitives import angular_tangents
+
+    direction = (ahead[0] - p[0], ahead[1] - p[1])
+    assert angular_tangents(p, direction, polygon) == expected
+
+
+@pytest.mark.parametrize("p, g, polygon, expected", [
+    ((7.0, -4.0), (17.0, -4.0), [(15.0, -1.0), (9.0, -1.0), (12.0, -5.0)], (1, 2)),
+    ((-6.0, 9.0), (-6.0, 19.0), [(-3.0, 17.0), (-3.0, 11.0), (-7.0, 14.0)], (2, 1)),
+])
+def test_perpendicular_tangents_break_a_tie_for_the_nearer_vertex(p, g, polygon, expected):
+    from bitangent.geometry.primitives import perpendicular_tangents
+
+    assert perpendicular_tangents(p, g, polygon) == expected
+
+
+def test_a_side_with_no_vertex_strictly_on_it_has_no_tangent():
+    """A vertex on the ray or line itself (within its tolerance) is on neither side."""
+    from bitangent.geometry.primitives import angular_tangents, perpendicular_tangents
+
+    above = [(3.0, -1.5e-12), (6.0, 2.0), (3.0, 2.0)]    # the first lies on the ray, just below
+    assert angular_tangents((0.0, 0.0), (1.0, 0.0), above) == (2, None)
+    assert angular_tangents((0.0, 0.0), (1.0, 0.0), [(3.0, 1.5e-12), (6.0, -2.0)]) == (None, 1)
+    line_p, line_g = (1.0, 1.0), (11.0, 1.0)
+    assert perpendicular_tangents(line_p, line_g, [(4.0, 1.0 - 1.5e-9), (6.0, 3.0)]) == (1, None)
+    assert perpendicular_tangents(line_p, line_g, [(4.0, 1.0 + 1.5e-9), (6.0, -1.0)]) == (None, 1)
+
+
+def test_a_vertex_at_p_itself_is_skipped_but_not_one_sharing_a_coordinate():
+    from bitangent.geometry.primitives import perpendicular_tangents
+
+    p, g = (2.0, 3.0), (12.0, 3.0)
+    assert perpendicular_tangents(p, g, [(2.0, 3.0), (5.0, 6.0), (5.0, 0.0)]) == (1, 2)
+    assert perpendicular_tangents(p, g, [(2.0, 7.0), (5.0, 6.0), (5.0, 0.0)]) == (0, 2)
+    up = (2.0, 13.0)   # a vertical line: a vertex level with p is off it
+    assert perpendicular_tangents(p, up, [(-1.0, 3.0), (0.0, 8.0), (3.0, 3.0)]) == (0, 2)
