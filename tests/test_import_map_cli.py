@@ -12,7 +12,7 @@ import bitangent
 from bitangent.cli import main
 from bitangent.testing import assert_collision_free, grid_violations
 
-from test_maps import FREE_PX, OCCUPIED_PX, write_map, yard
+from test_maps import FREE_PX, write_map, yard
 
 ARGS = ["--start", "-1.8", "9.8", "--goal", "2.5", "9.6", "--robot-radius", "0.12"]
 

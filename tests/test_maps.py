@@ -13,7 +13,6 @@ from PIL import Image
 from shapely.geometry import Polygon
 
 import bitangent
-from bitangent.cli import main
 from bitangent.maps import OCCUPIED, UNKNOWN, classify, from_occupancy, load_map
 from bitangent.testing import assert_collision_free, cell_squares, grid_violations
 

@@ -3,7 +3,6 @@
 Each checks a behaviour of a small pure function that the rest of the suite left open.
 """
 
-import numpy as np
 import pytest
 
 # (the study statistics' mutant-killing tests live in tests/test_study_stats.py and

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..motion import Mover, Trajectory
-from ..motion.clearance import clearance, closest_on_pieces, scene_tolerance
+from ..motion.clearance import clearance, scene_tolerance
 
 __all__ = ["crowd_metrics", "PERSONAL", "SAMPLE"]
 

@@ -3,7 +3,6 @@ path costs nothing (no planning, no study) and is named with the flag that gave 
 
 from __future__ import annotations
 
-import os
 import shutil
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
