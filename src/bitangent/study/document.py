@@ -53,6 +53,12 @@ def load_runs(folder) -> dict:
     return runs
 
 
+def _summary(runs, name: str, key: str, empty):
+    """One section of a committed run's summary, or `empty` if the run or the section is
+    not there."""
+    return runs.get(name, {}).get("summary", {}).get(key, empty)
+
+
 def _ci(x, digits=2) -> str:
     return f"[{x[0]:.{digits}f}, {x[1]:.{digits}f}]"
 
@@ -173,7 +179,7 @@ def _times(runs) -> list[str]:
            "| run | static | people | n | VCT − PST [95 % CI] | p | from length / from delay |",
            "|" + "---|" * 7]
     for name in ("default-200", "hull"):
-        for p in runs.get(name, {}).get("summary", {}).get("paired_vct_minus_pst", []):
+        for p in _summary(runs, name, "paired_vct_minus_pst", []):
             if (p["metric"], p["subset"], p["variant"], p["policy"]) == (
                     "T_arr_steps", "all", "default", "delay") and p["n"]:
                 out.append(f"| `{name}` | {p['n_static']} | {p['n_dynamic']} | {p['n']} | "
@@ -197,7 +203,7 @@ def _claims(runs) -> list[str]:
                 "P(one scene) | verdict |", "|" + "---|" * 9]
         entries = []
         for name in ("nested", "independent"):
-            for c in runs.get(name, {}).get("summary", {}).get("claims", []):
+            for c in _summary(runs, name, "claims", []):
                 if c["claim"] != claim:
                     continue
                 entries.append(c)
@@ -254,7 +260,7 @@ def _cpu(runs) -> list[str]:
            "| run | static | planner | n | mean ms (PST) | other − PST [95 % CI] | p | "
            "median ratio | slower in |", "|" + "---|" * 9]
     for name in ("nested", "independent"):
-        for c in runs.get(name, {}).get("summary", {}).get("cpu_paired", []):
+        for c in _summary(runs, name, "cpu_paired", []):
             out.append(f"| `{name}` | {c['n_static']} | {c['planner']} | {c['n']} | "
                        f"{c['mean_ms']:.2f} ({c['baseline_mean_ms']:.2f}) | "
                        f"{c['mean_diff_ms']:+.2f} {_ci(c['ci95'])} | {c['wilcoxon_p']:.2g} | "
@@ -268,7 +274,7 @@ def _collisions(runs) -> list[str]:
            "on the true motion. Collision rate over every cell, Wilson 95 % interval.", "",
            "| run | planner | policy | collided | rate [95 % CI] |", "|" + "---|" * 5]
     for name in ("nested", "noise1", "noise3", "bounce"):
-        for c in runs.get(name, {}).get("summary", {}).get("collisions_by_policy", []):
+        for c in _summary(runs, name, "collisions_by_policy", []):
             if c["planner"] == "visibility":
                 continue
             out.append(f"| `{name}` | {c['planner']} | {c['policy']} | {c['k']} / {c['n']} | "
@@ -284,7 +290,7 @@ def _collision_sentences(runs) -> list[str]:
            "safe (those are run with the best delay found and their collision reported). "
            "Arrived runs of `delay` and `wait` that collided:"]
     for name in ("nested", "noise1", "noise3", "bounce"):
-        inv = runs.get(name, {}).get("summary", {}).get("invariants", {})
+        inv = _summary(runs, name, "invariants", {})
         if "no_collision_when_arrived" in inv:
             c = inv["no_collision_when_arrived"]
             out.append(f"- `{name}`: {c['violations']} of {c['checked']}.")
