@@ -5,7 +5,11 @@ numpy and shapely, sharing no code with what they judge.
   `_least_bad` or `run.verify`. A timed robot is its knots `(times, xy)`, straight between
   them; a person is a `Walk` built from its samples as a scenario file writes them (or as a
   `Mover` stores them); the smallest gap between two piecewise-linear motions has a closed
-  form on each piece, and fine sampling bounds it from above.
+  form on each piece, and fine sampling bounds it from above. A person with an `outline`
+  (a polygon footprint, relative to the point that moves) is its shapely convex hull,
+  translating: on each piece the robot's centre moves straight in its frame, so shapely's
+  segment-to-polygon distance is the gap, and where they overlap a brute-force depth over
+  `DEPTH_SAMPLES` points of the segment inside it.
 * Circles: `reference_circle`, the smallest enclosing circle by brute force over the circles
   through two or three hull points, without `bitangent.geometry`.
 """
@@ -18,11 +22,12 @@ from typing import NamedTuple
 
 import numpy as np
 import shapely
+import shapely.ops
 from shapely.geometry import LineString, MultiPoint, Point, Polygon
 
 __all__ = ["Walk", "walks_of_document", "walk_of_mover", "timed_path", "robot_at", "walk_at",
-           "exact_gap", "sampled_gap", "static_gap", "polyline_length", "tolerance_of",
-           "reference_circle"]
+           "exact_gap", "sampled_gap", "signed_distances", "DEPTH_SAMPLES", "static_gap",
+           "polyline_length", "tolerance_of", "reference_circle"]
 
 
 class Walk(NamedTuple):
@@ -33,6 +38,10 @@ class Walk(NamedTuple):
     times: np.ndarray
     positions: np.ndarray
     extrapolate: bool
+    outline: tuple | None = None  # polygon vertices relative to the moving point
+
+
+DEPTH_SAMPLES = 4001  # points per overlapping piece: the depth is within |piece| / 8000
 
 
 def walks_of_document(doc: dict) -> list[Walk]:
@@ -40,7 +49,6 @@ def walks_of_document(doc: dict) -> list[Walk]:
     dt = doc["robot"].get("dt", 0.1)
     out = []
     for k, m in enumerate(doc.get("moving", [])):
-        assert "radius" in m, "the judge reads disc people only"
         if "start" in m:
             p = np.array(m["start"], float)
             times, xy, ext = [0.0, dt], [p, p + np.array(m["velocity"], float)], True
@@ -48,8 +56,9 @@ def walks_of_document(doc: dict) -> list[Walk]:
             times, xy, ext = [-dt, 0.0], m["observed"], True
         else:
             times, xy, ext = [r[0] for r in m["track"]], [r[1:] for r in m["track"]], False
-        out.append(Walk(m.get("id", f"moving-{k}"), float(m["radius"]),
-                        np.array(times, float), np.array(xy, float), ext))
+        out.append(Walk(m.get("id", f"moving-{k}"), float(m.get("radius", 0.0)),
+                        np.array(times, float), np.array(xy, float), ext,
+                        tuple(map(tuple, m["polygon"])) if "polygon" in m else None))
     return out
 
 
@@ -111,6 +120,11 @@ def exact_gap(times, xy, walks, robot_radius: float, t0: float = 0.0, t1: float 
         knots = np.concatenate([times, w.times])
         grid = np.unique(np.concatenate([[lo, hi], knots[(knots > lo) & (knots < hi)]]))
         rel = robot_at(times, xy, grid) - walk_at(w, grid)
+        if w.outline is not None:
+            gap, when = _outline_gap(grid, rel, w, robot_radius)
+            if gap < best[0]:
+                best = (gap, when, w.id)
+            continue
         if len(grid) == 1:
             dist, when = np.hypot(*rel.T), grid
         else:
@@ -123,6 +137,42 @@ def exact_gap(times, xy, walks, robot_radius: float, t0: float = 0.0, t1: float 
     return best
 
 
+def _hull(w: Walk) -> Polygon:
+    return MultiPoint(w.outline).convex_hull
+
+
+def _outline_gap(grid, rel, w: Walk, robot_radius: float):
+    """(least gap, when) between the robot's disc and a walking polygon, piece by piece in
+    the polygon's frame: shapely's distance, or the sampled depth where they overlap."""
+    shape = _hull(w)
+    best = (math.inf, math.nan)
+    for k in range(max(len(grid) - 1, 1)):
+        a, b = rel[k], rel[min(k + 1, len(rel) - 1)]
+        seg = LineString([a, b]) if np.any(a != b) else Point(a)
+        if seg.intersects(shape):
+            s = np.linspace(0.0, 1.0, DEPTH_SAMPLES)
+            pts = a + s[:, None] * (b - a)
+            inside = shapely.contains_xy(shape, pts[:, 0], pts[:, 1])
+            depth = np.where(inside, shapely.distance(shape.exterior, shapely.points(pts)), 0.0)
+            j = int(np.argmax(depth))
+            d, u = -float(depth[j]), float(s[j])
+        else:
+            d = float(seg.distance(shape))
+            near = shapely.ops.nearest_points(seg, shape)[0]
+            u = float(seg.project(near, normalized=True)) if isinstance(seg, LineString) else 0.0
+        if d < best[0]:
+            best = (d, float(grid[k] + u * (grid[min(k + 1, len(grid) - 1)] - grid[k])))
+    return best[0] - robot_radius, best[1]
+
+
+def signed_distances(w: Walk, pts) -> np.ndarray:
+    """Signed distance from points in the polygon's frame to its hull (negative inside)."""
+    shape = _hull(w)
+    p = shapely.points(np.asarray(pts, float))
+    inside = shapely.contains_xy(shape, *np.asarray(pts, float).T)
+    return np.where(inside, -shapely.distance(shape.exterior, p), shapely.distance(shape, p))
+
+
 def sampled_gap(times, xy, walks, robot_radius: float, spacing: float):
     """(smallest sampled gap, how far below it the true one may lie): samples every `spacing`
     over [0, last knot], the knots included."""
@@ -130,7 +180,13 @@ def sampled_gap(times, xy, walks, robot_radius: float, spacing: float):
     here = robot_at(times, xy, t)
     best, fastest = math.inf, 0.0
     for w in walks:
-        gaps = np.hypot(*(here - walk_at(w, t)).T) - robot_radius - w.radius
+        rel = here - walk_at(w, t)
+        if w.outline is None:
+            gaps = np.hypot(*rel.T) - robot_radius - w.radius
+        else:
+            seen = np.isfinite(rel).all(axis=1)
+            gaps = np.full(len(t), np.nan)
+            gaps[seen] = signed_distances(w, rel[seen]) - robot_radius
         if np.isfinite(gaps).any():
             best = min(best, float(np.nanmin(gaps)))
         if len(w.times) >= 2:

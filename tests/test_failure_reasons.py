@@ -264,7 +264,9 @@ def _with_cart(tmp_path) -> Path:
 
 def test_simulate_says_which_movers_are_checked_as_discs(tmp_path, capsys):
     path = _with_cart(tmp_path)
-    assert main(["simulate", str(path), "--json"]) == 0
+    assert main(["simulate", str(path), "--json"]) == 0  # by default, planned as the polygon
+    assert json.loads(capsys.readouterr().out)["info"] == {"movers_as_discs": [], "notes": []}
+    assert main(["simulate", str(path), "--json", "--footprints", "disc"]) == 0
     out = json.loads(capsys.readouterr().out)
     [disc] = out["info"]["movers_as_discs"]
     assert disc["id"] == "cart" and disc["radius"] == pytest.approx(math.hypot(0.8, 0.4))
@@ -272,7 +274,7 @@ def test_simulate_says_which_movers_are_checked_as_discs(tmp_path, capsys):
     [note] = out["info"]["notes"]
     assert "'cart' (radius 0.8944)" in note and "enclosing disc" in note
     assert not any(name in note for name in ("ana", "ben", "cai", "dan", "eve"))
-    assert main(["simulate", str(path)]) == 0
+    assert main(["simulate", str(path), "--footprints", "disc"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[0].startswith("pst + delay: arrived") and lines[1] == f"note: {note}"
 

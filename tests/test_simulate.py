@@ -13,6 +13,8 @@ from bitangent.cli import main
 from bitangent.scenario import builtin_scenario
 from bitangent import simulate
 
+from judge import Walk, signed_distances
+
 EXAMPLES = Path(__file__).parents[1] / "examples"
 
 
@@ -36,6 +38,19 @@ def true_position(m, t):
     return np.where(((t >= times[0]) & (t <= times[-1]))[:, None], xy, np.nan)
 
 
+def person_gaps(here, m, t, radius):
+    """Gaps from the robot at `here` (times t) to a scenario person: its disc, or its polygon
+    footprint translating with its reference point (shapely, by the judge)."""
+    if m.footprint is None:
+        return np.linalg.norm(here - true_position(m, t), axis=1) - radius - m.radius
+    rel = here - (true_position(m, t) - np.asarray(m.offset))  # in the polygon's frame
+    seen = np.isfinite(rel).all(axis=1)
+    gaps = np.full(len(t), np.nan)
+    walk = Walk(m.id, 0.0, np.zeros(1), np.zeros((1, 2)), True, m.footprint)
+    gaps[seen] = signed_distances(walk, rel[seen]) - radius
+    return gaps
+
+
 def check_run(result, scenario):
     """Properties every run must have, checked from the JSON rows and the scenario alone."""
     out = json.loads(json.dumps(result.to_json(), allow_nan=False))
@@ -55,8 +70,7 @@ def check_run(result, scenario):
     assert max(path.distance(Point(p)) for p in rows[:, 1:]) < 1e-7  # rows stay on the path
     t = np.linspace(0, out["arrival_time"], 20001)
     here = np.stack([np.interp(t, rows[:, 0], rows[:, k]) for k in (1, 2)], axis=-1)
-    gaps = [np.linalg.norm(here - true_position(m, t), axis=1) - robot.radius - m.radius
-            for m in scenario.moving]
+    gaps = [person_gaps(here, m, t, robot.radius) for m in scenario.moving]
     sampled = np.nanmin(gaps) if scenario.moving and not np.all(np.isnan(gaps)) else None
     tol = 1e-7 * scenario.workspace.diagonal
     if sampled is None:

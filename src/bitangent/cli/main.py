@@ -30,8 +30,8 @@ from ..errors import BitangentError, OutputError
 from ..exports import export_path, export_plan, export_run
 from ..planners import PLANNERS, Planner, Status, get_planner
 from ..online import PREDICTORS
-from ..run import (PAPER_LITERAL_POLICY, POLICIES, POLICY_HELP, REPLAN, literal_options,
-                   simulate)
+from ..run import (FOOTPRINTS, PAPER_LITERAL_POLICY, POLICIES, POLICY_HELP, REPLAN,
+                   literal_options, simulate)
 from ..scenario import load
 from .crowds import add_crowd_commands
 from .import_map import add_import_map
@@ -174,7 +174,8 @@ def cmd_simulate(args) -> int:
         raise BitangentError("--predictor is for the online mode; give --online too")
     result = simulate(load(args.scenario), args.planner, policy, d_max=args.d_max,
                       max_delay=args.max_delay, people_margin=args.people_margin,
-                      predictor=args.predictor or "smooth", **options)
+                      predictor=args.predictor or "smooth", footprints=args.footprints,
+                      **options)
     _warn(result.plan.info.get("warnings", ()))
     pictures = []
     if viz and result.schedule is None:
@@ -283,6 +284,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--people-margin", type=_number(0), metavar="DISTANCE",
                    help="clearance kept from people beyond touching (default: the file's "
                         "robot.people_margin, else 0)")
+    s.add_argument("--footprints", choices=FOOTPRINTS, default="polygon",
+                   help="a moving polygon is timed and verified as its polygon (default) or "
+                        "as its enclosing disc")
     s.add_argument("--gif", metavar="GIF", help="write an animation of the run (.gif; .mp4 "
                                                 "with ffmpeg on PATH)")
     s.add_argument("--frames", metavar="PNG", help="write a panel of six instants of the run")

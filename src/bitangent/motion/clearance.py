@@ -3,7 +3,8 @@
 Robot and movers are both piecewise linear in time, so between consecutive breakpoints their
 squared distance is a quadratic in t whose minimum has a closed form: the clearance below is
 exact over continuous time, never sampled. A gap is centre distance minus both radii; touching
-(gap 0) is allowed, overlap is a conflict.
+(gap 0) is allowed, overlap is a conflict. A mover with a polygon shape is measured from its
+outline (`footprint`): the least signed distance between the robot's disc and the polygon.
 
 >>> person = Mover.linear("p", 1.0, p0=(10.0, 0.0), velocity=(-1.0, 0.0))
 >>> robot = Trajectory.along([(0.0, 0.0), (10.0, 0.0)], speed=1.0)
@@ -22,9 +23,11 @@ import numpy as np
 
 from ..errors import MotionError
 from ..geometry import extent_tolerance
+from .footprint import signed_distance_on_pieces
 from .movers import Mover, Trajectory
 
-__all__ = ["Clearance", "clearance", "conflicts", "scene_tolerance", "closest_on_pieces"]
+__all__ = ["Clearance", "clearance", "conflicts", "scene_tolerance", "closest_on_pieces",
+           "shape_on_pieces", "gaps_on_pieces", "least_on_pieces", "reach_of"]
 
 
 @dataclass(frozen=True)
@@ -53,13 +56,43 @@ def closest_on_pieces(grid: np.ndarray, rel: np.ndarray, live: np.ndarray):
     ae = np.einsum("...i,...i->...", a, e)
     s = np.clip(np.divide(-ae, ee, out=np.zeros_like(ee), where=ee > 0), 0.0, 1.0)
     closest = a + s[..., None] * e
-    d2 = np.where(live, np.einsum("...i,...i->...", closest, closest), np.inf)
-    k = np.argmin(d2, axis=-1)[..., None]
+    return least_on_pieces(grid, np.sqrt(np.einsum("...i,...i->...", closest, closest)), s,
+                           live)
+
+
+def shape_on_pieces(grid: np.ndarray, rel: np.ndarray, live: np.ndarray, shape: np.ndarray):
+    """As `closest_on_pieces`, the signed distance from the relative position to a convex
+    polygon `shape` (the robot's centre relative to the polygon's moving point)."""
+    d, s = signed_distance_on_pieces(rel, shape)
+    return least_on_pieces(grid, d, s, live)
+
+
+def least_on_pieces(grid: np.ndarray, d: np.ndarray, s: np.ndarray, live: np.ndarray):
+    """(least d over live pieces, its time) from each piece's least d, at fraction s of it."""
+    d = np.where(live, d, np.inf)
+    k = np.argmin(d, axis=-1)[..., None]
     t0 = np.take_along_axis(grid[..., :-1], k, -1)
     dt = np.take_along_axis(np.diff(grid, axis=-1), k, -1)
     t = (t0 + np.take_along_axis(s, k, -1) * dt)[..., 0]
-    d = np.sqrt(np.take_along_axis(d2, k, -1))[..., 0]
+    d = np.take_along_axis(d, k, -1)[..., 0]
     return d, np.where(np.isfinite(d), t, np.nan)
+
+
+def reach_of(m: Mover) -> float:
+    """What a centre distance loses to the mover: its radius, or 0 for a polygon (measured
+    from its outline)."""
+    return 0.0 if m.shape is not None else m.radius
+
+
+def gaps_on_pieces(grid: np.ndarray, rel: np.ndarray, live: np.ndarray, m: Mover,
+                   robot_radius: float):
+    """(least gap, its time) between the robot's disc and mover `m` over live pieces; rel is
+    the robot's centre less the mover's moving point."""
+    if m.shape is None:
+        d, t = closest_on_pieces(grid, rel, live)
+    else:
+        d, t = shape_on_pieces(grid, rel, live, m.shape)
+    return d - robot_radius - reach_of(m), t
 
 
 def _grid(traj: Trajectory, mover: Mover, t0: float, t1: float, width: int) -> np.ndarray:
@@ -85,8 +118,9 @@ def clearance(traj: Trajectory, movers: Sequence[Mover], robot_radius: float,
     here = traj.positions[0]  # both motions relative to a point near them: precise anywhere
     rel = traj.position(grid, here) - np.stack([m.track(g, here) for m, g in zip(movers, grid)])
     live = np.stack([m.present(c) for m, c in zip(movers, mid)])
-    dist, when = closest_on_pieces(grid, rel, live)
-    gaps = dist - robot_radius - np.array([m.radius for m in movers])
+    found = [gaps_on_pieces(g, r, lv, m, robot_radius)
+             for g, r, lv, m in zip(grid, rel, live, movers)]
+    gaps, when = (np.array(x, dtype=float) for x in zip(*found))
     j = int(np.argmin(gaps))
     if not np.isfinite(gaps[j]):
         return Clearance(math.inf, math.nan, None)

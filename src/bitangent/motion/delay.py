@@ -15,7 +15,7 @@ from collections.abc import Iterator, Sequence
 
 import numpy as np
 
-from .clearance import clearance, closest_on_pieces, conflicts, scene_tolerance
+from .clearance import clearance, conflicts, gaps_on_pieces, scene_tolerance
 from .movers import Mover, Trajectory, arc_lengths
 from .schedule import ScheduleResult, check_inputs, verified
 
@@ -48,8 +48,8 @@ def delay_gaps(pts: np.ndarray, speed: float, robot_radius: float, movers: Seque
         arc = np.clip((grid - d) * speed, 0.0, cum[-1])
         robot = np.stack([np.interp(arc, cum, pts[:, i] - pts[0, i]) for i in (0, 1)], axis=-1)
         live = m.present(0.5 * (grid[:, 1:] + grid[:, :-1]))
-        dist, _ = closest_on_pieces(grid, robot - m.track(grid, pts[0]), live)
-        gaps = np.minimum(gaps, dist - robot_radius - m.radius)
+        gap, _ = gaps_on_pieces(grid, robot - m.track(grid, pts[0]), live, m, robot_radius)
+        gaps = np.minimum(gaps, gap)
     return gaps
 
 

@@ -18,6 +18,7 @@ import numpy as np
 
 from ..errors import MotionError
 from ..geometry import extent_tolerance
+from .footprint import convex_shape
 
 __all__ = ["Mover", "Trajectory", "as_path", "arc_lengths"]
 
@@ -43,6 +44,9 @@ class Mover:
 
     With `extrapolate` it keeps the first/last pair's velocity outside the samples; without it,
     it is absent (cannot collide) outside [times[0], times[-1]], like a recorded pedestrian.
+    With a `shape` (polygon vertices relative to the moving point), it is that polygon's
+    convex hull, translating without turning, and its disc of `radius` (which must cover the
+    hull) is only a bound, for the searches that test blocks conservatively.
     """
 
     id: str
@@ -50,6 +54,7 @@ class Mover:
     times: np.ndarray
     positions: np.ndarray
     extrapolate: bool = True
+    shape: np.ndarray | None = None
 
     def __post_init__(self):
         times = _frozen(self.times, (), f"Mover {self.id!r}: times")
@@ -63,12 +68,23 @@ class Mover:
                              f"got {self.radius}")
         object.__setattr__(self, "times", times)
         object.__setattr__(self, "positions", positions)
+        if self.shape is not None:
+            self._check_shape()
+
+    def _check_shape(self) -> None:
+        hull = convex_shape(self.shape)
+        reach = float(np.hypot(hull[:, 0], hull[:, 1]).max())
+        if self.radius < reach * (1 - 1e-9):
+            raise MotionError(f"Mover {self.id!r}: radius {self.radius} does not cover its "
+                              f"shape (a vertex at {reach} from the moving point)")
+        object.__setattr__(self, "shape", hull)
 
     @classmethod
-    def linear(cls, id: str, radius: float, p0, velocity) -> Mover:
+    def linear(cls, id: str, radius: float, p0, velocity, shape=None) -> Mover:
         """At `p0` at t = 0, moving `velocity` per step forever (both directions in time)."""
         p0 = np.asarray(p0, dtype=float)
-        return cls(id, radius, np.array([0.0, 1.0]), np.stack([p0, p0 + velocity]), True)
+        return cls(id, radius, np.array([0.0, 1.0]), np.stack([p0, p0 + velocity]), True,
+                   shape)
 
     @classmethod
     def from_observed(cls, id: str, radius: float, p_prev, p_now) -> Mover:

@@ -15,6 +15,7 @@ import numpy as np
 from ..errors import MotionError
 from .clearance import conflicts, scene_tolerance
 from .delay import plan_delay
+from .footprint import signed_distance_at
 from .movers import Mover, Trajectory, arc_lengths
 from .schedule import ScheduleResult, check_inputs, verified
 
@@ -42,9 +43,13 @@ def _free_blocks(grid: _Grid, layers: np.ndarray, centres: np.ndarray, movers: S
         first, last = m.span
         present = (lo <= last) & (lo + grid.tau >= first)
         o = m.track(lo + grid.tau / 2)
-        dist = np.hypot(centres[:, 0] - o[:, None, 0], centres[:, 1] - o[:, None, 1])
+        rel = centres[None, :, :] - o[:, None, :]
+        if m.shape is None:
+            dist = np.hypot(rel[..., 0], rel[..., 1]) - m.radius
+        else:  # the polygon translates, so the same bound holds from its outline
+            dist = signed_distance_at(rel, m.shape)
         slack = inflation * (grid.h / 2 + m.max_speed * grid.tau / 2)
-        free &= (dist >= robot_radius + m.radius + need + slack) | ~present[:, None]
+        free &= (dist >= robot_radius + need + slack) | ~present[:, None]
     return free
 
 

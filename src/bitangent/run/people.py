@@ -1,42 +1,63 @@
 """The scenario's moving obstacles as the motion layer's movers, timed in robot steps.
 
-A mover is a disc. A moving obstacle given as a polygon footprint is timed and verified as
-its enclosing disc (conservative: every overlap with the polygon is an overlap with the disc,
-not the other way round); `discs_for_footprints` says which, and `disc_note` says so in words.
+A moving obstacle given as a polygon footprint is planned and verified as that polygon (its
+convex hull), translating without turning, by default (`footprints="polygon"`); with
+`footprints="disc"` as its enclosing disc (conservative: every overlap with the polygon is an
+overlap with the disc, not the other way round), and then `discs_for_footprints` says which
+and `disc_note` says so in words.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..errors import MotionError
 from ..motion import Mover
 from ..scenario import Scenario
 
-__all__ = ["movers_of", "discs_for_footprints", "disc_note", "predicted_motion"]
+__all__ = ["movers_of", "discs_for_footprints", "disc_note", "predicted_motion", "FOOTPRINTS",
+           "check_footprints"]
 
+FOOTPRINTS = ("polygon", "disc")  # how a polygon footprint is planned and verified
 _SHOWN = 6  # a note names this many movers, then counts the rest
 
 
-def movers_of(scenario: Scenario) -> tuple[Mover, ...]:
-    """Each moving obstacle as a Mover in steps of the robot's `dt`, its disc at position +
-    offset (a polygon footprint is planned as its enclosing disc)."""
+def check_footprints(footprints: str) -> None:
+    if footprints not in FOOTPRINTS:
+        raise MotionError(f"footprints must be one of {', '.join(FOOTPRINTS)}, "
+                          f"got {footprints!r}")
+
+
+def movers_of(scenario: Scenario, footprints: str = "polygon") -> tuple[Mover, ...]:
+    """Each moving obstacle as a Mover in steps of the robot's `dt`, moving its enclosing
+    disc's centre (position + offset): a polygon footprint as that polygon, or as the disc
+    with `footprints="disc"`."""
+    check_footprints(footprints)
     dt = scenario.robot.dt
-    return tuple(Mover(m.id, m.radius, np.asarray(m.times, float) / dt,
-                       np.asarray(m.positions, float) + np.asarray(m.offset, float),
-                       m.extrapolate)
-                 for m in scenario.moving)
+    out = []
+    for m in scenario.moving:
+        shape = None
+        if m.footprint is not None and footprints == "polygon":
+            shape = np.asarray(m.footprint, float) - np.asarray(m.offset, float)
+        out.append(Mover(m.id, m.radius, np.asarray(m.times, float) / dt,
+                         np.asarray(m.positions, float) + np.asarray(m.offset, float),
+                         m.extrapolate, shape))
+    return tuple(out)
 
 
-def discs_for_footprints(scenario: Scenario) -> list[dict]:
-    """The moving obstacles given as polygons: the disc each is checked as (its radius, and
-    its centre relative to the tracked point)."""
+def discs_for_footprints(scenario: Scenario, movers=None) -> list[dict]:
+    """The moving obstacles given as polygons but checked as discs (`movers` made with
+    `footprints="disc"`; None: as `movers_of` makes them by default): the disc each is
+    checked as (its radius, and its centre relative to the tracked point)."""
+    shaped = {m.id for m in (movers_of(scenario) if movers is None else movers)
+              if m.shape is not None}
     return [{"id": m.id, "radius": m.radius, "offset": list(m.offset)}
-            for m in scenario.moving if m.footprint is not None]
+            for m in scenario.moving if m.footprint is not None and m.id not in shaped]
 
 
-def disc_note(scenario: Scenario) -> str | None:
+def disc_note(scenario: Scenario, movers=None) -> str | None:
     """One sentence naming the polygon movers checked as discs, or None if there are none."""
-    discs = discs_for_footprints(scenario)
+    discs = discs_for_footprints(scenario, movers)
     if not discs:
         return None
     named = ", ".join(f"{d['id']!r} (radius {d['radius']:.4g})" for d in discs[:_SHOWN])
@@ -44,8 +65,9 @@ def disc_note(scenario: Scenario) -> str | None:
     one = len(discs) == 1
     return (f"moving obstacle{'' if one else 's'} {named}{more}: "
             f"{'its polygon footprint is' if one else 'their polygon footprints are'} planned "
-            f"and verified as {'its' if one else 'their'} enclosing disc{'' if one else 's'}, "
-            f"which may report a collision or a wait the polygon itself would not need")
+            f"and verified as {'its' if one else 'their'} enclosing disc{'' if one else 's'} "
+            f"(footprints=disc), which may report a collision or a wait the polygon itself "
+            f"would not need")
 
 
 def predicted_motion(mover: Mover, t_end: float) -> np.ndarray | None:

@@ -33,7 +33,7 @@ from ..planners import PlanResult, get_planner
 from ..scenario import Scenario
 from .crowd_metrics import crowd_metrics
 from .online import REPLAN, drive_online
-from .people import disc_note, discs_for_footprints, movers_of
+from .people import check_footprints, disc_note, discs_for_footprints, movers_of
 from .verify import StaticClearance, static_clearance
 
 __all__ = ["SimulationResult", "simulate", "execute", "execute_online", "delay_cap",
@@ -157,8 +157,10 @@ class SimulationResult:
         """What to know beside the numbers: `movers_as_discs`, the polygon movers checked as
         their enclosing discs, and `notes`, sentences saying so and why planning failed or
         a budget ran out (the planner's own fields are in `plan.info`)."""
-        notes = [n for n in (self.plan.info.get("reason"), disc_note(self.scenario)) if n]
-        return {"movers_as_discs": discs_for_footprints(self.scenario), "notes": notes}
+        notes = [n for n in (self.plan.info.get("reason"), disc_note(self.scenario, self.movers))
+                 if n]
+        return {"movers_as_discs": discs_for_footprints(self.scenario, self.movers),
+                "notes": notes}
 
     def rows(self) -> list[list[float]]:
         """[[t_seconds, x, y], ...] at every step and every turn between steps, to arrival."""
@@ -185,7 +187,7 @@ class SimulationResult:
 
     def summary(self) -> str:
         """One line for the run; then a line for a budget that ran out and for each note."""
-        reason, note = self.plan.info.get("reason"), disc_note(self.scenario)
+        reason, note = self.plan.info.get("reason"), disc_note(self.scenario, self.movers)
         if self.schedule is None:
             line = f"{self._head}: {reason}" if reason else self._head
         else:
@@ -208,8 +210,8 @@ class SimulationResult:
 def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
             d_max: int | None = None, max_delay: float | None = None,
             people_margin: float | None = None, by_delay: ScheduleResult | None = None,
-            static: StaticClearance | None = None,
-            predictor: str = "smooth", truth: Scenario | None = None) -> SimulationResult:
+            static: StaticClearance | None = None, predictor: str = "smooth",
+            truth: Scenario | None = None, footprints: str = "polygon") -> SimulationResult:
     """Time a planned path among the scenario's people by `policy`, and verify the run.
 
     `plan` must come from a planner run on this scenario's static obstacles. The start delay
@@ -220,12 +222,15 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     Policy `replan` ignores `plan` and drives online, people predicted by `predictor`.
     `truth` is the same scene with people as they really move (noisy observations, bounces):
     the policy times the path against `scenario`'s people, the run is verified against
-    `truth`'s, and the result's movers are the true ones.
+    `truth`'s, and the result's movers are the true ones. `footprints`: a polygon mover
+    is timed and verified as its polygon, or as its enclosing disc ("disc"); the online
+    policy predicts discs whatever it is, and is verified on the polygons.
     """
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
+    check_footprints(footprints)
     if policy == REPLAN:
         return execute_online(scenario, predictor, people_margin=people_margin)
-    movers = movers_of(scenario)
+    movers = movers_of(scenario, footprints)
     if not plan.path:
         return SimulationResult(plan.status.value, plan.planner, policy, plan, None, movers,
                                 scenario)
@@ -233,7 +238,7 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     timed = time_path(policy, np.asarray(plan.path, dtype=float), robot.speed, robot.radius,
                       movers, d_max=d_max, people_margin=float(people_margin), by_delay=by_delay)
     if truth is not None:
-        movers = movers_of(truth)
+        movers = movers_of(truth, footprints)
         timed = reverified(timed, movers, robot.radius)
     static = static if static is not None else static_clearance(scenario, plan.path)
     return SimulationResult(timed.status, plan.planner, policy, plan, timed, movers, scenario,
@@ -255,7 +260,8 @@ def execute_online(scenario: Scenario, predictor: str = "smooth", *,
 def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
              d_max: int | None = None, max_delay: float | None = None,
              people_margin: float | None = None, margin: float | None = None,
-             predictor: str = "smooth", **planner_options) -> SimulationResult:
+             predictor: str = "smooth", footprints: str = "polygon",
+             **planner_options) -> SimulationResult:
     """Plan `scenario` with `planner`, time the path among its people by `policy`, verify it.
 
     `d_max` caps the start delay in steps, or `max_delay` in seconds (not both; default
@@ -263,7 +269,8 @@ def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
     `people_margin` is extra clearance demanded from people (default: the scenario's
     `robot.people_margin`); other options go to the planner. `margin` is the deprecated
     name of `people_margin`. Policy `replan` drives online (the exact planner replans
-    every step, people predicted by `predictor`).
+    every step, people predicted by `predictor`). `footprints="disc"` times and verifies a
+    polygon mover as its enclosing disc (default: as its polygon).
     """
     if margin is not None:
         warnings.warn("simulate(margin=...) is deprecated; use people_margin=...",
@@ -272,8 +279,10 @@ def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     if policy == REPLAN:
         return execute_online(scenario, predictor, people_margin=people_margin)
+    check_footprints(footprints)
     plan = get_planner(planner, **planner_options).plan(scenario)
-    return execute(scenario, plan, policy, d_max=d_max, people_margin=people_margin)
+    return execute(scenario, plan, policy, d_max=d_max, people_margin=people_margin,
+                   footprints=footprints)
 
 
 def _timing(scenario, policy, d_max, max_delay, people_margin) -> tuple[int, float]:
