@@ -64,8 +64,9 @@ def walks_of_document(doc: dict) -> list[Walk]:
 
 def walk_of_mover(m) -> Walk:
     """A motion-layer `Mover`'s samples (its data, not its methods), timed in steps."""
+    shape = None if m.shape is None else tuple(map(tuple, np.array(m.shape, float)))
     return Walk(m.id, float(m.radius), np.array(m.times, float), np.array(m.positions, float),
-                bool(m.extrapolate))
+                bool(m.extrapolate), shape)
 
 
 def timed_path(path, speed: float, delay: float = 0.0):

@@ -166,3 +166,30 @@ def test_footprints_disc_keeps_the_enclosing_disc_and_says_so():
     assert disc.info["movers_as_discs"][0]["id"] == "bar" and "footprints=disc" in disc.summary()
     with pytest.raises(MotionError, match="footprints must be one of"):
         simulate(s, footprints="square")
+
+
+# -- who closed the gap, with a polygon person ---------------------------------------------------
+
+SQUARE = [(-0.25, -0.25), (0.25, -0.25), (0.25, 0.25), (-0.25, 0.25)]
+
+
+def square_walker(x0, vx, y=0.0):
+    t = np.array([0.0, 40.0])
+    return Mover("p", 0.36, t, np.array([[x0, y], [x0 + 40 * vx, y]]), False, SQUARE)
+
+
+def robot_run(x0, x1, steps=10.0, y=0.0):
+    return Trajectory(np.array([0.0, steps, 45.0]), np.array([[x0, y], [x1, y], [x1, y]]))
+
+
+@pytest.mark.parametrize("traj, person, expected", [
+    (robot_run(0, 5), square_walker(3, 0.0), (["p"], [])),           # drives into it
+    (robot_run(0, 0), square_walker(3, -0.2), ([], ["p"])),          # it walks into the robot
+    (robot_run(0, 4, steps=40), square_walker(-3, 0.3), ([], ["p"])),  # overtaken while fleeing
+    (robot_run(0, 5), square_walker(3, 0.0, y=0.56), ([], [])),      # 0.01 clear of the square
+    (robot_run(0, 5), square_walker(3, 0.0, y=0.54), (["p"], [])),   # 0.01 into it
+    (robot_run(0, 5), square_walker(3, 0.0, y=0.6), ([], [])),       # its disc would overlap
+])
+def test_collisions_with_a_polygon_are_its_own_and_classed(traj, person, expected):
+    from bitangent.run.crowd_metrics import collisions
+    assert collisions(traj, [person], 0.3) == expected

@@ -6,10 +6,11 @@ person both move linearly). An overlap is *caused* when at some instant of it th
 into the person: the gap is closing and the robot's velocity has a positive component along
 the line from its centre to theirs. Otherwise it is *suffered*: the person walked into a
 robot that stood still or was moving away from them, or walked on past it (recorded people
-do not react). Each person counts once, as caused if
-any overlap with them was. Both kinds fail a run (`success` needs neither), so the split
-says who closed the gap, not whether the run was safe. Personal-space time (someone within `PERSONAL` of the robot's disc) is measured on a
-grid of `SAMPLE` seconds.
+do not react). Each person counts once, as caused if any overlap with them was. Both kinds
+fail a run (`success` needs neither), so the split says who closed the gap, not whether the
+run was safe. A polygon person's overlaps are exact too; who closed the gap is judged at
+`OVERLAP_SAMPLES` instants of each. Personal-space time (someone within `PERSONAL` of the
+robot's disc) is measured on a grid of `SAMPLE` seconds.
 """
 
 from __future__ import annotations
@@ -18,10 +19,12 @@ import numpy as np
 
 from ..motion import Mover, Trajectory
 from ..motion.clearance import clearance, scene_tolerance
+from ..motion.footprint import signed_distance_at, signed_distance_on_pieces
 
 __all__ = ["crowd_metrics", "PERSONAL", "SAMPLE"]
 
 PERSONAL, SAMPLE = 0.5, 0.02  # metres; seconds
+OVERLAP_SAMPLES = 33  # instants per overlapping piece at which a polygon's overlap is classed
 
 
 def _pieces(traj: Trajectory, movers, t1: float) -> np.ndarray:
@@ -45,6 +48,11 @@ def collisions(traj: Trajectory, movers, radius: float) -> tuple[list[str], list
         rel = m.track(grid, here) - robot  # from the robot to the person
         live = m.present(0.5 * (grid[:-1] + grid[1:])) | (
             m.present(grid[:-1]) & m.present(grid[1:]))
+        if m.shape is not None:
+            kind = _polygon_overlap(-rel, velocity, m, radius - tol, live)
+            if kind is not None:
+                (caused if kind == "caused" else suffered).append(m.id)
+            continue
         towards = _overlap_towards(rel, velocity, radius + m.radius - tol)
         if (towards & live).any():
             caused.append(m.id)
@@ -74,6 +82,45 @@ def _overlap_towards(rel: np.ndarray, velocity, reach: float) -> np.ndarray:
     return overlap & (hi > lo) & (np.maximum(va + lo * ve, va + hi * ve) > 0)
 
 
+def _polygon_overlap(rel: np.ndarray, velocity: np.ndarray, m: Mover, reach: float,
+                     live: np.ndarray) -> str | None:
+    """"caused", "suffered" or None for a polygon person; `rel` (p+1, 2) is the robot's
+    centre in the polygon's frame. Which pieces overlap is exact; whether the robot moved
+    into the polygon is judged at OVERLAP_SAMPLES instants of each, by the gradient g of the
+    signed distance: the gap closes (g . relative velocity < 0) while the robot moves
+    towards it (g . robot velocity < 0). The instants span the overlap on that piece."""
+    depth, deepest = signed_distance_on_pieces(rel, m.shape)
+    hit = np.flatnonzero(live & (depth < reach))
+    if not len(hit):
+        return None
+    for k in hit:
+        a, e = rel[k], rel[k + 1] - rel[k]
+        def inside(u, a=a, e=e):
+            return signed_distance_at(a + u * e, m.shape) < reach
+        lo, hi = _edge_of(inside, deepest[k], 0.0), _edge_of(inside, deepest[k], 1.0)
+        at = a + np.linspace(lo, hi, OVERLAP_SAMPLES)[:, None] * e
+        h = 1e-6 * max(1.0, float(np.abs(at).max()))
+        sd = signed_distance_at(at, m.shape)
+        g = np.stack([signed_distance_at(at + (h, 0.0), m.shape) - sd,
+                      signed_distance_at(at + (0.0, h), m.shape) - sd], axis=-1)
+        closing = g @ (rel[k + 1] - rel[k]) < 0
+        if np.any((sd < reach) & closing & (g @ velocity[k] < 0)):
+            return "caused"
+    return "suffered"
+
+
+def _edge_of(inside, s: float, end: float) -> float:
+    """Where the overlap around `s` ends towards `end`: it is one interval (the signed
+    distance is convex along a segment), so bisection finds its edge."""
+    if inside(end):
+        return end
+    out = end
+    for _ in range(50):
+        mid = 0.5 * (s + out)
+        s, out = (mid, out) if inside(mid) else (s, mid)
+    return s
+
+
 def personal_space_steps(traj: Trajectory, movers, radius: float, dt: float) -> float:
     """Steps with a person within PERSONAL of the robot's disc (grid of SAMPLE seconds)."""
     if not movers or traj.arrival <= 0:
@@ -83,7 +130,10 @@ def personal_space_steps(traj: Trajectory, movers, radius: float, dt: float) -> 
     xy = traj.position(t)
     near = np.zeros(len(t), bool)
     for m in movers:
-        gap = np.linalg.norm(m.track(t) - xy, axis=1) - radius - m.radius
+        if m.shape is None:
+            gap = np.linalg.norm(m.track(t) - xy, axis=1) - radius - m.radius
+        else:
+            gap = signed_distance_at(xy - m.track(t), m.shape) - radius
         near |= m.present(t) & (gap < PERSONAL)
     return float(near.sum() * h)
 

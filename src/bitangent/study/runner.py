@@ -36,7 +36,7 @@ COLUMNS = ("base_seed", "seed", "n_static", "n_dynamic", "planner", "variant", "
            "min_static_clearance", "opt_gap", "delay_steps", "T_arr_steps", "T_arr_s",
            "collided", "min_dyn_clearance", "dynamic_status", "cpu_ms_static",
            "cpu_ms_dynamic", "nodes_expanded", "n_paper_rule_repairs", "n_crossings",
-           "turn_rad", "T_arr_turn_s")
+           "turn_rad", "T_arr_turn_s", "people_shape")
 CPU_COLUMNS = ("cpu_ms_static", "cpu_ms_dynamic")
 
 
@@ -174,7 +174,8 @@ def _cell_rows(index, ns, nd, study, plans, cfg: ExperimentConfig) -> list[dict]
                 scenario, plan, static, cfg, variant, truth):
             key = {"base_seed": cfg.base_seed, "seed": index, "n_static": ns,
                    "n_dynamic": nd, "planner": planner, "variant": row_variant,
-                   "policy": "paper" if policy == "paper_fixed" else policy}
+                   "policy": "paper" if policy == "paper_fixed" else policy,
+                   "people_shape": cfg.scene_config.people_shape}
             rows.append({**dict.fromkeys(COLUMNS), **key,
                          **row_of(run, optimum, cpu_ms if run.schedule else None, turn_rate)})
     return rows

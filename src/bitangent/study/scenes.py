@@ -25,9 +25,13 @@ from ..errors import ConfigError, ScenarioError
 from ..models import MITRE_LIMIT
 from ..scenario import MovingObstacle, Obstacle, Robot, Scenario, Workspace
 from ..scenario.checks import point, size
+from .people_shapes import person_polygon
 from .sensing import bounced_walk, observed_walk
 
-__all__ = ["SceneConfig", "StudyScenes", "study_scene", "study_scenes", "star_polygon"]
+__all__ = ["SceneConfig", "StudyScenes", "study_scene", "study_scenes", "star_polygon",
+           "PEOPLE_SHAPES"]
+
+PEOPLE_SHAPES = ("disc", "polygon")
 
 
 @dataclass(frozen=True)
@@ -60,6 +64,7 @@ class SceneConfig:
     bounce: bool = False             # D13: people reflect off the border
     random_sg: bool = False          # start and goal uniform, |SG| >= 0.6 x the diagonal
     turn_rate: float | None = None   # D14: rad/s; adds |turn|/turn_rate to T_arr_turn_s
+    people_shape: str = "disc"       # or "polygon": a seeded convex polygon in the disc
 
     def __post_init__(self):
         """Checked on creation, as the scenario values are: the error names `scene.<key>`."""
@@ -75,6 +80,9 @@ class SceneConfig:
         for key, low in _COUNTS.items():
             count(getattr(self, key), f"scene.{key}", low)
         _span(self.vertices, "scene.vertices", 3, 1000, whole=True)
+        if self.people_shape not in PEOPLE_SHAPES:
+            raise ConfigError(f"scene.people_shape: expected one of {', '.join(PEOPLE_SHAPES)}, "
+                              f"got {self.people_shape!r}")
         if self.placement not in ("corridor", "uniform"):
             raise ConfigError(f"scene.placement: expected 'corridor' or 'uniform', "
                               f"got {self.placement!r}")
@@ -202,6 +210,7 @@ class StudyScenes:
     people: tuple
     people_through_walls: tuple = field(default=())
     observed: tuple = ()  # people as the robot predicts them; () when it sees them exactly
+    shapes: tuple = ()  # each person's polygon about its centre; () for disc people
 
     def scenario(self, n_static: int, n_dynamic: int) -> Scenario:
         """The scene as the robot is given it: its people are the predicted ones."""
@@ -209,7 +218,7 @@ class StudyScenes:
         seen = self.observed or self.people
         moving = tuple(
             MovingObstacle(f"person-{j}", cfg.person_radius, (0.0, cfg.dt),
-                           (p0, (p0[0] + v[0], p0[1] + v[1])), True)
+                           (p0, (p0[0] + v[0], p0[1] + v[1])), True, **self._shape(j))
             for j, (p0, v) in enumerate(seen[:n_dynamic]))
         return self._with(n_static, n_dynamic, moving)
 
@@ -227,8 +236,11 @@ class StudyScenes:
                                          horizon)
             moving.append(MovingObstacle(f"person-{j}", cfg.person_radius,
                                          tuple(times * cfg.dt), tuple(map(tuple, points)),
-                                         False, form="track"))
+                                         False, form="track", **self._shape(j)))
         return self._with(n_static, n_dynamic, tuple(moving))
+
+    def _shape(self, j: int) -> dict:
+        return {"footprint": self.shapes[j]} if self.shapes else {}
 
     def _with(self, n_static: int, n_dynamic: int, moving: tuple) -> Scenario:
         cfg = self.config
@@ -254,7 +266,8 @@ def study_scene(base_seed: int, index: int, cfg: SceneConfig | None = None,
     cfg = cfg or SceneConfig()
     entropy = base_seed if cell is None else [base_seed, *cell]
     child = np.random.SeedSequence(entropy, spawn_key=(index,))
-    static_seq, people_seq, noise_seq, ends_seq = child.spawn(4)
+    static_seq, people_seq, noise_seq, ends_seq, shape_seq = child.spawn(5)  # the 4 first
+    # as before the shapes had a stream: a disc scene is the same as it was
     if cfg.random_sg:
         cfg = replace(cfg, **_ends(np.random.default_rng(ends_seq), cfg))
     polygons, grown = _static_obstacles(np.random.default_rng(static_seq), cfg)
@@ -262,8 +275,11 @@ def study_scene(base_seed: int, index: int, cfg: SceneConfig | None = None,
     noise = np.random.default_rng(noise_seq)
     observed = (tuple(observed_walk(noise, p0, v, cfg.obs_noise_px) for p0, v in people)
                 if cfg.obs_noise_px > 0 else ())
+    shaper = np.random.default_rng(shape_seq)
+    shapes = (tuple(person_polygon(shaper, cfg.person_radius) for _ in people)
+              if cfg.people_shape == "polygon" else ())
     return StudyScenes(index, cfg, tuple(tuple(p) for p in polygons), tuple(people),
-                       tuple(flagged), observed)
+                       tuple(flagged), observed, shapes)
 
 
 def _ends(rng, cfg: SceneConfig) -> dict:
