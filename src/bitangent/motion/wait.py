@@ -44,12 +44,12 @@ def _free_blocks(grid: _Grid, layers: np.ndarray, centres: np.ndarray, movers: S
         present = (lo <= last) & (lo + grid.tau >= first)
         o = m.track(lo + grid.tau / 2)
         rel = centres[None, :, :] - o[:, None, :]
-        if m.shape is None:
-            dist = np.hypot(rel[..., 0], rel[..., 1]) - m.radius
-        else:  # the polygon translates, so the same bound holds from its outline
-            dist = signed_distance_at(rel, m.shape)
         slack = inflation * (grid.h / 2 + m.max_speed * grid.tau / 2)
-        free &= (dist >= robot_radius + need + slack) | ~present[:, None]
+        clear = np.hypot(rel[..., 0], rel[..., 1]) >= robot_radius + m.radius + need + slack
+        if m.shape is not None:  # it translates: the same bound holds from its outline
+            near = ~clear & present[:, None]
+            clear[near] = signed_distance_at(rel[near], m.shape) >= robot_radius + need + slack
+        free &= clear | ~present[:, None]
     return free
 
 

@@ -4,9 +4,9 @@ Each drawing function takes `ax=None` (a new figure of our own is made) and retu
 axes. Static obstacles are grey, each person is a
 coloured disc with its predicted motion over the run (dashed) and the points where that motion
 crosses the robot's path (x); the robot is the blue disc with its trail. A moving obstacle
-given as a polygon is drawn as that polygon inside a dashed circle: its enclosing disc, which
-is what the run is timed and checked with. A disc outlined in red overlaps another at that
-instant.
+given as a polygon is drawn as that polygon inside a dashed circle, its enclosing disc; the
+run is timed and checked with the polygon, or with the disc under `footprints="disc"`. A
+shape outlined in red overlaps the robot at that instant, as the run checks it.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from matplotlib.patches import Polygon as PolygonPatch
 from shapely import LineString, get_coordinates
 
 from ..errors import MotionError
+from ..motion.footprint import signed_distance_at
 from ..run import predicted_motion
 from .canvas import aspect_of, new_figure
 from .outputs import animation_path, picture_path
@@ -59,7 +60,7 @@ def _people_colors(n: int) -> list:
 
 class _Person:
     """One mover's artists: its disc (filled), or for a polygon footprint the polygon with
-    its enclosing disc dashed round it (the disc is what the run is checked with)."""
+    its enclosing disc dashed round it."""
 
     def __init__(self, mover, ax, color, moving_obstacle, labels: bool, tol: float):
         self.mover, self.color, self.tol = mover, color, tol
@@ -91,7 +92,11 @@ class _Person:
         self.disc.center = tuple(p)
         if self.outline is not None:
             self.outline.set_xy(self.footprint + p)
-        overlap = math.dist(p, robot_at) < robot_radius + self.mover.radius - self.tol
+        if self.mover.shape is None:  # as the run checks it: the disc, or the polygon
+            overlap = math.dist(p, robot_at) < robot_radius + self.mover.radius - self.tol
+        else:
+            gap = float(signed_distance_at(np.asarray(robot_at, float) - p, self.mover.shape))
+            overlap = gap < robot_radius - self.tol
         self.disc.set_edgecolor(HIT_COLOR if overlap else self.color)
         if self.name is not None:
             self.name.set_position((p[0], p[1] + self.mover.radius * 1.1))
