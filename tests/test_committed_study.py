@@ -64,8 +64,8 @@ def test_a_number_not_in_the_summary_is_caught():
     assert "123456.7" not in _spellings(_summary())
 
 
-@pytest.mark.parametrize("name", [n for n in ("default-200", "independent", "bounce")
-                                  if n in COMMITTED])
+@pytest.mark.parametrize("name", [n for n in ("default-200", "independent", "bounce",
+                                            "people-polygon") if n in COMMITTED])
 def test_a_fresh_small_run_of_the_committed_config_keeps_its_invariants(name):
     committed = yaml.safe_load((STUDIES / name / "config.yaml").read_text(encoding="utf-8"))
     cfg = ExperimentConfig.from_dict({**committed, "seeds": 3, "n_dynamic": [2, 6],

@@ -15,6 +15,8 @@ import sys
 
 import yaml
 
+from .document_shapes import SHAPE_RUNS, people_shapes
+
 __all__ = ["load_runs", "render_document", "write_document", "RUNS"]
 
 # run folder -> what it is; the order is the document's
@@ -27,6 +29,7 @@ RUNS = {
     "noise1": "nested, observation noise (px, per observation)",
     "noise3": "nested, observation noise (px, per observation)",
     "bounce": "nested, people bounce off the border",
+    **SHAPE_RUNS,
 }
 CLAIM_WORDS = {"length_grows_with_static": "path length grows with the static obstacles",
                "length_grows_with_people": "path length grows with the moving obstacles",
@@ -330,9 +333,9 @@ def render_document(folder) -> str:
             "bitangent installed there; `pip install 'bitangent[dask]'`); without "
             "`--scheduler` a LocalCluster of `--jobs` workers is started. The rows equal the "
             "local executor's, and an interrupted run resumes from its `--out` folder.", ""]
-    body = _summary_lines(runs) + _headline(runs) + _times(runs) + _claims(runs) + _cpu(runs) + _collisions(runs) + _invariants(runs)
+    body = _summary_lines(runs) + _headline(runs) + _times(runs) + _claims(runs) + _cpu(runs) + _collisions(runs) + _invariants(runs) + people_shapes(runs)
     tail = ["## Not run here", "",
-            "Moving polygons (people are discs), the exact-arc VCT, an RRT* comparison and "
+            "The exact-arc VCT, an RRT* comparison and "
             "the large sweep are not built; `local_wait` is not built either.", ""]
     return "\n".join(head + body + tail)
 

@@ -2,8 +2,9 @@
 obstacles such as peoples", drawn seeded and translating without turning.
 
 A person is 5 to 8 points on an ellipse with semi-axes `radius` and 0.4 to 0.8 of it, at
-evenly spaced angles jittered by up to 0.3 of their spacing, turned at random: convex, inside the disc person of the same radius
-(so its walls and start checks stay valid), as long as that disc across one axis.
+evenly spaced angles jittered by up to 0.3 of their spacing, turned at random: convex, inside
+the disc person of the same radius (so its walls and start checks stay valid), as long as
+that disc across one axis.
 
 >>> poly = person_polygon(np.random.default_rng(0), 10.0)
 >>> 5 <= len(poly) <= 8, max(math.hypot(*p) for p in poly) <= 10.0
