@@ -49,12 +49,6 @@ def polygon_case(rng):
     return path, speed, radius, movers, walks
 
 
-def sampling_bound(path, speed, delay, walks, radius):
-    """The exact gap may lie this far below a gap sampled every 1e-3 steps."""
-    times, xy = timed_path(path, speed, delay)
-    return sampled_gap(times, xy, walks, radius, 1e-3)
-
-
 @pytest.mark.parametrize("seed", RNG_SEEDS)
 def test_clearance_to_a_polygon_matches_shapely(seed):
     rng = np.random.default_rng(seed)
