@@ -1,8 +1,7 @@
 """Spec §10.2: Welzl's circle = an independent brute force = shapely's radius; seed-independent;
 encloses all, and is supported as only the smallest circle is.
 
-The brute force is the tests' own (`judge.reference_circle`), not the product's
-`brute_force_circle`, which shares Welzl's circumcircle code.
+The brute force is the tests' own (`judge.reference_circle`), sharing no code with Welzl's.
 """
 
 from __future__ import annotations

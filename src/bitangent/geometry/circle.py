@@ -7,7 +7,6 @@
 
 from __future__ import annotations
 
-import itertools
 import math
 from typing import NamedTuple
 
@@ -15,7 +14,7 @@ import numpy as np
 
 from ..errors import GeometryError
 
-__all__ = ["Circle", "min_enclosing_circle", "brute_force_circle"]
+__all__ = ["Circle", "min_enclosing_circle"]
 
 
 class Circle(NamedTuple):
@@ -86,14 +85,3 @@ def _welzl(pts, eps: float) -> Circle:
                     circle = _circumcircle(pts[i], pts[j], pts[k])
     return circle
 
-
-def brute_force_circle(points) -> Circle:
-    """Reference for tests: the smallest enclosing circle among all pair and triple circles."""
-    pts = [tuple(map(float, p)) for p in points]
-    if len(pts) == 1:
-        return Circle(pts[0][0], pts[0][1], 0.0)
-    cands = [_diameter_circle(a, b) for a, b in itertools.combinations(pts, 2)]
-    cands += [_circumcircle(a, b, c) for a, b, c in itertools.combinations(pts, 3)]
-    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
-    tol = 1e-9 * math.hypot(max(xs) - min(xs), max(ys) - min(ys))
-    return min((c for c in cands if all(c.contains(p, tol) for p in pts)), key=lambda c: c.r)
