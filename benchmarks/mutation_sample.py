@@ -9,7 +9,8 @@ names, runs `nice -n 19 mutmut run --max-children N NAMES...` on them (with `--r
 reads the results), and prints killed / checked, the Wilson 95 % interval of the killed share
 (`scipy.stats.binomtest(...).proportion_ci`) and every sampled survivor. Scoring is
 mutation_scores.py's: timeouts count as killed, "no tests" as survived. `--names` prints the
-sample and stops. The test selection is `[tool.mutmut]`'s (pyproject.toml): set it to the
+sample and stops; `--resume` runs only the sampled mutants with no result yet (the others'
+results stand: right only if neither the code nor the selection changed since they were run). The test selection is `[tool.mutmut]`'s (pyproject.toml): set it to the
 group's tests first (docs/testing.md).
 """
 
@@ -68,6 +69,7 @@ def main(argv=None) -> int:
     ap.add_argument("--children", type=int, default=int(os.environ.get("MUTMUT_CHILDREN", 2)))
     ap.add_argument("--report", action="store_true", help="read the results, do not run")
     ap.add_argument("--names", action="store_true", help="print the sample and stop")
+    ap.add_argument("--resume", action="store_true", help="run only the unchecked ones")
     args = ap.parse_args(argv)
     codes = exit_codes()
     if not codes:
@@ -80,9 +82,10 @@ def main(argv=None) -> int:
     if args.names:
         print("\n".join(sample))
         return 0
-    if not args.report:
+    todo = [n for n in sample if codes[n] is None] if args.resume else sample
+    if not args.report and todo:
         subprocess.run(["nice", "-n", "19", "mutmut", "run", "--max-children",
-                        str(args.children), *sample], cwd=ROOT, check=False)
+                        str(args.children), *todo], cwd=ROOT, check=False)
         codes = exit_codes()
     return report(sample, codes)
 

@@ -13,6 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
+import bitangent
 from bitangent.cli.main import _parser
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "cli.md"
@@ -32,6 +33,8 @@ def _argument(action: argparse.Action) -> str:
         facts.append(f"default {action.default!r}")
     if action.required and action.option_strings:
         facts.append("required")
+    if isinstance(action, argparse._VersionAction):
+        facts.append("prints " + action.version.replace(bitangent.__version__, "VERSION"))
     if isinstance(action, argparse._StoreTrueAction):
         facts.append("a switch")
     elif isinstance(action, argparse._AppendAction):
@@ -53,6 +56,8 @@ def _reads(kind, text: str) -> bool:
 
 def _block(title: str, parser: argparse.ArgumentParser, summary: str | None) -> list[str]:
     lines = ["", f"## {title}", ""]
+    lines += [f"Usage starts `{parser.prog}`; flags may "
+              + ("be abbreviated" if parser.allow_abbrev else "not be abbreviated") + ".", ""]
     if summary:
         lines += [f"Summary: {summary}", ""]
     if parser.description:
@@ -75,6 +80,8 @@ def reference() -> str:
     (sub,) = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
     helps = {c.dest: c.help for c in sub._choices_actions}
     lines = _block("bitangent", parser, None)
+    lines += ["", f"A subcommand ({'required' if sub.required else 'optional'}; `{sub.dest}`): "
+              + ", ".join(sub.choices) + "."]
     for name, command in sub.choices.items():
         lines += _block(f"bitangent {name}", command, helps[name])
     return HEAD + "\n".join(lines) + "\n"

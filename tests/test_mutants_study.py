@@ -4,7 +4,16 @@ whole with text worked out by hand from a hand-made summary."""
 
 from __future__ import annotations
 
-from bitangent.study.stats import headline, summary_markdown
+import math
+import warnings
+
+import numpy as np
+import pytest
+from scipy import stats as scipy_stats
+
+from bitangent.study.intervals import wilcoxon_p
+from bitangent.study.invariants import length_invariant
+from bitangent.study.stats import _paired_summaries, describe, headline, summary_markdown
 
 
 def _pair(people, metric, n, mean, ci, p, shares, subset="all", variant="default",
@@ -115,3 +124,58 @@ def test_a_headline_with_no_pair_still_says_the_invariants_hold():
              "c": _inv("T_arr non-decreasing (wait)", 1, 9, False, True)}
     assert headline({"paired_vct_minus_pst": PAIRS[-1:], "invariants": holds}) == \
         "invariants: all hold"
+
+
+def test_arrival_gaps_have_a_stream_per_people_count_and_lengths_one_for_all():
+    """The same VCT − PST differences (0, 1, 2, 0, 1, 2) among 2 and among 4 people: Λ's
+    interval is one stream for every people count (equal), the arrival gap's one per count."""
+    rows = [{"planner": planner, "seed": s, "n_static": 2, "n_dynamic": people,
+             "variant": "default", "policy": "delay", "direct_blocked": False,
+             "path_length": 10.0 + extra, "dynamic_status": "arrived", "T_arr_steps": 20 + extra,
+             "delay_steps": 0}
+            for people in (2, 4) for s in range(6) for planner, extra in (("pst", 0), ("vct", s % 3))]
+    ci = {(p["n_dynamic"], p["metric"]): p["ci95"]
+          for p in _paired_summaries(rows, 7, 200, 4.0, 1e-9) if p["subset"] == "all"}
+    assert ci[2, "path_length"] == ci[4, "path_length"]
+    assert ci[2, "T_arr_steps"] != ci[4, "T_arr_steps"]
+
+
+def _normal_p(diff) -> float:
+    """Wilcoxon's normal approximation worked out here: average ranks of |d|, the tie-corrected
+    variance n(n+1)(2n+1)/24 - sum(t^3 - t)/48, no continuity correction."""
+    d = [x for x in diff if x != 0]
+    order = sorted(abs(x) for x in d)
+    rank = {v: (order.index(v) + 1 + len(order) - order[::-1].index(v)) / 2 for v in order}
+    w = sum(rank[abs(x)] for x in d if x > 0)
+    n = len(d)
+    ties = sum(order.count(v) ** 3 - order.count(v) for v in set(order))
+    z = (w - n * (n + 1) / 4) / math.sqrt(n * (n + 1) * (2 * n + 1) / 24 - ties / 48)
+    return math.erfc(abs(z) / math.sqrt(2))
+
+
+def test_wilcoxon_with_ties_but_no_zeros_is_the_normal_approximation_without_a_warning():
+    diff = np.array([1.0, 1.0, 2.0, 3.0, -1.0, 4.0, 5.0, 2.0, -6.0, 7.0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert wilcoxon_p(diff, 1e-9) == pytest.approx(_normal_p(diff), rel=1e-12)
+
+
+def test_wilcoxon_is_exact_up_to_50_pairs_and_approximate_beyond():
+    fifty = np.array([(k + 1) * (1 if k % 3 else -1) for k in range(50)], dtype=float)
+    exact = scipy_stats.wilcoxon(fifty, method="exact").pvalue
+    assert abs(exact - _normal_p(fifty)) > 1e-6  # the two methods do differ here
+    assert wilcoxon_p(fifty, 1e-9) == pytest.approx(exact, rel=1e-12)
+    fifty_one = np.append(fifty, 51.0)
+    assert wilcoxon_p(fifty_one, 1e-9) == pytest.approx(_normal_p(fifty_one), rel=1e-12)
+
+
+def test_describe_of_nothing_and_of_one_value():
+    assert describe([], np.random.default_rng(0), 10) == {"n": 0}
+    one = describe([5.0], np.random.default_rng(0), 10)
+    assert one == {"n": 1, "mean": 5.0, "median": 5.0, "sd": 0.0, "ci95": [5.0, 5.0]}
+
+
+def test_a_scene_seen_with_one_people_count_is_not_checked_for_length():
+    rows = [{"seed": s, "n_static": 2, "n_dynamic": 4, "planner": "pst", "variant": "default",
+             "path_length": 10.0 + s, "n_waypoints": 3} for s in range(3)]
+    assert length_invariant(rows)["checked"] == 0

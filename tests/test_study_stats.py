@@ -198,7 +198,7 @@ def _row(seed, people, planner) -> dict:
             "min_dyn_clearance": -3.0 if stuck else 5.0, "min_static_clearance": 1.0}
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture  # per test: mutmut runs a mutant only under the tests that call it
 def summary():
     rows = [_row(s, nd, p) for s in range(5) for nd in (2, 4) for p in LENGTH]
     return summarise(rows, CFG)
@@ -278,6 +278,19 @@ def test_known_invariant_counts(summary):
     assert inv["no_collision_when_arrived"]["checked"] == 9 + 7 + 9
     assert inv["tree_not_shorter_than_optimum"]["checked"] == 10 + 8
     assert inv["T_arr_monotone_wait"]["checked"] == 0  # no wait policy in this grid
+
+
+def test_the_summary_has_every_section_and_reading_the_report_reads(summary):
+    """study.document reads these by name; the reading says how the study was configured."""
+    assert {"base_seed", "seeds", "design", "reading", "claims", "cpu_paired",
+            "collisions_by_policy", "bootstrap", "cells", "paired_vct_minus_pst", "opt_gap",
+            "invariants", "cpu"} == set(summary)
+    sc = CFG.scene_config
+    assert summary["reading"] == {"paper_literal": False, "pst_model": None,
+                                  "obs_noise_px": sc.obs_noise_px, "bounce": sc.bounce,
+                                  "random_sg": sc.random_sg, "placement": sc.placement}
+    (pst,) = [c for c in summary["collisions_by_policy"] if c["planner"] == "pst"]
+    assert (pst["policy"], pst["k"], pst["n"], pst["rate"]) == ("delay", 1, 10, 0.1)
 
 
 def test_known_numbers_reach_the_markdown_and_the_headline(summary):
