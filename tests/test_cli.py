@@ -422,8 +422,8 @@ def test_demo_writes_its_pictures_and_prints_a_summary(tmp_path, capsys, monkeyp
     alone takes some 15 s, and test_animation covers the animation itself."""
     import bitangent.cli.demo as demo
 
-    full = demo.animate
-    monkeypatch.setattr(demo, "animate", lambda *args, **kw: full(*args, **{
+    full, asked = demo.animate, []
+    monkeypatch.setattr(demo, "animate", lambda *args, **kw: asked.append(kw) or full(*args, **{
         **kw, "max_frames": 4}))
     out_dir = tmp_path / "demo"
     code, stdout, _ = run_cli("demo", "--out", out_dir, capsys=capsys)
@@ -450,6 +450,9 @@ def test_demo_writes_its_pictures_and_prints_a_summary(tmp_path, capsys, monkeyp
     assert set(policies) == {"delay", "wait"}
     assert all(row[1] == "arrived" and row[-1] == "False" for row in policies.values())
     assert float(policies["wait"][3]) <= float(policies["delay"][3])  # arrival, seconds
+    assert asked == [{"fps": 10, "max_frames": 150}]  # a GIF of 15 s at the most
+    assert "planner     status      length  vs exact  nodes       ms" in lines
+    assert "policy  status    delay s  arrival s  min gap  collided" in lines
 
 
 def test_demo_json_is_judged_independently(tmp_path, capsys, monkeypatch):

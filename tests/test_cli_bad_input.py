@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import pathlib
+import re
 import subprocess
 import sys
 
@@ -71,6 +72,7 @@ FLAG_CASES = [
     (["simulate", CROSSING, "--gif", "{tmp}/run.avi"], "--gif"),
     (["simulate", CROSSING, "--frames", "{tmp}/out.txt"], "--frames"),
     (["simulate", CROSSING, "--frames", f"{MISSING}/x.png"], "--frames"),
+    (["simulate", CROSSING, "--predictor", "last2"], "--predictor"),
     (["simulate", CROSSING, "-o", "time_limit_s=-1"], "time_limit_s"),
     (["demo", "--out", f"{MISSING}/dir"], "--out"),
     (["demo", "--out", "{file}"], "--out"),
@@ -134,9 +136,10 @@ def _no_ffmpeg(monkeypatch):
                          if isinstance(v, list) else v)
 def test_a_bad_flag_is_one_line_naming_it(argv, named, tmp, capsys):
     argv = _filled(argv, tmp)
-    assert named in _refused(capsys, argv)
+    whole = re.compile(rf"(?<![\w-]){re.escape(named)}(?![\w-])")  # the flag, as a word
+    assert whole.search(_refused(capsys, argv))
     if argv and argv[0] in JSON_COMMANDS:
-        assert named in _refused_as_json(capsys, argv)
+        assert whole.search(_refused_as_json(capsys, argv))
 
 
 @pytest.mark.parametrize("planner, option, text", OPTION_CASES)

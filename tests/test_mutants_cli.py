@@ -10,13 +10,19 @@ rewrite it with `python tests/test_mutants_cli.py` and review the diff.
 from __future__ import annotations
 
 import argparse
+import json
+import re
 import sys
 from pathlib import Path
 
 import bitangent
+from bitangent.cli import main
 from bitangent.cli.main import _parser
 
-DOC = Path(__file__).resolve().parents[1] / "docs" / "cli.md"
+ROOT = Path(__file__).resolve().parents[1]
+DOC = ROOT / "docs" / "cli.md"
+CRATE = str(ROOT / "examples" / "crate.json")  # 100 x 100: a diagonal of 141, four decimals
+CROSSING = str(Path(bitangent.__file__).parent / "data" / "crossing.json")
 HEAD = ("# Command-line reference\n\nEvery `bitangent` subcommand and its arguments, as the "
         "parser defines them (`bitangent COMMAND --help` prints the same, formatted). "
         "Checked by tests/test_mutants_cli.py; rewrite with `python tests/test_mutants_cli.py`.\n")
@@ -91,6 +97,68 @@ def test_the_parser_is_the_documented_reference():
     assert reference() == DOC.read_text(encoding="utf-8"), (
         "the parser and docs/cli.md differ: if the change is meant, run "
         "`python tests/test_mutants_cli.py` and review the diff")
+
+
+
+def _run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out = capsys.readouterr()
+    return code, out.out.splitlines(), out.err
+
+
+def test_plan_prints_a_summary_and_the_path_to_a_millionth_of_the_extent(capsys):
+    code, lines, _ = _run(capsys, "plan", CRATE)
+    _, js, _ = _run(capsys, "plan", CRATE, "--json")
+    result = json.loads(js[0])
+    assert code == 0 and len(lines) == 2
+    assert re.fullmatch(rf"pst: solved, length {result['length']:.7g}, 7 waypoints, \d+ nodes, "
+                        r"\d+\.\d\d ms", lines[0]), lines[0]
+    assert lines[1].startswith("path: (5.0000, 5.0000) -> (19.5000, 30.3090) -> ")
+    assert lines[1] == "path: " + " -> ".join(f"({x:.4f}, {y:.4f})" for x, y in result["path"])
+
+
+def test_a_failed_plan_prints_its_status_and_reason_on_one_line(capsys):
+    argv = ("plan", CRATE, "--planner", "vct", "-o", "max_nodes=1")
+    code, lines, _ = _run(capsys, *argv)
+    _, js, _ = _run(capsys, *argv, "--json")
+    reason = json.loads(js[0])["info"]["reason"]
+    assert code == 1 and len(lines) == 1 and "node budget ran out" in reason
+    assert re.fullmatch(r"vct: budget_exhausted \(\d+\.\d\d ms\): " + re.escape(reason), lines[0])
+
+
+def test_plan_draws_and_exports_and_names_both_unless_json(tmp_path, capsys):
+    png, geojson = tmp_path / "plan.png", tmp_path / "plan.geojson"
+    code, lines, _ = _run(capsys, "plan", CRATE, "--plot", png, "--tree", "--export", geojson)
+    assert code == 0 and lines[-2:] == [f"picture: {png}", f"export: {geojson}"]
+    assert png.read_bytes().startswith(b"\x89PNG") and json.loads(geojson.read_text())
+    png.unlink()
+    code, lines, _ = _run(capsys, "plan", CRATE, "--plot", png, "--export", geojson, "--json")
+    assert code == 0 and len(lines) == 1 and json.loads(lines[0])["status"] == "solved"
+    assert png.exists()
+
+
+def test_simulate_writes_the_frames_the_animation_and_the_export_it_names(tmp_path, capsys,
+                                                                           monkeypatch):
+    import bitangent.viz as viz
+
+    full = viz.animate  # a few frames: the animation itself is test_animation's
+    monkeypatch.setattr(viz, "animate", lambda *a, **kw: full(*a, **{**kw, "max_frames": 3}))
+    gif, png, csv = tmp_path / "run.gif", tmp_path / "frames.png", tmp_path / "run.csv"
+    code, lines, err = _run(capsys, "simulate", CROSSING, "--gif", gif, "--frames", png,
+                            "--export", csv)
+    assert code == 0 and err == ""
+    assert gif.read_bytes().startswith(b"GIF8") and png.read_bytes().startswith(b"\x89PNG")
+    assert csv.read_text().splitlines()[0] == "kind,id,t,x,y"
+    assert lines[-3:] == [f"picture: {gif}", f"picture: {png}", f"export: {csv}"]
+
+
+def test_simulate_with_no_run_to_draw_says_so_and_draws_nothing(tmp_path, capsys):
+    png = tmp_path / "frames.png"
+    code, _, err = _run(capsys, "simulate", CRATE, "--planner", "vct", "-o", "max_nodes=1",
+                        "--frames", png)
+    assert code == 1 and not png.exists()
+    assert err == ("bitangent: warning: no picture written: there is no run to draw "
+                   "(status budget_exhausted)\n")
 
 
 if __name__ == "__main__":
