@@ -10,8 +10,9 @@ reads the results), and prints killed / checked, the Wilson 95 % interval of the
 (`scipy.stats.binomtest(...).proportion_ci`) and every sampled survivor. Scoring is
 mutation_scores.py's: timeouts count as killed, "no tests" as survived. `--names` prints the
 sample and stops; `--resume` runs only the sampled mutants with no result yet (the others'
-results stand: right only if neither the code nor the selection changed since they were run). The test selection is `[tool.mutmut]`'s (pyproject.toml): set it to the
-group's tests first (docs/testing.md).
+results stand: right only if neither the code nor the selection changed since they were run).
+The test selection is `[tool.mutmut]`'s (pyproject.toml): set it to the group's tests first
+(docs/testing.md).
 """
 
 from __future__ import annotations

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import sys
 from pathlib import Path
@@ -159,6 +160,36 @@ def test_simulate_with_no_run_to_draw_says_so_and_draws_nothing(tmp_path, capsys
     assert code == 1 and not png.exists()
     assert err == ("bitangent: warning: no picture written: there is no run to draw "
                    "(status budget_exhausted)\n")
+
+
+
+def test_main_reads_the_command_line_after_the_program_name(capsys, monkeypatch):
+    monkeypatch.setattr(sys, "argv", ["bitangent", "plan", CRATE, "--json"])
+    assert main() == 0 and json.loads(capsys.readouterr().out)["status"] == "solved"
+
+
+def test_json_errors_follow_a_json_flag_only_before_the_first_double_dash(capsys):
+    """After `--` every word is a file name, `--json` too: an error is JSON only if the
+    flag came before it."""
+    code, lines, _ = _run(capsys, "plan", "--json", "--", "nonexistent.json")
+    assert code == 2 and json.loads(lines[0])["status"] == "error"
+    code, lines, err = _run(capsys, "plan", "--", "--json", "--")
+    assert code == 2 and lines == [] and err.startswith("bitangent: error: ")
+
+
+def test_a_reader_that_leaves_early_is_fine_and_stdout_goes_nowhere(tmp_path, monkeypatch):
+    """`bitangent plan ... | head`: a BrokenPipeError exits 0, stdout then points to devnull."""
+    cli = sys.modules["bitangent.cli.main"]  # (bitangent.cli.main is also the function)
+
+    def leave(args):
+        raise BrokenPipeError
+
+    monkeypatch.setattr(cli, "cmd_plan", leave)
+    with open(tmp_path / "out", "w") as out:
+        monkeypatch.setattr(sys, "stdout", out)
+        assert cli.main(["plan", CRATE]) == 0
+        os.write(out.fileno(), b"after")
+    assert (tmp_path / "out").read_bytes() == b""
 
 
 if __name__ == "__main__":

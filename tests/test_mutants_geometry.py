@@ -40,7 +40,8 @@ def test_a_point_within_eps_outside_a_circle_counts_as_inside(order):
     pts = [(0.0, 0.0), (2.0, 0.0), (1.0, 1.1)]
     assert min_enclosing_circle(pts, rng=_Order(order), eps=0.2) == Circle(1.0, 0.0, 1.0)
     exact = min_enclosing_circle(pts, rng=_Order(order))
-    assert exact.y == pytest.approx(0.21 / 2.2) and exact.r == pytest.approx(math.hypot(1, 0.21 / 2.2))
+    y = 0.21 / 2.2  # centre (1, y): 1 + y^2 = (1.1 - y)^2
+    assert (exact.y, exact.r) == pytest.approx((y, math.hypot(1, y)))
 
 
 @pytest.mark.parametrize("b,c", [((1e6, 0.0), (1.0, 1e-7)), ((0.0, 1e6), (1e-7, 1.0)),

@@ -133,7 +133,8 @@ def test_arrival_gaps_have_a_stream_per_people_count_and_lengths_one_for_all():
              "variant": "default", "policy": "delay", "direct_blocked": False,
              "path_length": 10.0 + extra, "dynamic_status": "arrived", "T_arr_steps": 20 + extra,
              "delay_steps": 0}
-            for people in (2, 4) for s in range(6) for planner, extra in (("pst", 0), ("vct", s % 3))]
+            for people in (2, 4) for s in range(6)
+            for planner, extra in (("pst", 0), ("vct", s % 3))]
     ci = {(p["n_dynamic"], p["metric"]): p["ci95"]
           for p in _paired_summaries(rows, 7, 200, 4.0, 1e-9) if p["subset"] == "all"}
     assert ci[2, "path_length"] == ci[4, "path_length"]
