@@ -5,8 +5,8 @@ Each checks a behaviour of a small pure function that the rest of the suite left
 
 import pytest
 
-# (the study statistics' mutant-killing tests live in tests/test_study_stats.py and
-# tests/test_study_invariants.py, written against the statistics as they now are)
+# (more: tests/test_mutants_geometry.py, test_mutants_study.py, test_mutants_cli.py; the study
+# statistics' reference tests are in tests/test_study_stats.py and test_study_invariants.py)
 
 
 def test_point_in_convex_eps_is_a_distance_from_each_edge():

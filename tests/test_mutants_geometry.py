@@ -128,7 +128,16 @@ def test_a_long_segment_crosses_an_edge_only_beyond_eps_of_its_end(height, cross
     """Edge (0, -1)-(0, height) against the 1000-long segment along y = 0: its end within eps
     (1e-6) of the segment is a touch, beyond it a crossing, whatever the segment's length."""
     edges = EdgeSet([np.array([(0.0, -1.0), (0.0, height), (1.0, -1.0)])], eps=1e-6)
-    assert edges.crosses((-500.0, 0.0), (500.0, 0.0), [0]) is crosses
+    p, q = (-500.0, 0.0), (500.0, 0.0)
+    assert edges.crosses(p, q, [0]) is crosses
+    assert (edges.blocking_edge(p, q) == 0) is crosses  # the vectorised test agrees
+
+
+def test_an_empty_region_holds_no_point_and_no_segment():
+    nothing = EdgeSet([], eps=1e-9)
+    assert not nothing.contains_point((0.0, 0.0))
+    assert nothing.blocking_edge((0.0, 0.0), (1.0, 1.0)) == -1
+    assert not nothing.segment_inside((0.0, 0.0), (1.0, 1.0))
 
 
 def test_ends_free_skips_the_point_test_as_the_caller_vouches():
