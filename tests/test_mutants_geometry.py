@@ -13,7 +13,7 @@ import pytest
 from shapely.geometry import LineString, Polygon
 
 from bitangent.errors import GeometryError
-from bitangent.geometry import Circle, EdgeSet, min_enclosing_circle, monotone_chain
+from bitangent.geometry import Circle, EdgeSet, graham_scan, min_enclosing_circle, monotone_chain
 from bitangent.geometry.circle import _circumcircle
 from bitangent.geometry.primitives import (convex_halfplanes, segment_enters_convex,
                                            segment_enters_halfplanes)
@@ -121,6 +121,13 @@ def test_the_default_tolerance_is_tiny_and_a_given_one_is_used():
 def test_a_hull_of_two_or_no_points_is_a_two_column_array():
     assert monotone_chain([(1, 1), (0, 0), (1, 1)]).tolist() == [[0.0, 0.0], [1.0, 1.0]]
     assert monotone_chain([]).shape == (0, 2)
+
+
+def test_graham_scan_runs_counter_clockwise_from_the_lowest_point():
+    """Lowest y, then lowest x: (1, 0), not the lexicographic minimum (0, 1)."""
+    diamond = [(0, 1), (2, 1), (1, 2), (1, 0), (1, 1)]
+    assert graham_scan(diamond) == [(1.0, 0.0), (2.0, 1.0), (1.0, 2.0), (0.0, 1.0)]
+    assert graham_scan([(2, 0), (0, 0), (1, 1)]) == [(0.0, 0.0), (2.0, 0.0), (1.0, 1.0)]
 
 
 @pytest.mark.parametrize("height,crosses", [(5e-7, False), (2e-6, True)])

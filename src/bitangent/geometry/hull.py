@@ -1,7 +1,8 @@
 """Convex hulls: Chan's algorithm as the paper names it (spec §3.2), and a reference.
 
-All hulls are returned counter-clockwise, starting at the lexicographic minimum, with
-duplicate and collinear points removed.
+All hulls are returned counter-clockwise with duplicate and collinear points removed:
+`chan_hull` and `monotone_chain` as arrays from the lexicographic minimum, `graham_scan` as a
+list from its pivot (lowest y, then lowest x).
 
 >>> chan_hull([(0, 0), (2, 0), (1, 1), (2, 2), (0, 2), (1, 0)]).tolist()
 [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]
