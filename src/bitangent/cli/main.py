@@ -212,7 +212,7 @@ def cmd_experiment(args) -> int:
 
     return main_experiment(args.config, args.seeds, args.jobs, args.out, args.ablations,
                            paper_literal=args.paper_literal, executor=args.executor,
-                           scheduler=args.scheduler, design=args.design)
+                           scheduler=args.scheduler, design=args.design, quiet=args.quiet)
 
 
 def _options_help() -> str:
@@ -314,6 +314,8 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--design", choices=("nested", "independent"),
                    help="nested scenes (one per seed, the cells inside it; the default) or a "
                         "fresh scene per cell (overrides the config's design)")
+    e.add_argument("--quiet", action="store_true",
+                   help="no progress bar (it is shown on stderr only when that is a terminal)")
 
     v = command("serve", "the viewer in the browser: drag, replan, edit, replay", cmd_serve)
     v.add_argument("scenario", nargs="?", help="scenario file to open (.json, .yaml)")

@@ -8,6 +8,7 @@ bitangent.errors.ConfigError: unknown policy(ies) ['teleport']; known: delay, wa
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import asdict, dataclass, field, fields
 
 from ..errors import BitangentError, ConfigError, ScenarioError
@@ -56,6 +57,9 @@ class ExperimentConfig:
     # nested: one scene per seed, its cells nested in it (paired across cells); independent:
     # a fresh scene per (seed, cell), as one scene per configuration in the paper
     design: str = "nested"
+    # the sweep: {scene key: [values]}; each combination is a grid point with `seeds` seeds
+    # of its own, seed i of every point drawing from the same random streams
+    grid: dict = field(default_factory=dict)
 
     def __post_init__(self):
         for name in ("n_static", "n_dynamic", "planners", "policies", "ablations"):
@@ -92,11 +96,11 @@ class ExperimentConfig:
         self._check_planner_options()
         if self.paper_literal and PAPER_LITERAL_POLICY not in self.policies:
             object.__setattr__(self, "policies", self.policies + (PAPER_LITERAL_POLICY,))
-        sc = self.scene_config
-        if max(self.n_static) > sc.max_static or max(self.n_dynamic) > sc.max_people:
-            raise ConfigError(f"grid needs up to {max(self.n_static)} obstacles and "
-                             f"{max(self.n_dynamic)} people; scene.max_static={sc.max_static}, "
-                             f"scene.max_people={sc.max_people}")
+        for sc in map(self._scene_config, self.grid_points):
+            if max(self.n_static) > sc.max_static or max(self.n_dynamic) > sc.max_people:
+                raise ConfigError(f"grid needs up to {max(self.n_static)} obstacles and "
+                                  f"{max(self.n_dynamic)} people; scene.max_static="
+                                  f"{sc.max_static}, scene.max_people={sc.max_people}")
 
     def _check_planner_options(self) -> None:
         if not isinstance(self.planner_options, dict):
@@ -132,13 +136,44 @@ class ExperimentConfig:
 
     @property
     def scene_config(self) -> SceneConfig:
-        known = {f.name for f in fields(SceneConfig)}
-        unknown = set(self.scene) - known
+        """The scene of every seed (without a grid), or of the grid's first point."""
+        return self._scene_config(self.grid_points[0])
+
+    @property
+    def grid_points(self) -> list[dict]:
+        """Every combination of the grid's values, the last key varying fastest ([{}]
+        without a grid); checked: each key is a scene key with a non-empty list of values."""
+        if not isinstance(self.grid, dict):
+            raise ConfigError(f"grid: expected a mapping of scene keys to lists, got {self.grid!r}")
+        for key, values in self.grid.items():
+            if key not in _SCENE_KEYS:
+                raise ConfigError(f"grid: unknown scene key {key!r}; known: {sorted(_SCENE_KEYS)}")
+            if not isinstance(values, (list, tuple)) or not values:
+                raise ConfigError(f"grid.{key}: expected a non-empty list of values, got "
+                                  f"{values!r}")
+        return [dict(zip(self.grid, combo)) for combo in itertools.product(*self.grid.values())]
+
+    @property
+    def scene_indices(self) -> int:
+        """Seed indices of the whole run: `seeds` per grid point."""
+        return self.seeds * len(self.grid_points)
+
+    def scene_config_at(self, index: int) -> tuple[SceneConfig, int]:
+        """(the scene config, the seed within its grid point) of seed index `index`."""
+        point, seed = divmod(index, self.seeds)
+        return self._scene_config(self.grid_points[point]), seed
+
+    def _scene_config(self, point: dict) -> SceneConfig:
+        unknown = set(self.scene) - _SCENE_KEYS
         if unknown:
             raise ConfigError(f"experiment config: unknown scene key(s) {sorted(unknown)}; "
-                              f"known: {sorted(known)}")
-        return SceneConfig(**{k: tuple(v) if isinstance(v, list) else v
-                                     for k, v in self.scene.items()})
+                              f"known: {sorted(_SCENE_KEYS)}")
+        values = {**self.scene, **point}
+        try:
+            return SceneConfig(**{k: tuple(v) if isinstance(v, list) else v
+                                  for k, v in values.items()})
+        except ConfigError as e:
+            raise ConfigError(f"{e} (grid point {point})" if point else str(e)) from None
 
     @classmethod
     def from_dict(cls, data: dict) -> ExperimentConfig:
@@ -180,6 +215,9 @@ class ExperimentConfig:
         out["scene_resolved"] = {k: list(v) if isinstance(v, tuple) else v
                                  for k, v in asdict(self.scene_config).items()}
         return out
+
+
+_SCENE_KEYS = frozenset(f.name for f in fields(SceneConfig))
 
 
 def _items(value, key: str) -> tuple:

@@ -61,9 +61,10 @@ def _require_study_extra(cfg: ExperimentConfig) -> None:
 def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_results",
                     ablations: bool = False, paper_literal: bool = False,
                     executor: str = "local", scheduler: str | None = None,
-                    design: str | None = None) -> int:
+                    design: str | None = None, quiet: bool = False) -> int:
     """The `bitangent experiment` command: run, write, print a short summary; exit code 0/1.
-    Every argument is checked, named by its flag, before any work."""
+    Every argument is checked, named by its flag, before any work. The progress bar (on
+    stderr, only if it is a terminal) is off with `quiet`."""
     if seeds is not None:
         count(seeds, "--seeds", 1)
     check_run(jobs, out_dir, ("--jobs", "--out"))
@@ -75,7 +76,8 @@ def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_resu
                **({"design": design} if design else {})}
     cfg = ExperimentConfig(**changes)
     t0 = time.perf_counter()
-    rows, summary = run_study(cfg, out_dir, jobs, executor=executor, scheduler=scheduler)
+    rows, summary = run_study(cfg, out_dir, jobs, progress=not quiet, executor=executor,
+                              scheduler=scheduler)
     print(headline(summary))
     print(f"{len(rows)} rows in {time.perf_counter() - t0:.1f} s -> {os.path.abspath(out_dir)}")
     return 0 if all(c["holds"] for c in summary["invariants"].values()) else 1

@@ -36,15 +36,17 @@ COLUMNS = ("base_seed", "seed", "n_static", "n_dynamic", "planner", "variant", "
            "min_static_clearance", "opt_gap", "delay_steps", "T_arr_steps", "T_arr_s",
            "collided", "min_dyn_clearance", "dynamic_status", "cpu_ms_static",
            "cpu_ms_dynamic", "nodes_expanded", "n_paper_rule_repairs", "n_crossings",
-           "turn_rad", "T_arr_turn_s")
+           "turn_rad", "T_arr_turn_s", "grid_point")
 CPU_COLUMNS = ("cpu_ms_static", "cpu_ms_dynamic")
 
 
 def scene_for(index: int, cfg: ExperimentConfig, cell=None) -> scenes.StudyScenes:
     """Seed `index`'s nested scenes alone, equal to study_scenes(base_seed, n)[index]; with
-    `cell` = (n_static, n_dynamic) under the independent design, that cell's own scene."""
+    `cell` = (n_static, n_dynamic) under the independent design, that cell's own scene.
+    With a grid, index = point x seeds + seed: that point's scene config, that seed's draws."""
     own = cell if cfg.design == "independent" else None
-    return scenes.study_scene(cfg.base_seed, index, cfg.scene_config, own)
+    scene_config, seed = cfg.scene_config_at(index)
+    return scenes.study_scene(cfg.base_seed, seed, scene_config, own)
 
 
 def _static_runs(cfg: ExperimentConfig):
@@ -166,7 +168,8 @@ def seed_rows(index: int, cfg: ExperimentConfig) -> list[dict]:
 def _cell_rows(index, ns, nd, study, plans, cfg: ExperimentConfig) -> list[dict]:
     """The rows of one (seed, cell): every plan, timed by every policy."""
     rows, scenario, truth = [], study.scenario(ns, nd), study.truth(ns, nd)
-    turn_rate = cfg.scene_config.turn_rate
+    turn_rate = study.config.turn_rate
+    point = index // cfg.seeds if cfg.grid else None
     for (planner, variant), (plan, static) in plans.items():
         exact = plans.get(("visibility", variant), plans.get(("visibility", "default")))
         optimum = exact[0].length if exact is not None else math.nan
@@ -174,7 +177,8 @@ def _cell_rows(index, ns, nd, study, plans, cfg: ExperimentConfig) -> list[dict]
                 scenario, plan, static, cfg, variant, truth):
             key = {"base_seed": cfg.base_seed, "seed": index, "n_static": ns,
                    "n_dynamic": nd, "planner": planner, "variant": row_variant,
-                   "policy": "paper" if policy == "paper_fixed" else policy}
+                   "policy": "paper" if policy == "paper_fixed" else policy,
+                   "grid_point": point}
             rows.append({**dict.fromkeys(COLUMNS), **key,
                          **row_of(run, optimum, cpu_ms if run.schedule else None, turn_rate)})
     return rows
@@ -213,12 +217,14 @@ def run_experiment(cfg: ExperimentConfig, jobs: int | None = None, progress: boo
     check_executor(executor, scheduler)
     tqdm = require("tqdm", "study", "the study's progress bar").tqdm
     jobs = max(1, jobs or os.cpu_count() or 1)
-    todo = [i for i in range(cfg.seeds) if i not in skip]
+    todo = [i for i in range(cfg.scene_indices) if i not in skip]
     size = max(1, min(8, len(todo) // (4 * jobs)))  # small chunks keep both cores busy to the end
     chunks = [todo[a:a + size] for a in range(0, len(todo), size)]
     rows = []
     run = _on_dask if executor == "dask" else _on_processes
-    with tqdm(total=len(todo), unit="seed", disable=not progress, desc="study") as bar:
+    # on stderr, only when it is a terminal (disable=None) and progress is wanted
+    with tqdm(total=cfg.scene_indices, initial=cfg.scene_indices - len(todo), unit="seed",
+              disable=None if progress else True, desc="study", dynamic_ncols=True) as bar:
         for chunk_rows, n in run(chunks, cfg, jobs, scheduler):
             rows += chunk_rows
             if done is not None:

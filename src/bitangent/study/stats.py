@@ -24,6 +24,7 @@ from .intervals import bootstrap_ci, wilson
 from .intervals import cell_rng as _rng
 from .intervals import wilcoxon_p as _wilcoxon_p
 from .invariants import check_invariants, groups_by
+from .sweep import grid_summary
 
 __all__ = ["bootstrap_ci", "wilson", "describe", "paired", "summarise", "check_invariants",
            "summary_markdown", "headline"]
@@ -162,7 +163,8 @@ def summarise(rows, cfg) -> dict:
                 rows, tol, cfg.point_robot,
                 ("delay", "wait", "paper")
                 + (("paper_straight",) if "paper_straight" in cfg.policies else ()),
-                cfg.design == "nested", sc.exact_sensing), "cpu": _cpu(rows)}
+                cfg.design == "nested", sc.exact_sensing), "cpu": _cpu(rows),
+            **({"grid": grid_summary(rows, cfg, paired, tol)} if cfg.grid else {})}
 
 
 def _fmt(x, digits=1):
