@@ -99,6 +99,13 @@ CASES = [
          "invalid_start", 1, {"obstacles": ["crate"], "exact_accepts": False},
          ("PST's inflated convex hull of 'crate'", "the exact planner refuses it too"),
          ("'U'", "post")),
+    # outside the crate's 64-gon, inside its mitre offset: the exact planner on the mitre
+    # hull (PST's model here) refuses it, the one on the default hull_cut would accept it
+    Case("start by the crate's corner, PST on the mitre hull", yard(start=(12.5, 1.5)), "pst",
+         {"model": "hull"}, "invalid_start", 1,
+         {"obstacles": ["crate"], "exact_accepts": False, "hull_model": "hull"},
+         ("PST's inflated convex hull of 'crate'", "the exact planner refuses it too"),
+         ("'U'", "post")),
     Case("goal near the border", yard(goal=(19.8, 0)), "vct", {}, "invalid_goal", 1,
          {"cause": "outside_workspace", "point": "goal", "clearance": 0.6,
           "outside_by": 0.4, "border_distance": 0.2},
@@ -229,7 +236,8 @@ def test_the_exact_planner_agrees_with_what_a_tree_reason_says():
         r = bitangent.plan(case.scenario, case.planner, **case.options)
         if "exact_accepts" in r.info:
             which = r.info["point"]
-            exact = bitangent.plan(case.scenario, "visibility")
+            exact = bitangent.plan(case.scenario, "visibility",
+                                   model=case.options.get("model", "hull_cut"))
             refused = exact.status.value == f"invalid_{which}"
             assert refused != r.info["exact_accepts"], case.name
 

@@ -52,6 +52,34 @@ def test_the_exact_planner_keeps_a_corridor_exactly_2r_wide(scene_id, pst_length
     _check(scene)
 
 
+@pytest.mark.parametrize("radius", RADII[::3])
+def test_on_the_mitre_hull_the_exact_planner_bounds_pst_and_the_cut_one_vct(radius):
+    """Each heuristic is bounded by the exact planner on a model inside its own: PST on
+    model=hull by the exact planner on model=hull, VCT by the one on hull_cut."""
+    rng = np.random.default_rng(21_000 + int(radius * 100))
+    for _ in range(10):
+        scene = random_mixed_scene(rng, radius=radius)
+        slack = REL * scene.workspace.diagonal
+        pst = bitangent.plan(scene, "pst", model="hull")
+        for result, model in ((pst, "hull"), (bitangent.plan(scene, "vct"), "hull_cut")):
+            if result.path:
+                assert result.length >= bitangent.plan(scene, "visibility",
+                                                       model=model).length - slack
+
+
+def test_on_the_mitre_hull_vct_can_beat_that_exact_planner():
+    """The study's seed 3 (docs/study/hull): the mitre spikes close a way past an obstacle's
+    corner that VCT's 64-gon leaves open, so "no heuristic beats the exact planner" holds
+    under model=hull for PST only."""
+    from bitangent.study import ExperimentConfig, scene_for
+
+    scene = scene_for(3, ExperimentConfig(seeds=4)).scenario(2, 0)
+    vct, exact = bitangent.plan(scene, "vct"), bitangent.plan(scene, "visibility", model="hull")
+    assert vct.length < exact.length - REL * scene.workspace.diagonal
+    assert_collision_free(vct.path, scene)
+    assert bitangent.plan(scene, "pst", model="hull").length >= exact.length
+
+
 @pytest.mark.parametrize("radius", RADII)
 def test_no_heuristic_beats_the_exact_planner(radius):
     rng = np.random.default_rng(20_000 + int(radius * 100))

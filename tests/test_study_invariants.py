@@ -89,6 +89,21 @@ def test_a_tree_shorter_than_the_optimum_is_reported(rows):
     assert not _broken(edited, "tree_not_shorter_than_optimum")["holds"]
 
 
+@pytest.mark.parametrize("model, planner, asserted", [
+    ("hull_cut", "vct", True), ("hull", "pst", True), ("hull", "vct", False)])
+def test_the_optimum_bounds_vct_only_on_the_cut_hull(rows, model, planner, asserted):
+    """Under model=hull the exact model's mitre spikes reach beyond VCT's 64-gon: a VCT path
+    shorter than that optimum is reported, not a violation; PST's still is."""
+    cfg = dataclasses.replace(CFG, planner_options={"pst": {"model": model}})
+    edited = _copy(rows)
+    _first(edited, planner=planner, policy="delay")["opt_gap"] = -0.01
+    inv = summarise(edited, cfg)["invariants"]
+    name = "tree_not_shorter_than_optimum" if asserted else "unbounded_not_shorter_than_optimum"
+    assert inv[name]["violations"] == 1 and inv[name]["asserted"] is asserted
+    assert all(i["holds"] for k, i in inv.items() if k != name) and inv[name]["holds"] != asserted
+    assert ("unbounded_not_shorter_than_optimum" in inv) is (model == "hull")
+
+
 def test_a_violation_reaches_the_headline_and_the_exit_code(rows, monkeypatch, tmp_path):
     edited = _copy(rows)
     _first(edited, seed=1, n_dynamic=4, planner="pst")["path_length"] += 1.0

@@ -34,7 +34,8 @@ def inflated_obstacle(obstacle, clearance: float, model: str = "hull_cut"):
     Both models here contain the exact grown shape (obstacle plus disc): the mitre offset of
     the polygon, and PST's convex model `model` (the mitre offset of its hull, cut by the
     64-gon VCT plans on unless `model="hull"`). Their intersection contains it too and lies
-    inside each heuristic's model, so no heuristic path can be shorter than the exact one.
+    inside PST's model, so no PST path can be shorter than the exact one on the same `model`;
+    VCT's 64-gon contains it only under "hull_cut" (the mitre spikes of "hull" reach beyond).
     """
     shape = Polygon(obstacle.polygon, obstacle.holes)
     if clearance <= 0:

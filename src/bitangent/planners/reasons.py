@@ -50,6 +50,7 @@ class Model:
     planner: str
     scenario: Scenario
     clearance: float            # what the obstacles were grown by (0 with inflate=false)
+    hull_model: str = "hull_cut"  # PST's and the exact planner's `model` (VCT: the default)
 
     @property
     def label(self) -> str:
@@ -146,7 +147,8 @@ def inside_obstacles(model: Model, which: str, p, indices: list[int]) -> dict:
     ids = _ids([o.id for o in obstacles], conjunction="and")
     itself = f"{first.id!r} itself" if len(obstacles) > 1 else "the polygon itself"
     fields = {"cause": "inside_obstacle", "point": which, "obstacles": [o.id for o in obstacles],
-              "model": model.shape, "clearance": model.clearance, "inside_polygon": inside,
+              "model": model.shape, "hull_model": model.hull_model,
+              "clearance": model.clearance, "inside_polygon": inside,
               "polygon_distance": distance}
     if model.exact:
         plural = "s" if len(obstacles) > 1 else ""
@@ -159,13 +161,15 @@ def inside_obstacles(model: Model, which: str, p, indices: list[int]) -> dict:
     if inside:
         return {"reason": f"{head}; it is inside {first.id!r} itself", **fields,
                 "exact_accepts": False}
-    exact_holds = any(inflated_obstacle(o, model.clearance).contains(pt) for o in obstacles)
+    # the exact planner on the same hull model, as the study pairs them
+    exact_holds = any(inflated_obstacle(o, model.clearance, model.hull_model).contains(pt)
+                      for o in obstacles)
     if exact_holds:
         tail = f"{_num(distance)} from {itself}, so the exact planner refuses it too"
     else:
         grown = " (grown by the same clearance)" if model.clearance > 0 else ""
-        tail = (f"{_num(distance)} from {itself}; the exact planner `{EXACT}` plans on the "
-                f"polygon{grown} and accepts it")
+        tail = (f"{_num(distance)} from {itself}; the exact planner `{EXACT}` "
+                f"(model={model.hull_model}) plans on the polygon{grown} and accepts it")
     return {"reason": f"{head}, {tail}", **fields, "exact_accepts": not exact_holds}
 
 

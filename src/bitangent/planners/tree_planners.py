@@ -171,7 +171,8 @@ class _TreePlanner(Planner):
         tmap = TangentMap(circles, shape_of, centre_of, box, self.options,
                           eps=scenario.tolerance, n_vertices=n_vertices, boxes=boxes,
                           seams_block=clearance <= scenario.tolerance)
-        return TreeMap(tmap, self.options, reasons.Model(self.name, scenario, clearance))
+        return TreeMap(tmap, self.options, reasons.Model(
+            self.name, scenario, clearance, self.options.get("model", "hull_cut")))
 
 
 class PSTPlanner(_TreePlanner):

@@ -219,4 +219,5 @@ class VisibilityPlanner(Planner):
         space = free_space(scenario, clearance, self.options["model"])
         comps = [_Component(rings, space.eps) for rings in space.component_rings]
         return VisibilityMap(space, comps, space.eps,
-                             reasons.Model(self.name, scenario, clearance))
+                             reasons.Model(self.name, scenario, clearance,
+                                           self.options["model"]))

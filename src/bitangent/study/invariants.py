@@ -37,11 +37,15 @@ def _check(name, violations, checked, asserted=True) -> dict:
 
 def check_invariants(rows, tol: float, point_robot=lambda variant: variant == "inflate=false",
                      policies=("delay", "wait", "paper"), nested: bool = True,
-                     exact_sensing: bool = True) -> dict:
+                     exact_sensing: bool = True, bounded=lambda planner, variant: True) -> dict:
     """The §7.6 checks; `tol` is the scenes' tolerance (lengths within it are equal);
     `point_robot(variant)` says whether a variant's paths were planned for a point. The
     people-count checks need the nested design (one scene across people counts); with an
-    inexact prediction (noise, bounce) collisions are what is measured, not asserted."""
+    inexact prediction (noise, bounce) collisions are what is measured, not asserted.
+    `bounded(planner, variant)`: does the planner's model contain the exact planner's in that
+    variant (every tree planner under model=hull_cut; PST alone under model=hull, whose mitre
+    spikes reach beyond VCT's 64-gon)? The optimum is asserted a lower bound for those rows,
+    reported for the rest."""
     out = {}
     if nested:
         out["length_independent_of_people"] = length_invariant(rows)
@@ -57,7 +61,12 @@ def check_invariants(rows, tol: float, point_robot=lambda variant: variant == "i
         "no collision when arrived (delay, wait)"
         + ("" if exact_sensing else ", people predicted inexactly: not asserted"),
         [_where(r) for r in exact if r["collided"]], len(exact), exact_sensing)
-    out["tree_not_shorter_than_optimum"] = optimum_invariant(rows, tol)
+    trees = [r for r in rows if r["planner"] != "visibility"]
+    out["tree_not_shorter_than_optimum"] = optimum_invariant(
+        [r for r in trees if bounded(r["planner"], r["variant"])], tol)
+    others = [r for r in trees if not bounded(r["planner"], r["variant"])]
+    if others:
+        out["unbounded_not_shorter_than_optimum"] = optimum_invariant(others, tol, False)
     return out
 
 
@@ -86,14 +95,16 @@ def monotone_invariant(rows, policy: str) -> dict:
     return _check(f"T_arr non-decreasing in n_dynamic ({policy})", bad, checked, policy == "delay")
 
 
-def optimum_invariant(rows, tol: float) -> dict:
+def optimum_invariant(rows, tol: float, asserted: bool = True) -> dict:
     """No tree planner's path is shorter than the exact planner's (beyond `tol`)."""
     trees = [r for r in rows if r["planner"] != "visibility" and r["variant"] != "inflate=false"
              and r["opt_gap"] is not None and not r.get("n_crossings")]
     # Λ − Λ_opt, recovered from the row's gap Λ/Λ_opt − 1
     bad = [_where(r) for r in trees
            if r["path_length"] - r["path_length"] / (1 + r["opt_gap"]) < -tol]
-    return _check("Λ_PST, Λ_VCT ≥ Λ_opt − eps", bad, len(trees))
+    return _check("Λ_PST, Λ_VCT ≥ Λ_opt − eps" if asserted else
+                  "Λ_VCT ≥ Λ_opt(model=hull) − eps, not asserted: the mitre hull reaches beyond "
+                  "VCT's 64-gon", bad, len(trees), asserted)
 
 
 def _where(r) -> list:

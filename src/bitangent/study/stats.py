@@ -20,6 +20,7 @@ import numpy as np
 
 from ..geometry import extent_tolerance
 from .claims import claims, cpu_paired
+from .config import ABLATIONS
 from .intervals import bootstrap_ci, wilson
 from .intervals import cell_rng as _rng
 from .intervals import wilcoxon_p as _wilcoxon_p
@@ -141,6 +142,17 @@ def collisions_by_policy(rows) -> list[dict]:
     return out
 
 
+def bounded_by_optimum(cfg):
+    """bounded(planner, variant): does the planner's obstacle model contain the exact
+    planner's, so that the optimum bounds its length? PST's always (the exact model is PST's
+    cut by the polygon's mitre offset); VCT's when that is cut by VCT's 64-gon too
+    (model=hull_cut), not under model=hull."""
+    def bounded(planner: str, variant: str) -> bool:
+        exact = cfg.options_for("visibility", ABLATIONS.get(variant)).get("model", "hull_cut")
+        return planner == "pst" or exact == "hull_cut"
+    return bounded
+
+
 def summarise(rows, cfg) -> dict:
     """The whole summary.json: cells, paired comparisons, optimality gaps, invariants, CPU,
     the paper's claims retested and CPU compared (`claims`)."""
@@ -163,7 +175,8 @@ def summarise(rows, cfg) -> dict:
                 rows, tol, cfg.point_robot,
                 ("delay", "wait", "paper")
                 + (("paper_straight",) if "paper_straight" in cfg.policies else ()),
-                cfg.design == "nested", sc.exact_sensing), "cpu": _cpu(rows),
+                cfg.design == "nested", sc.exact_sensing, bounded_by_optimum(cfg)),
+            "cpu": _cpu(rows),
             **({"grid": grid_summary(rows, cfg, paired, tol)} if cfg.grid else {})}
 
 
