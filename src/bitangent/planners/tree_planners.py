@@ -15,6 +15,7 @@ from ..scenario import Scenario
 from . import reasons
 from .base import Capabilities, Planner, PlanResult, PreparedMap, Status
 from .options import HULL_MODEL, INFLATE, Option
+from .arcs import with_exact_arcs
 from .tangent_tree import TangentMap
 from .tree_search import search_tree, shortcut
 
@@ -48,6 +49,8 @@ _TREE_OPTIONS = (
 
 
 class TreeMap(PreparedMap):
+    finish = None  # path -> (path, info) after the shortcut: VCT's exact arcs
+
     def __init__(self, tmap: TangentMap, options: dict, model: reasons.Model):
         self.tmap, self.opt, self.model = tmap, options, model
 
@@ -73,6 +76,9 @@ class TreeMap(PreparedMap):
         if path and self.opt["shortcut"]:
             path = shortcut(self.tmap, path)
         info |= self._self_check(path)
+        if path and self.finish is not None:
+            path, more = self.finish(path)
+            info |= more
         if found.exhausted:
             status = Status.BUDGET_EXHAUSTED
             info |= reasons.budget_ran_out(self.model, found.budgets, bool(path))
@@ -171,8 +177,13 @@ class _TreePlanner(Planner):
         tmap = TangentMap(circles, shape_of, centre_of, box, self.options,
                           eps=scenario.tolerance, n_vertices=n_vertices, boxes=boxes,
                           seams_block=clearance <= scenario.tolerance)
-        return TreeMap(tmap, self.options, reasons.Model(
+        prepared = TreeMap(tmap, self.options, reasons.Model(
             self.name, scenario, clearance, self.options.get("model", "hull_cut")))
+        self._finishing(prepared, record)
+        return prepared
+
+    def _finishing(self, prepared: TreeMap, record) -> None:
+        """Set `prepared.finish`, if this planner redoes the path after the tree."""
 
 
 class PSTPlanner(_TreePlanner):
@@ -205,7 +216,24 @@ class VCTPlanner(_TreePlanner):
     capabilities = Capabilities(exact=False, obstacle_model="enclosing circles")
     option_specs = _TREE_OPTIONS + (
         Option("sides", int, 64, "sides of the n-gon each grown circle is planned as",
-               low=8, high=1024),)
+               low=8, high=1024),
+        Option("arcs", str, "polygon", "the path's wraps: round the n-gon (polygon), or on "
+               "the circles themselves, tangents and arcs (exact, §5.4: exact length in "
+               "info.arc_length, arcs drawn as circumscribed polylines)",
+               choices=("polygon", "exact")))
+
+    def _finishing(self, prepared: TreeMap, record) -> None:
+        if self.options["arcs"] != "exact":
+            return
+        raw, circles = not self.options["inflate"], []
+
+        def finish(path):
+            if not circles:  # every circle, once: the exact path is checked against them all
+                circles.extend(record(i).mec_raw if raw else record(i).vct_circle
+                               for i in range(prepared.tmap.n))
+            return with_exact_arcs(path, circles, prepared.tmap, self.options["sides"],
+                                   prepared.origin)
+        prepared.finish = finish
 
     def _model_vertices(self, scenario) -> int:
         return self.options["sides"] * len(scenario.obstacles)

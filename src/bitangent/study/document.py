@@ -158,12 +158,16 @@ def _headline(runs) -> list[str]:
         if name in runs:
             out += _length_rows(name, runs[name])
     if "hull" in runs:
-        inv = runs["hull"]["summary"]["invariants"]["tree_not_shorter_than_optimum"]
-        out += ["", f"Under `hull` a tree path is shorter than the exact planner's on the same "
-                f"hull model in {inv['violations']} of {inv['checked']} rows (the run's one "
-                "failed invariant). Those are VCT's: the mitre hull's sharp corners reach "
-                "beyond VCT's 64-gon, so the hull-model optimum is no lower bound for VCT, "
-                "whose paths still keep the robot's radius from every polygon. Under "
+        invariants = runs["hull"]["summary"]["invariants"]
+        vct = invariants["unbounded_not_shorter_than_optimum"]
+        pst = invariants["tree_not_shorter_than_optimum"]
+        out += ["", f"Under `hull` a VCT path is shorter than the exact planner's on the same "
+                f"hull model in {vct['violations']} of {vct['checked']} rows, a PST path in "
+                f"{pst['violations']} of {pst['checked']}. The mitre hull's sharp corners reach "
+                "beyond VCT's 64-gon, so the hull-model optimum is no lower bound for VCT "
+                "(whose paths still keep the robot's radius from every polygon), and the "
+                "study asserts it for PST alone there: \"no heuristic beats the exact "
+                "planner\" holds under `hull_cut`, and under `hull` for PST only. Under "
                 "`hull_cut` PST's obstacle lies inside VCT's by construction, which is where "
                 "the near-100 % PST-shorter share comes from; under `hull` PST is still "
                 "shorter on average, but not in every scene."]

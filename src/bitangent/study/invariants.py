@@ -102,9 +102,10 @@ def optimum_invariant(rows, tol: float, asserted: bool = True) -> dict:
     # Λ − Λ_opt, recovered from the row's gap Λ/Λ_opt − 1
     bad = [_where(r) for r in trees
            if r["path_length"] - r["path_length"] / (1 + r["opt_gap"]) < -tol]
-    return _check("Λ_PST, Λ_VCT ≥ Λ_opt − eps" if asserted else
-                  "Λ_VCT ≥ Λ_opt(model=hull) − eps, not asserted: the mitre hull reaches beyond "
-                  "VCT's 64-gon", bad, len(trees), asserted)
+    names = ", ".join(f"Λ_{p.upper()}" for p in sorted({r["planner"] for r in trees}))
+    return _check(f"{names or 'Λ_PST, Λ_VCT'} ≥ Λ_opt − eps" + (
+        "" if asserted else ", not asserted: the optimum's mitre hull reaches beyond VCT's "
+        "64-gon"), bad, len(trees), asserted)
 
 
 def _where(r) -> list:
