@@ -19,7 +19,7 @@ from bitangent.study.stats import summarise
 from study_numbers import NUMBER, spellings
 
 STUDIES = Path(__file__).resolve().parents[1] / "docs" / "study"
-COMMITTED = [name for name in RUNS if (STUDIES / name).is_dir()]
+COMMITTED = [name for name in RUNS if (STUDIES / name / "summary.json").is_file()]
 STUDY = STUDIES / "default-200"
 
 

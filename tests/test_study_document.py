@@ -9,6 +9,7 @@ from pathlib import Path
 import yaml
 
 from bitangent.study.document import load_runs, render_document
+from bitangent.study.document_extra import load_rrtstar
 from study_numbers import NUMBER, spellings
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -20,7 +21,8 @@ CONSTANTS = {"95", "0.05", "64", "10", "8786"}
 
 def _spellings() -> set[str]:
     out = set(CONSTANTS)
-    for run in load_runs(STUDIES).values():
+    extra = load_rrtstar(STUDIES)
+    for run in [*load_runs(STUDIES).values(), *([extra] if extra else [])]:
         out |= spellings([run["summary"], run["config"], run["timing"]], percent=True)
     return out
 

@@ -15,6 +15,8 @@ import sys
 
 import yaml
 
+from .document_extra import load_rrtstar, rrtstar_section, sweep_section, timing_sentences
+
 __all__ = ["load_runs", "render_document", "write_document", "RUNS"]
 
 # run folder -> what it is; the order is the document's
@@ -27,6 +29,7 @@ RUNS = {
     "noise1": "nested, observation noise (px, per observation)",
     "noise3": "nested, observation noise (px, per observation)",
     "bounce": "nested, people bounce off the border",
+    "sweep": "the large sweep: a grid of robot radius and people speed, up to 16 obstacles",
 }
 CLAIM_WORDS = {"length_grows_with_static": "path length grows with the static obstacles",
                "length_grows_with_people": "path length grows with the moving obstacles",
@@ -39,7 +42,7 @@ def load_runs(folder) -> dict:
     runs = {}
     for name in RUNS:
         path = os.path.join(folder, name)
-        if not os.path.isdir(path):
+        if not os.path.isfile(os.path.join(path, "summary.json")):  # not run (or not yet)
             continue
         run = {}
         for key, file, read in (("summary", "summary.json", json.load),
@@ -109,11 +112,7 @@ def _length_at_most_static(run):
 
 
 def _summary_lines(runs) -> list[str]:
-    out = ["**In short.**"]
-    if "default-200" in runs:
-        t = runs["default-200"]["timing"]
-        out.append(f"- The default study (`bitangent experiment`, {t['rows']} rows) took "
-                   f"{t['wall_s']:.0f} s of wall clock and {t['cpu_s']:.0f} s of CPU here.")
+    out = ["**In short.**", *timing_sentences(runs)]
     for name, model in (("default-200", "hull_cut"), ("hull", "hull")):
         p = _length_at_most_static(runs[name]) if name in runs else None
         if p and p["n"]:
@@ -327,17 +326,26 @@ def render_document(folder) -> str:
             "timing.json); this page is generated from them alone. Rerun one with "
             "`bitangent experiment --config docs/study/<run>/config.yaml --out DIR`. Units: "
             "px and robot steps.", "", *_runs_table(runs), "",
-            "Wall times are on this shared 2-core machine, run under `nice -n 10` beside "
-            "other work, so they are upper bounds. `--executor dask --scheduler "
-            "tcp://HOST:8786` sends the same seeds to a running Dask cluster (start one with "
-            "`dask scheduler` and `dask worker tcp://HOST:8786` on each machine, with "
-            "bitangent installed there; `pip install 'bitangent[dask]'`); without "
-            "`--scheduler` a LocalCluster of `--jobs` workers is started. The rows equal the "
-            "local executor's, and an interrupted run resumes from its `--out` folder.", ""]
-    body = _summary_lines(runs) + _headline(runs) + _times(runs) + _claims(runs) + _cpu(runs) + _collisions(runs) + _invariants(runs)
+            "Wall times are on this shared 2-core machine, run under `nice` beside other "
+            "work (each run's timing.json says how), so they are upper bounds.", "",
+            "**On a cluster.** Start a scheduler (`dask scheduler`, `dask-scheduler` in older "
+            "releases; it listens on port 8786) and a worker on each machine (`dask worker "
+            "tcp://HOST:8786 --nthreads 1 --nworkers N`, each with the same bitangent: `pip "
+            "install 'bitangent[dask]'`), then `bitangent experiment --config "
+            "docs/study/sweep/config.yaml --executor dask --scheduler tcp://HOST:8786 --out "
+            "DIR`. Without `--scheduler` a LocalCluster of `--jobs` workers is started. Each "
+            "task is a chunk of at most 8 seeds; the rows equal the local executor's (a test "
+            "on a LocalCluster of 2 workers); an interrupted run resumes from its `--out` "
+            "folder without recomputing the rows it wrote; the progress bar (stderr) shows on "
+            "a terminal, `--quiet` turns it off.", ""]
+    body = (_summary_lines(runs) + _headline(runs) + _times(runs) + _claims(runs) + _cpu(runs)
+            + _collisions(runs) + _invariants(runs) + sweep_section(runs)
+            + rrtstar_section(load_rrtstar(folder)))
     tail = ["## Not run here", "",
-            "Moving polygons (people are discs), the exact-arc VCT, an RRT* comparison and "
-            "the large sweep are not built; `local_wait` is not built either.", ""]
+            "Moving polygons (people are discs) are not built. `local_wait` (spec A25) is "
+            "subsumed by the `wait` policy, whose rows are in every run above "
+            "(docs/method.md says why). The exact-arc VCT (`arcs=exact`) is compared with the "
+            "64-gon VCT in docs/method.md (`benchmarks/vct_arcs.py`).", ""]
     return "\n".join(head + body + tail)
 
 

@@ -1,0 +1,113 @@
+"""docs/study.md's sections on the large sweep (docs/study/sweep, a study run with a `grid`)
+and on OMPL RRT* (docs/study/rrtstar, made by `python -m bitangent.study.rrtstar`), each
+written only when its run is committed, every number read from the committed files."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import yaml
+
+__all__ = ["load_rrtstar", "sweep_section", "rrtstar_section", "timing_sentences"]
+
+
+def load_rrtstar(folder) -> dict | None:
+    """{"summary", "config", "commit", "timing"} of docs/study/rrtstar, or None."""
+    path = os.path.join(folder, "rrtstar")
+    if not os.path.isfile(os.path.join(path, "summary.json")):
+        return None
+    run = {}
+    for key, file, read in (("summary", "summary.json", json.load),
+                            ("config", "config.yaml", yaml.safe_load),
+                            ("timing", "timing.json", json.load)):
+        with open(os.path.join(path, file), encoding="utf-8") as f:
+            run[key] = read(f)
+    with open(os.path.join(path, "commit"), encoding="utf-8") as f:
+        run["commit"] = f.read().strip()
+    return run
+
+
+def _ci(x) -> str:
+    return f"[{x[0]:.2f}, {x[1]:.2f}]"
+
+
+def timing_sentences(runs) -> list[str]:
+    """How long the default study and the sweep take here, measured or extrapolated."""
+    out = []
+    if "default-200" in runs:
+        t = runs["default-200"]["timing"]
+        out.append(f"- The default study (`bitangent experiment`, {t['rows']} rows) took "
+                   f"{t['wall_s']:.0f} s of wall clock and {t['cpu_s']:.0f} s of CPU here "
+                   "(measured).")
+    if "sweep" in runs:
+        t = runs["sweep"]["timing"]
+        out.append(f"- The sweep ({t['scenes']} scenes, `docs/study/sweep/config.yaml`) took "
+                   f"{t['wall_s']:.0f} s of wall clock here, {t['scenes_per_s']:.1f} scenes/s "
+                   f"with `--jobs 2` under `nice -n 19` at a load of about "
+                   f"{t['load']:.0f} (measured over the whole run, one interruption and "
+                   f"resume included); a slice of {t['slice_scenes']} scenes ran at "
+                   f"{t['slice_scenes_per_s']:.1f} scenes/s.")
+    return out
+
+
+def sweep_section(runs) -> list[str]:
+    """Per grid point and static count: success, VCT − PST length, arrival (delay)."""
+    run = runs.get("sweep")
+    if run is None:
+        return []
+    grid = run["summary"].get("grid", [])
+    keys = list(run["config"]["grid"])
+    out = ["## 6. The large sweep, per grid point", "",
+           f"Every grid point of `docs/study/sweep` ({', '.join(f'`{k}`' for k in keys)}), "
+           "nested scenes, the delay policy; scenes per row are its seeds times its people "
+           "counts. VCT − PST in px paired by scene, 95 % bootstrap CI, Wilcoxon p.", "",
+           "| " + " | ".join(keys) + " | static | scenes | solved PST / VCT / exact | "
+           "arrived PST / VCT | VCT − PST [95 % CI] | p |",
+           "|" + "---|" * (len(keys) + 6)]
+    for g in grid:
+        d, ok, arrived = g["vct_minus_pst"], g["static_success"], g["arrived_delay"]
+        values = " | ".join(_value(g["point"][k]) for k in keys)
+        diff = (f"{d['mean_diff']:+.2f} {_ci(d['ci95'])} | {d['wilcoxon_p']:.2g}" if d["n"]
+                else "– | –")
+        out.append(f"| {values} | {g['n_static']} | {g['scenes']} | "
+                   f"{100 * ok['pst']:.1f} / {100 * ok['vct']:.1f} / "
+                   f"{100 * ok['visibility']:.1f} % | {100 * arrived['pst']:.1f} / "
+                   f"{100 * arrived['vct']:.1f} % | {diff} |")
+    return out + [""]
+
+
+def _value(v) -> str:
+    return "–".join(f"{x:g}" for x in v) if isinstance(v, list) else f"{v:g}"
+
+
+def rrtstar_section(run) -> list[str]:
+    """RRT* beside PST, VCT and the exact planner on the same static scenes."""
+    if run is None:
+        return []
+    cfg, s = run["config"], run["summary"]
+    out = ["## 7. Against a sampling planner: OMPL RRT*", "",
+           f"OMPL's RRT* (`pip install 'bitangent[ompl]'`, `python -m bitangent.study.rrtstar "
+           f"docs/study/rrtstar/config.yaml OUT`) on the default study's static scenes "
+           f"({cfg['seeds']} seeds), a budget of {cfg['iterations']} iterations and the seed "
+           f"{s['seed_rule']} per scene, on the exact planner's obstacles (so the optimum "
+           "bounds it). Gap: length / exact length − 1. CPU ms per plan, preparation "
+           "included.", "",
+           "| static | planner | solved | mean length | gap mean | gap max | CPU ms mean | "
+           "CPU ms median |", "|" + "---|" * 8]
+    for p in s["planners"]:
+        if p["planner"] == "rrtstar_minus_pst":
+            continue
+        out.append(f"| {p['n_static']} | {p['planner']} | {p['solved']} / {p['n']} | "
+                   f"{p['length_mean']:.2f} | {100 * p['gap_mean']:.3f} % | "
+                   f"{100 * p['gap_max']:.3f} % | {p['cpu_ms_mean']:.1f} | "
+                   f"{p['cpu_ms_median']:.1f} |")
+    out.append("")
+    for p in s["planners"]:
+        if p["planner"] == "rrtstar_minus_pst" and p["n"]:
+            out.append(f"- {p['n_static']} static: RRT* − PST {p['mean_diff']:+.2f} px "
+                       f"{_ci(p['ci95'])}, p = {p['wilcoxon_p']:.2g}, PST shorter in "
+                       f"{100 * p['pst_better']:.1f} % of {p['n']} scenes.")
+    inv = s["invariants"]["rrtstar_not_shorter_than_optimum"]
+    out += [f"- {inv['name']}: {inv['violations']} violations in {inv['checked']} paths.", ""]
+    return out
