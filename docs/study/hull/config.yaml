@@ -24,6 +24,7 @@ planner_options:
     model: hull
 paper_literal: false
 design: nested
+grid: {}
 scene_resolved:
   width: 800.0
   height: 600.0

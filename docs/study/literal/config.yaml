@@ -23,6 +23,7 @@ scene: {}
 planner_options: {}
 paper_literal: true
 design: nested
+grid: {}
 scene_resolved:
   width: 800.0
   height: 600.0

@@ -9,13 +9,11 @@ what it says of each of the paper's claims is decided by `claims.verdict`, per d
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 
-import yaml
-
-from .document_extra import load_rrtstar, rrtstar_section, sweep_section, timing_sentences
+from .document_extra import (load_rrtstar, load_run, rrtstar_section, sweep_section,
+                             timing_sentences)
 
 __all__ = ["load_runs", "render_document", "write_document", "RUNS"]
 
@@ -39,21 +37,8 @@ CLAIM_WORDS = {"length_grows_with_static": "path length grows with the static ob
 
 def load_runs(folder) -> dict:
     """{run name: {"summary", "config", "commit", "timing"}} for each run folder present."""
-    runs = {}
-    for name in RUNS:
-        path = os.path.join(folder, name)
-        if not os.path.isfile(os.path.join(path, "summary.json")):  # not run (or not yet)
-            continue
-        run = {}
-        for key, file, read in (("summary", "summary.json", json.load),
-                                ("config", "config.yaml", yaml.safe_load),
-                                ("timing", "timing.json", json.load)):
-            with open(os.path.join(path, file), encoding="utf-8") as f:
-                run[key] = read(f)
-        with open(os.path.join(path, "commit"), encoding="utf-8") as f:
-            run["commit"] = f.read().strip()
-        runs[name] = run
-    return runs
+    runs = {name: load_run(os.path.join(folder, name)) for name in RUNS}
+    return {name: run for name, run in runs.items() if run is not None}
 
 
 def _summary(runs, name: str, key: str, empty):

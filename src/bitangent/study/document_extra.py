@@ -9,12 +9,12 @@ import os
 
 import yaml
 
-__all__ = ["load_rrtstar", "sweep_section", "rrtstar_section", "timing_sentences"]
+__all__ = ["load_run", "load_rrtstar", "sweep_section", "rrtstar_section", "timing_sentences"]
 
 
-def load_rrtstar(folder) -> dict | None:
-    """{"summary", "config", "commit", "timing"} of docs/study/rrtstar, or None."""
-    path = os.path.join(folder, "rrtstar")
+def load_run(path) -> dict | None:
+    """{"summary", "config", "commit", "timing"} of the run committed in `path`, or None if
+    it has no summary (not run, or not yet)."""
     if not os.path.isfile(os.path.join(path, "summary.json")):
         return None
     run = {}
@@ -26,6 +26,11 @@ def load_rrtstar(folder) -> dict | None:
     with open(os.path.join(path, "commit"), encoding="utf-8") as f:
         run["commit"] = f.read().strip()
     return run
+
+
+def load_rrtstar(folder) -> dict | None:
+    """docs/study/rrtstar's run, or None."""
+    return load_run(os.path.join(folder, "rrtstar"))
 
 
 def _ci(x) -> str:
