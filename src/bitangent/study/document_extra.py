@@ -114,5 +114,11 @@ def rrtstar_section(run) -> list[str]:
                        f"{_ci(p['ci95'])}, p = {p['wilcoxon_p']:.2g}, PST shorter in "
                        f"{100 * p['pst_better']:.1f} % of {p['n']} scenes.")
     inv = s["invariants"]["rrtstar_not_shorter_than_optimum"]
-    out += [f"- {inv['name']}: {inv['violations']} violations in {inv['checked']} paths.", ""]
+    out += [f"- {inv['name']}: {inv['violations']} violations in {inv['checked']} paths.", "",
+            "At this budget RRT* comes close to the optimum (the gap columns) for about two "
+            "orders of magnitude more CPU than PST, and PST is still shorter in almost every "
+            "scene: against this sampling planner, on these scenes, the paper's \"better "
+            "than other algorithms\" holds for length and time. VCT is the planner PST beats "
+            "by the widest margin in length; the exact planner matches PST's length at a "
+            "little more CPU.", ""]
     return out
