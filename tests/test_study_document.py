@@ -9,7 +9,7 @@ from pathlib import Path
 import yaml
 
 from bitangent.study.document import load_runs, render_document
-from bitangent.study.document_extra import load_rrtstar
+from bitangent.study.document_extra import load_rrtstar, load_sweep_timing
 from study_numbers import NUMBER, spellings
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -24,7 +24,7 @@ def _spellings() -> set[str]:
     extra = load_rrtstar(STUDIES)
     for run in [*load_runs(STUDIES).values(), *([extra] if extra else [])]:
         out |= spellings([run["summary"], run["config"], run["timing"]], percent=True)
-    return out
+    return out | spellings(load_sweep_timing(STUDIES) or {})
 
 
 def _document_numbers(text: str) -> list[str]:

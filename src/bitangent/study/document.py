@@ -96,8 +96,8 @@ def _length_at_most_static(run):
     return None
 
 
-def _summary_lines(runs) -> list[str]:
-    out = ["**In short.**", *timing_sentences(runs)]
+def _summary_lines(runs, folder) -> list[str]:
+    out = ["**In short.**", *timing_sentences(runs, folder)]
     for name, model in (("default-200", "hull_cut"), ("hull", "hull")):
         p = _length_at_most_static(runs[name]) if name in runs else None
         if p and p["n"]:
@@ -323,8 +323,8 @@ def render_document(folder) -> str:
             "on a LocalCluster of 2 workers); an interrupted run resumes from its `--out` "
             "folder without recomputing the rows it wrote; the progress bar (stderr) shows on "
             "a terminal, `--quiet` turns it off.", ""]
-    body = (_summary_lines(runs) + _headline(runs) + _times(runs) + _claims(runs) + _cpu(runs)
-            + _collisions(runs) + _invariants(runs) + sweep_section(runs)
+    body = (_summary_lines(runs, folder) + _headline(runs) + _times(runs) + _claims(runs)
+            + _cpu(runs) + _collisions(runs) + _invariants(runs) + sweep_section(runs)
             + rrtstar_section(load_rrtstar(folder)))
     tail = ["## Not run here", "",
             "Moving polygons (people are discs) are not built. `local_wait` (spec A25) is "

@@ -9,7 +9,7 @@ import os
 
 import yaml
 
-__all__ = ["load_run", "load_rrtstar", "sweep_section", "rrtstar_section", "timing_sentences"]
+__all__ = ["load_run", "load_rrtstar", "load_sweep_timing", "sweep_section", "rrtstar_section", "timing_sentences"]
 
 
 def load_run(path) -> dict | None:
@@ -37,7 +37,16 @@ def _ci(x) -> str:
     return f"[{x[0]:.2f}, {x[1]:.2f}]"
 
 
-def timing_sentences(runs) -> list[str]:
+def load_sweep_timing(folder) -> dict | None:
+    """docs/study/sweep/timing.json: the sweep's measured rate, also while it is not done."""
+    path = os.path.join(folder, "sweep", "timing.json")
+    if not os.path.isfile(path):
+        return None
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def timing_sentences(runs, folder) -> list[str]:
     """How long the default study and the sweep take here, measured or extrapolated."""
     out = []
     if "default-200" in runs:
@@ -45,14 +54,24 @@ def timing_sentences(runs) -> list[str]:
         out.append(f"- The default study (`bitangent experiment`, {t['rows']} rows) took "
                    f"{t['wall_s']:.0f} s of wall clock and {t['cpu_s']:.0f} s of CPU here "
                    "(measured).")
-    if "sweep" in runs:
-        t = runs["sweep"]["timing"]
+    t = load_sweep_timing(folder)
+    if t is None:
+        return out
+    how = (f"with `--jobs {t['jobs']}` under `nice -n {t['nice']}` at a load of "
+           f"{t['load']} beside other work")
+    if t["done_scenes"] >= t["scenes"]:
         out.append(f"- The sweep ({t['scenes']} scenes, `docs/study/sweep/config.yaml`) took "
                    f"{t['wall_s']:.0f} s of wall clock here, {t['scenes_per_s']:.1f} scenes/s "
-                   f"with `--jobs 2` under `nice -n 19` at a load of about "
-                   f"{t['load']:.0f} (measured over the whole run, one interruption and "
-                   f"resume included); a slice of {t['slice_scenes']} scenes ran at "
-                   f"{t['slice_scenes_per_s']:.1f} scenes/s.")
+                   f"{how} (measured over the whole run, one interruption and resume "
+                   "included).")
+    else:
+        out.append(f"- The sweep ({t['scenes']} scenes, `docs/study/sweep/config.yaml`) ran "
+                   f"{t['done_scenes']} scenes in {t['wall_s']:.0f} s here, "
+                   f"{t['scenes_per_s']:.1f} scenes/s {how} (measured, one interruption and "
+                   f"resume included), so the whole sweep takes about "
+                   f"{t['extrapolated_s']:.0f} s (extrapolated); it is not committed whole.")
+    out.append(f"- A slice of the sweep, {t['slice_scenes']} scenes, ran at "
+               f"{t['slice_scenes_per_s']:.1f} scenes/s (measured).")
     return out
 
 
