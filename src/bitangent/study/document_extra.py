@@ -58,7 +58,7 @@ def timing_sentences(runs, folder) -> list[str]:
     if t is None:
         return out
     how = (f"with `--jobs {t['jobs']}` under `nice -n {t['nice']}` at a load of "
-           f"{t['load']} beside other work")
+           f"{t['load'][0]} to {t['load'][1]} beside other work")
     if t["done_scenes"] >= t["scenes"]:
         out.append(f"- The sweep ({t['scenes']} scenes, `docs/study/sweep/config.yaml`) took "
                    f"{t['wall_s']:.0f} s of wall clock here, {t['scenes_per_s']:.1f} scenes/s "
@@ -98,7 +98,12 @@ def sweep_section(runs) -> list[str]:
                    f"{100 * ok['pst']:.1f} / {100 * ok['vct']:.1f} / "
                    f"{100 * ok['visibility']:.1f} % | {100 * arrived['pst']:.1f} / "
                    f"{100 * arrived['vct']:.1f} % | {diff} |")
-    return out + [""]
+    return out + ["", "At every grid point PST's lead over VCT grows with the static "
+                  "obstacles. People's speed changes no path (the planners ignore people and "
+                  "a seed's obstacles are the same at every point), only how often a safe "
+                  "start delay exists within the cap (more often with faster people). The "
+                  "robot's radius moves the gap little: with the smaller robot it is smaller "
+                  "among few obstacles and larger among many.", ""]
 
 
 def _value(v) -> str:
