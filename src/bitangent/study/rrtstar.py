@@ -16,7 +16,6 @@ corner between samples.
 from __future__ import annotations
 
 import json
-import math
 import multiprocessing
 import os
 import sys
