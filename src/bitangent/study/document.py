@@ -9,11 +9,11 @@ what it says of each of the paper's claims is decided by `claims.verdict`, per d
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 
-import yaml
+from .document_extra import (load_rrtstar, load_run, rrtstar_section, sweep_section,
+                             timing_sentences)
 
 from .document_shapes import SHAPE_RUNS, people_shapes
 
@@ -29,6 +29,7 @@ RUNS = {
     "noise1": "nested, observation noise (px, per observation)",
     "noise3": "nested, observation noise (px, per observation)",
     "bounce": "nested, people bounce off the border",
+    "sweep": "the large sweep: a grid of robot radius and people speed, up to 16 obstacles",
     **SHAPE_RUNS,
 }
 CLAIM_WORDS = {"length_grows_with_static": "path length grows with the static obstacles",
@@ -39,21 +40,8 @@ CLAIM_WORDS = {"length_grows_with_static": "path length grows with the static ob
 
 def load_runs(folder) -> dict:
     """{run name: {"summary", "config", "commit", "timing"}} for each run folder present."""
-    runs = {}
-    for name in RUNS:
-        path = os.path.join(folder, name)
-        if not os.path.isdir(path):
-            continue
-        run = {}
-        for key, file, read in (("summary", "summary.json", json.load),
-                                ("config", "config.yaml", yaml.safe_load),
-                                ("timing", "timing.json", json.load)):
-            with open(os.path.join(path, file), encoding="utf-8") as f:
-                run[key] = read(f)
-        with open(os.path.join(path, "commit"), encoding="utf-8") as f:
-            run["commit"] = f.read().strip()
-        runs[name] = run
-    return runs
+    runs = {name: load_run(os.path.join(folder, name)) for name in RUNS}
+    return {name: run for name, run in runs.items() if run is not None}
 
 
 def _summary(runs, name: str, key: str, empty):
@@ -111,12 +99,8 @@ def _length_at_most_static(run):
     return None
 
 
-def _summary_lines(runs) -> list[str]:
-    out = ["**In short.**"]
-    if "default-200" in runs:
-        t = runs["default-200"]["timing"]
-        out.append(f"- The default study (`bitangent experiment`, {t['rows']} rows) took "
-                   f"{t['wall_s']:.0f} s of wall clock and {t['cpu_s']:.0f} s of CPU here.")
+def _summary_lines(runs, folder) -> list[str]:
+    out = ["**In short.**", *timing_sentences(runs, folder)]
     for name, model in (("default-200", "hull_cut"), ("hull", "hull")):
         p = _length_at_most_static(runs[name]) if name in runs else None
         if p and p["n"]:
@@ -161,12 +145,16 @@ def _headline(runs) -> list[str]:
         if name in runs:
             out += _length_rows(name, runs[name])
     if "hull" in runs:
-        inv = runs["hull"]["summary"]["invariants"]["tree_not_shorter_than_optimum"]
-        out += ["", f"Under `hull` a tree path is shorter than the exact planner's on the same "
-                f"hull model in {inv['violations']} of {inv['checked']} rows (the run's one "
-                "failed invariant). Those are VCT's: the mitre hull's sharp corners reach "
-                "beyond VCT's 64-gon, so the hull-model optimum is no lower bound for VCT, "
-                "whose paths still keep the robot's radius from every polygon. Under "
+        invariants = runs["hull"]["summary"]["invariants"]
+        vct = invariants["unbounded_not_shorter_than_optimum"]
+        pst = invariants["tree_not_shorter_than_optimum"]
+        out += ["", f"Under `hull` a VCT path is shorter than the exact planner's on the same "
+                f"hull model in {vct['violations']} of {vct['checked']} rows, a PST path in "
+                f"{pst['violations']} of {pst['checked']}. The mitre hull's sharp corners reach "
+                "beyond VCT's 64-gon, so the hull-model optimum is no lower bound for VCT "
+                "(whose paths still keep the robot's radius from every polygon), and the "
+                "study asserts it for PST alone there: \"no heuristic beats the exact "
+                "planner\" holds under `hull_cut`, and under `hull` for PST only. Under "
                 "`hull_cut` PST's obstacle lies inside VCT's by construction, which is where "
                 "the near-100 % PST-shorter share comes from; under `hull` PST is still "
                 "shorter on average, but not in every scene."]
@@ -326,17 +314,26 @@ def render_document(folder) -> str:
             "timing.json); this page is generated from them alone. Rerun one with "
             "`bitangent experiment --config docs/study/<run>/config.yaml --out DIR`. Units: "
             "px and robot steps.", "", *_runs_table(runs), "",
-            "Wall times are on this shared 2-core machine, run under `nice -n 10` beside "
-            "other work, so they are upper bounds. `--executor dask --scheduler "
-            "tcp://HOST:8786` sends the same seeds to a running Dask cluster (start one with "
-            "`dask scheduler` and `dask worker tcp://HOST:8786` on each machine, with "
-            "bitangent installed there; `pip install 'bitangent[dask]'`); without "
-            "`--scheduler` a LocalCluster of `--jobs` workers is started. The rows equal the "
-            "local executor's, and an interrupted run resumes from its `--out` folder.", ""]
-    body = _summary_lines(runs) + _headline(runs) + _times(runs) + _claims(runs) + _cpu(runs) + _collisions(runs) + _invariants(runs) + people_shapes(runs)
+            "Wall times are on this shared 2-core machine, run under `nice` beside other "
+            "work (each run's timing.json says how), so they are upper bounds.", "",
+            "**On a cluster.** Start a scheduler (`dask scheduler`, `dask-scheduler` in older "
+            "releases; it listens on port 8786) and a worker on each machine (`dask worker "
+            "tcp://HOST:8786 --nthreads 1 --nworkers N`, each with the same bitangent: `pip "
+            "install 'bitangent[dask]'`), then `bitangent experiment --config "
+            "docs/study/sweep/config.yaml --executor dask --scheduler tcp://HOST:8786 --out "
+            "DIR`. Without `--scheduler` a LocalCluster of `--jobs` workers is started. Each "
+            "task is a chunk of at most 8 seeds; the rows equal the local executor's (a test "
+            "on a LocalCluster of 2 workers); an interrupted run resumes from its `--out` "
+            "folder without recomputing the rows it wrote; the progress bar (stderr) shows on "
+            "a terminal, `--quiet` turns it off.", ""]
+    body = (_summary_lines(runs, folder) + _headline(runs) + _times(runs) + _claims(runs)
+            + _cpu(runs) + _collisions(runs) + _invariants(runs) + sweep_section(runs)
+            + rrtstar_section(load_rrtstar(folder)) + people_shapes(runs))
     tail = ["## Not run here", "",
-            "The exact-arc VCT, an RRT* comparison and "
-            "the large sweep are not built; `local_wait` is not built either.", ""]
+            "`local_wait` (spec A25) is "
+            "subsumed by the `wait` policy, whose rows are in every run above "
+            "(docs/method.md says why). The exact-arc VCT (`arcs=exact`) is compared with the "
+            "64-gon VCT in docs/method.md (`benchmarks/vct_arcs.py`).", ""]
     return "\n".join(head + body + tail)
 
 

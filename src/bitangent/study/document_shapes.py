@@ -24,7 +24,7 @@ def people_shapes(runs) -> list[str]:
         return []
     disc = runs["people-disc"]
     ns, nd = max(disc["config"]["n_static"]), max(disc["config"]["n_dynamic"])
-    out = ["## 6. Polygon people", "",
+    out = ["## 8. Polygon people", "",
            "The paper's people are polygons. With `scene.people_shape: polygon` each person "
            "is a seeded convex polygon on an ellipse as long as the disc person's diameter "
            "and narrower, turned at random (`study/people_shapes.py`), inside the disc "
