@@ -288,7 +288,8 @@ def test_the_summary_has_every_section_and_reading_the_report_reads(summary):
     sc = CFG.scene_config
     assert summary["reading"] == {"paper_literal": False, "pst_model": None,
                                   "obs_noise_px": sc.obs_noise_px, "bounce": sc.bounce,
-                                  "random_sg": sc.random_sg, "placement": sc.placement}
+                                  "random_sg": sc.random_sg, "placement": sc.placement,
+                                  "people_shape": sc.people_shape}
     (pst,) = [c for c in summary["collisions_by_policy"] if c["planner"] == "pst"]
     assert (pst["policy"], pst["k"], pst["n"], pst["rate"]) == ("delay", 1, 10, 0.1)
 
