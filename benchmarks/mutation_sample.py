@@ -1,0 +1,164 @@
+"""A seeded random sample of one layer's mutants, run by mutmut and scored (docs/testing.md).
+
+    python benchmarks/mutation_sample.py motion_run --n 160   # generate, sample, run, report
+    python benchmarks/mutation_sample.py motion_run --report  # the report again, no run
+    python benchmarks/mutation_sample.py motion_run --survivors  # re-run the sample's survivors
+
+Each stage (a few layers sharing their tests) runs in its own directory, .mutation/<stage>/:
+symlinks to src/, tests/ and examples/, and the repository's pyproject.toml with [tool.mutmut]
+replaced by the stage's modules and tests. So each stage keeps its results apart, and the
+committed [tool.mutmut] is left as it is. The sample is `random.Random(seed).sample` of the
+sorted names of each group's mutants; the score is killed / (killed + survived + no tests),
+timeouts counting as killed, with a Wilson 95 % interval (scipy.stats.binomtest).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import re
+import subprocess
+import sys
+from collections import Counter
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SEED = 20261218
+_NOT_SUBPROCESS = ["-k", "not subprocess and not exits_1"]  # a subprocess runs unmutated code
+STAGES = {
+    "motion_run": {
+        "groups": {"motion": ["clearance", "delay", "schedule", "wait"],
+                   "run": ["verify", "simulation"]},
+        "tests": ["tests/test_dynamics.py", "tests/test_schedule.py", "tests/test_simulate.py",
+                  "tests/test_one_run_path.py", "tests/test_reported_outcomes.py",
+                  "tests/test_values_check_themselves.py", "tests/test_mutants_motion.py",
+                  "tests/test_mutants.py::test_static_clearance_through_an_obstacle_is_minus_its_depth",
+                  "tests/test_mutants.py::test_static_clearance_touching_is_zero_depth_and_outside_is_the_distance",
+                  "src/bitangent/motion/clearance.py", "src/bitangent/motion/delay.py",
+                  "src/bitangent/run/simulation.py", *_NOT_SUBPROCESS],
+    },
+    "planners": {
+        "groups": {"planners": ["tangent_tree", "tree_search", "visibility", "options"]},
+        "tests": ["tests/test_tree.py", "tests/test_visibility.py", "tests/test_vct.py",
+                  "tests/test_freespace.py", "tests/test_failure_reasons.py",
+                  "tests/test_mutants_planners.py", "src/bitangent/planners/options.py"],
+    },
+}
+
+
+def stage_dir(stage: str) -> Path:
+    """.mutation/<stage>/, made (or refreshed) from the repository."""
+    spec, out = STAGES[stage], ROOT / ".mutation" / stage
+    out.mkdir(parents=True, exist_ok=True)
+    for name in ("src", "tests", "examples", "README.md"):
+        link = out / name
+        if not link.exists():
+            link.symlink_to(ROOT / name)
+    modules = [f"src/bitangent/{g}/{m}.py" for g, ms in spec["groups"].items() for m in ms]
+    section = "\n".join([
+        "[tool.mutmut]", 'source_paths = ["src/bitangent"]',
+        f"only_mutate = {json.dumps(modules)}",
+        'also_copy = ["examples/", "README.md"]',
+        f"pytest_add_cli_args_test_selection = {json.dumps(spec['tests'])}",
+        'pytest_add_cli_args = ["-p", "no:cacheprovider", "--hypothesis-seed=0"]',
+        "use_git_change_detection = false", ""])
+    text = (ROOT / "pyproject.toml").read_text()
+    text = re.sub(r"^\[tool\.mutmut\]\n(?:(?!\[).*\n)*", section, text, flags=re.M)
+    if (out / "pyproject.toml").exists() and (out / "pyproject.toml").read_text() == text:
+        return out
+    (out / "pyproject.toml").write_text(text)
+    return out
+
+
+def mutmut(stage: str, *args: str) -> int:
+    """mutmut in the stage's directory, niced, two workers (MUTMUT_CHILDREN overrides)."""
+    cmd = ["nice", "-n", "19", str(Path(sys.executable).with_name("mutmut")), "run",
+           "--max-children", os.environ.get("MUTMUT_CHILDREN", "2"), *args]
+    return subprocess.call(cmd, cwd=stage_dir(stage))
+
+
+def generate(stage: str) -> None:
+    """Write the stage's mutants (no tests run): mutmut's own first step of `mutmut run`."""
+    code = ("import os, mutmut.__main__ as m\n"
+            "m.set_mutant_under_test('mutant_generation'); m.config()\n"
+            "os.makedirs(m.get_mutants_dir(), exist_ok=True)\n"
+            "m.copy_src_dir(); m.copy_also_copy_files(); m.setup_source_paths()\n"
+            "m.store_lines_covered_by_tests(); m.create_mutants(2)\n")
+    subprocess.run(["nice", "-n", "19", sys.executable, "-c", code], cwd=stage_dir(stage),
+                   check=True, stdout=subprocess.DEVNULL)
+
+
+def verdicts(stage: str) -> dict[str, int | None]:
+    """Every mutant of the stage -> mutmut's exit code (None: not checked)."""
+    out = {}
+    for meta in sorted((stage_dir(stage) / "mutants").rglob("*.py.meta")):
+        out.update(json.loads(meta.read_text())["exit_code_by_key"])
+    return out
+
+
+def sample(stage: str, n: int, seed: int) -> dict[str, list[str]]:
+    """Per group, n names drawn without replacement from the sorted names of its mutants."""
+    names = sorted(verdicts(stage))
+    return {g: sorted(random.Random(seed).sample(mine, min(n, len(mine))))
+            for g in STAGES[stage]["groups"]
+            for mine in [[k for k in names if k.startswith(f"bitangent.{g}.")]]}
+
+
+def status(code: int | None) -> str:
+    from mutmut.stats import status_by_exit_code
+
+    return status_by_exit_code[code]
+
+
+def report(stage: str, picked: dict[str, list[str]], file=sys.stdout) -> None:
+    from scipy.stats import binomtest
+
+    codes = verdicts(stage)
+    print("| group | mutants | sampled | killed | survived | no tests | unchecked | score "
+          "| Wilson 95 % |\n|---|---|---|---|---|---|---|---|---|", file=file)
+    left = []
+    for group, names in picked.items():
+        c = Counter(status(codes[k]) for k in names)
+        killed = c["killed"] + c["timeout"] + c["segfault"] + c["caught by type check"]
+        checked = killed + c["survived"] + c["no tests"]
+        total = sum(k.startswith(f"bitangent.{group}.") for k in codes)
+        cell = "-"
+        if checked:
+            ci = binomtest(killed, checked).proportion_ci(0.95, method="wilson")
+            cell = f"{100 * killed / checked:.1f} % | {100 * ci.low:.1f}-{100 * ci.high:.1f} %"
+        print(f"| {group} | {total} | {len(names)} | {killed} | {c['survived']} | "
+              f"{c['no tests']} | {c['not checked']} | {cell} |", file=file)
+        left += [f"{k}: {status(codes[k])}" for k in names
+                 if status(codes[k]) in ("survived", "no tests", "suspicious")]
+    print("\nsurvivors in the sample:" if left else "\nno survivors in the sample", file=file)
+    for line in left:
+        print("   ", line, file=file)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("stage", choices=STAGES)
+    ap.add_argument("--n", type=int, default=160, help="mutants sampled per group")
+    ap.add_argument("--seed", type=int, default=SEED)
+    ap.add_argument("--report", action="store_true", help="only print the sample's scores")
+    ap.add_argument("--survivors", action="store_true", help="re-run the sample's survivors")
+    args = ap.parse_args()
+    if not (stage_dir(args.stage) / "mutants").exists():
+        generate(args.stage)
+    picked = sample(args.stage, args.n, args.seed)
+    sample_file = stage_dir(args.stage) / "sample.txt"
+    sample_file.write_text("".join(f"{k}\n" for names in picked.values() for k in names))
+    names = [k for ks in picked.values() for k in ks]
+    if args.survivors:
+        codes = verdicts(args.stage)
+        names = [k for k in names if status(codes[k]) in ("survived", "no tests", "suspicious")]
+    if not args.report and names:
+        mutmut(args.stage, *names)
+    report(args.stage, picked)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
