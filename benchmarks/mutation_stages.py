@@ -21,6 +21,7 @@ import random
 import re
 import subprocess
 import sys
+import time
 from collections import Counter
 from pathlib import Path
 
@@ -94,44 +95,65 @@ def verdicts(stage: str) -> dict[str, int | None]:
     """Every mutant of the stage -> mutmut's exit code (None: not checked)."""
     out = {}
     for meta in sorted((stage_dir(stage) / "mutants").rglob("*.py.meta")):
-        out.update(json.loads(meta.read_text())["exit_code_by_key"])
+        for _ in range(20):  # a running mutmut rewrites the file now and then
+            try:
+                out.update(json.loads(meta.read_text())["exit_code_by_key"])
+                break
+            except ValueError:
+                time.sleep(0.5)
+        else:
+            raise SystemExit(f"{meta} stays unreadable")
     return out
 
 
 def sample(stage: str, n: int, seed: int) -> dict[str, list[str]]:
-    """Per group, n names drawn without replacement from the sorted names of its mutants."""
+    """Per group, n names drawn without replacement from the sorted names of its mutants;
+    kept in benchmarks/mutation_samples/, so a later change of the code (which renames or
+    drops mutants) does not change the sample that was measured."""
+    path = ROOT / "benchmarks" / "mutation_samples" / f"{stage}-seed{seed}-n{n}.txt"
+    if path.exists():
+        kept = path.read_text().split()
+        return {g: [k for k in kept if k.startswith(f"bitangent.{g}.")]
+                for g in STAGES[stage]["groups"]}
     names = sorted(verdicts(stage))
-    return {g: sorted(random.Random(seed).sample(mine, min(n, len(mine))))
-            for g in STAGES[stage]["groups"]
-            for mine in [[k for k in names if k.startswith(f"bitangent.{g}.")]]}
+    picked = {g: sorted(random.Random(seed).sample(mine, min(n, len(mine))))
+              for g in STAGES[stage]["groups"]
+              for mine in [[k for k in names if k.startswith(f"bitangent.{g}.")]]}
+    path.parent.mkdir(exist_ok=True)
+    path.write_text("".join(f"{k}\n" for names in picked.values() for k in names))
+    return picked
 
 
-def status(code: int | None) -> str:
+def status(code: int | None | str) -> str:
     from mutmut.stats import status_by_exit_code
 
-    return status_by_exit_code[code]
+    return code if code == "removed" else status_by_exit_code[code]
+
+
+LEFT = ("survived", "no tests", "suspicious")
 
 
 def report(stage: str, picked: dict[str, list[str]], file=sys.stdout) -> None:
+    """A markdown table of the sample's verdicts, then its survivors. A sampled mutant whose
+    code is gone since (dead code deleted) is "removed" and left out of the score."""
     from scipy.stats import binomtest
 
     codes = verdicts(stage)
-    print("| group | mutants | sampled | killed | survived | no tests | unchecked | score "
-          "| Wilson 95 % |\n|---|---|---|---|---|---|---|---|---|", file=file)
+    print("| group | mutants | sampled | killed | survived | no tests | unchecked | removed "
+          "| score | Wilson 95 % |\n|---|---|---|---|---|---|---|---|---|---|", file=file)
     left = []
     for group, names in picked.items():
-        c = Counter(status(codes[k]) for k in names)
+        c = Counter(status(codes.get(k, "removed")) for k in names)
         killed = c["killed"] + c["timeout"] + c["segfault"] + c["caught by type check"]
         checked = killed + c["survived"] + c["no tests"]
         total = sum(k.startswith(f"bitangent.{group}.") for k in codes)
-        cell = "-"
+        cell = "- | -"
         if checked:
             ci = binomtest(killed, checked).proportion_ci(0.95, method="wilson")
             cell = f"{100 * killed / checked:.1f} % | {100 * ci.low:.1f}-{100 * ci.high:.1f} %"
         print(f"| {group} | {total} | {len(names)} | {killed} | {c['survived']} | "
-              f"{c['no tests']} | {c['not checked']} | {cell} |", file=file)
-        left += [f"{k}: {status(codes[k])}" for k in names
-                 if status(codes[k]) in ("survived", "no tests", "suspicious")]
+              f"{c['no tests']} | {c['not checked']} | {c['removed']} | {cell} |", file=file)
+        left += [f"{k}: {status(codes[k])}" for k in names if status(codes.get(k)) in LEFT]
     print("\nsurvivors in the sample:" if left else "\nno survivors in the sample", file=file)
     for line in left:
         print("   ", line, file=file)
@@ -148,12 +170,10 @@ def main() -> int:
     if not (stage_dir(args.stage) / "mutants").exists():
         generate(args.stage)
     picked = sample(args.stage, args.n, args.seed)
-    sample_file = stage_dir(args.stage) / "sample.txt"
-    sample_file.write_text("".join(f"{k}\n" for names in picked.values() for k in names))
-    names = [k for ks in picked.values() for k in ks]
-    if args.survivors:
-        codes = verdicts(args.stage)
-        names = [k for k in names if status(codes[k]) in ("survived", "no tests", "suspicious")]
+    codes = verdicts(args.stage)
+    wanted = LEFT if args.survivors else ("not checked",)  # a rerun resumes where it stopped
+    names = [k for ks in picked.values() for k in ks
+             if k in codes and status(codes[k]) in wanted]
     if not args.report and names:
         mutmut(args.stage, *names)
     report(args.stage, picked)
