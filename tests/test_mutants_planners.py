@@ -64,17 +64,18 @@ def _prepared(obstacles, **options):
 
 
 def test_the_paper_line_test_meets_a_circle_on_the_line_beyond_the_segment():
-    # a 2 x 2 square at (10, 0): its enclosing circle has radius sqrt(2); eqs. 1-4 block
-    # P->Q by it although it is beyond Q, where the line enters it: t = (10 - sqrt 2) / 1
-    tmap, eps = _prepared([rect(9, -1, 11, 1)], blocking="paper_line")
-    [(t, i)] = tmap.blockers((0.0, 0.0), (1.0, 0.0))
-    assert i == 0 and t == pytest.approx(10 - math.sqrt(2), abs=1e-6)
-    # on a line 1 unit off the centre: the chord starts sqrt(2 - 1) before the foot, at 10
-    [(t, _)] = tmap.blockers((0.0, 1.0), (2.0, 1.0))
-    assert t == pytest.approx((10 - 1) / 2, abs=1e-6)
-    assert tmap.blockers((0.0, 2.0), (1.0, 2.0)) == []  # the line misses the circle
+    # the triangle (9, -1), (11, -1), (10, 1): its enclosing circle is its circumcircle,
+    # centre (10, -0.25), radius 1.25 (not the bounding box's, centre (10, 0), radius sqrt 2).
+    # Eqs. 1-4 block P->Q by it although it is beyond Q, from where the line enters it
+    tmap, eps = _prepared([[(9, -1), (11, -1), (10, 1)]], blocking="paper_line")
+    [(t, i)] = tmap.blockers((0.0, 0.0), (1.0, 0.0))  # 0.25 off the centre: half-chord sqrt 1.5
+    assert i == 0 and t == pytest.approx(10 - math.sqrt(1.5), abs=1e-6)
+    [(t, _)] = tmap.blockers((0.0, 0.75), (2.0, 0.75))  # 1 off: half-chord 0.75, per length 2
+    assert t == pytest.approx((10 - 0.75) / 2, abs=1e-6)
+    assert tmap.blockers((0.0, 1.25), (1.0, 1.25)) == []  # tangent to the circle: not nearer
     assert tmap.blockers((3.0, 3.0), (3.0, 3.0)) == []  # no line through one point
-    segment, _ = _prepared([rect(9, -1, 11, 1)])
+    assert tmap.segment_blockers((0.0, 0.0), (1.0, 0.0)) == []  # the exact test, asked for
+    segment, _ = _prepared([[(9, -1), (11, -1), (10, 1)]])
     assert segment.blockers((0.0, 0.0), (1.0, 0.0)) == []  # the exact test: nothing there
 
 
@@ -107,3 +108,49 @@ def test_a_free_segment_is_found_by_expanding_the_start_alone(search):
     r = bitangent.plan(make_scenario([], start=(0, 0), goal=(20, 0)), "pst", search=search)
     assert r.path == ((0.0, 0.0), (20.0, 0.0)) and r.nodes_expanded == 1
     assert r.tree == (((0.0, 0.0), (20.0, 0.0)),)
+
+
+def test_a_tie_for_the_first_hit_turns_around_the_obstacle_with_the_nearer_centre():
+    # both rectangles are entered at x = 0; eq. 5 takes the one whose centre is nearer to P
+    # (the small one, listed second), whose corners (0, +-1) are then the children
+    big, small = rect(0, -3, 20, 3), rect(0, -1, 1, 1)
+    r = bitangent.plan(make_scenario([big, small], start=(-5, 0), goal=(25, 0)), "pst")
+    assert {c for p, c in r.tree if p == (-5.0, 0.0)} == {(0.0, 1.0), (0.0, -1.0)}
+
+
+def test_a_start_and_a_goal_on_the_workspace_border_are_valid():
+    scene = make_scenario([rect(0, -1, 10, 1)], start=(-20, 0), goal=(30, 0))  # x from -20 to 30
+    for planner in ("pst", "vct"):
+        r = bitangent.plan(scene, planner)
+        assert r.status == bitangent.Status.SOLVED and r.path[-1] == (30.0, 0.0), planner
+
+
+@pytest.mark.parametrize("search, nodes", [("best_first", 4), ("exhaustive", 3)])
+def test_a_node_budget_that_runs_out_after_a_goal_was_reached_returns_that_path(search, nodes):
+    box = rect(8, -2, 12, 2)
+    scene = make_scenario([box], start=(0, 0), goal=(20, 0))
+    r = bitangent.plan(scene, "pst", max_nodes=nodes, search=search)
+    assert r.status == bitangent.Status.BUDGET_EXHAUSTED and r.path[0] == (0.0, 0.0)
+    assert r.path[-1] == (20.0, 0.0)
+    line = LineString(r.path)
+    assert not line.relate_pattern(Polygon(box), "T********")  # shapely: it stays outside
+
+
+def test_a_tie_within_the_scene_tolerance_goes_to_the_vertex_nearer_to_p():
+    # above the line, (15, 3 + 1e-8) is farther from it than (5, 3) by less than the scene's
+    # tolerance (6.4e-8 here): a tie, so the printed rule aims at the nearer (5, 3)
+    scene = make_scenario([[(5, -1), (15, -1), (15, 3 + 1e-8), (5, 3)]], start=(0, 0),
+                          goal=(20, 0))
+    assert 1e-8 < scene.tolerance < 1e-6
+    r = bitangent.plan(scene, "pst", tangent_rule="paper_printed")
+    assert {c for p, c in r.tree if p == (0.0, 0.0)} == {(5.0, 3.0), (5.0, -1.0)}
+
+
+def test_the_angular_rule_counts_no_paper_rule_repairs_where_tangents_are_occluded():
+    from test_tree import _pinwheel
+
+    scene = make_scenario(_pinwheel(), (0, 0), (20, 0), lo=(-10, -10), hi=(25, 10))
+    r = bitangent.plan(scene, "pst")
+    assert r.info["direct_blocked"] and r.info["paper_rule_repairs"] == 0
+    assert bitangent.plan(scene, "pst", tangent_rule="paper_perpendicular").info[
+        "paper_rule_repairs"] > 0
