@@ -64,7 +64,10 @@ def stage_dir(stage: str) -> Path:
         'also_copy = ["examples/", "README.md"]',
         f"pytest_add_cli_args_test_selection = {json.dumps(spec['tests'])}",
         'pytest_add_cli_args = ["-p", "no:cacheprovider", "--hypothesis-seed=0"]',
-        "use_git_change_detection = false", ""])
+        "use_git_change_detection = false",
+        # the clean run only re-checks that the selected tests pass unmutated, which costs a
+        # whole run of them under load; run them once by pytest instead (docs/testing.md)
+        'pytest_add_cli_args_clean_run = ["--collect-only"]', ""])
     text = (ROOT / "pyproject.toml").read_text()
     text = re.sub(r"^\[tool\.mutmut\]\n(?:(?!\[).*\n)*", section, text, flags=re.M)
     if (out / "pyproject.toml").exists() and (out / "pyproject.toml").read_text() == text:
@@ -164,12 +167,17 @@ def main() -> int:
     ap.add_argument("stage", choices=STAGES)
     ap.add_argument("--n", type=int, default=160, help="mutants sampled per group")
     ap.add_argument("--seed", type=int, default=SEED)
+    ap.add_argument("--sub", type=int, help="measure a seeded random subset of this many of "
+                    "each group's sample (still a uniform sample of the group's mutants)")
     ap.add_argument("--report", action="store_true", help="only print the sample's scores")
     ap.add_argument("--survivors", action="store_true", help="re-run the sample's survivors")
     args = ap.parse_args()
     if not (stage_dir(args.stage) / "mutants").exists():
         generate(args.stage)
     picked = sample(args.stage, args.n, args.seed)
+    if args.sub:
+        picked = {g: sorted(random.Random(args.seed).sample(ks, min(args.sub, len(ks))))
+                  for g, ks in picked.items()}
     codes = verdicts(args.stage)
     wanted = LEFT if args.survivors else ("not checked",)  # a rerun resumes where it stopped
     names = [k for ks in picked.values() for k in ks

@@ -15,7 +15,7 @@ from collections.abc import Iterator, Sequence
 
 import numpy as np
 
-from .clearance import clearance, closest_on_pieces, conflicts, scene_tolerance
+from .clearance import closest_on_pieces, conflicts, scene_tolerance
 from .movers import Mover, Trajectory, arc_lengths
 from .schedule import ScheduleResult, check_inputs, verified
 
@@ -78,18 +78,3 @@ def _least_bad(gaps: np.ndarray, tol: float) -> int:
     """The delay with the largest clearance; among near-ties (rounding), the earliest."""
     return int(np.flatnonzero(gaps >= gaps.max() - tol)[0])
 
-
-def _plan_delay_bruteforce(path, speed: float, robot_radius: float, movers: Sequence[Mover],
-                           d_max: int = 2000, margin: float = 0.0) -> ScheduleResult:
-    """Reference for tests: one exact check per delay, in order (spec §6.3 'Delay search')."""
-    pts = check_inputs(path, speed, robot_radius, d_max, "d_max")
-    tol = scene_tolerance(pts, movers)
-    gaps = []
-    for d in range(int(d_max) + 1):
-        traj = Trajectory.along(pts, speed, d)
-        gaps.append(clearance(traj, movers, robot_radius).min_gap)
-        if not gaps[-1] < margin - tol:
-            return verified("arrived", "delay", d, traj, movers, robot_radius)
-    best_d = _least_bad(np.array(gaps), tol)
-    return verified("no_safe_schedule", "delay", best_d, Trajectory.along(pts, speed, best_d),
-                    movers, robot_radius)
