@@ -97,3 +97,19 @@ def test_the_depth_of_a_path_turning_deep_inside_is_found_to_within_its_sampling
                           lo=(-10, -10), hi=(110, 110))
     gap, to = static_clearance(scene, path)
     assert to == "o0" and -50 <= gap <= -50 + inside / 128
+
+
+# -- motion.wait: one layer of the breadth-first search ------------------------------------
+
+@pytest.mark.parametrize("free, reached, steps", [
+    ([True, True, True], [True, True, True, False], [0, 1, 2, -1]),  # wait, 1 or 2 cells on
+    ([True, False, True], [True, True, False, False], [0, 1, -1, -1]),  # block 1 forbidden
+    ([False, True, True], [False, False, False, False], [-1, -1, -1, -1]),  # nowhere to be
+])
+def test_a_layer_reaches_every_node_up_to_full_speed_over_free_blocks_only(free, reached, steps):
+    from bitangent.motion.wait import _advance
+
+    # from node 0 of 4 (3 blocks), at most 2 cells a layer; a node stays reachable by waiting
+    # if either block it lies on is free
+    new, step = _advance(np.array([True, False, False, False]), np.array(free), 2)
+    assert new.tolist() == reached and step.tolist() == steps
