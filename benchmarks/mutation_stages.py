@@ -35,8 +35,10 @@ STAGES = {
         "tests": ["tests/test_dynamics.py", "tests/test_schedule.py", "tests/test_simulate.py",
                   "tests/test_one_run_path.py", "tests/test_reported_outcomes.py",
                   "tests/test_values_check_themselves.py", "tests/test_mutants_motion.py",
-                  "tests/test_mutants.py::test_static_clearance_through_an_obstacle_is_minus_its_depth",
-                  "tests/test_mutants.py::test_static_clearance_touching_is_zero_depth_and_outside_is_the_distance",
+                  "tests/test_mutants.py::"
+                  "test_static_clearance_through_an_obstacle_is_minus_its_depth",
+                  "tests/test_mutants.py::"
+                  "test_static_clearance_touching_is_zero_depth_and_outside_is_the_distance",
                   "src/bitangent/motion/clearance.py", "src/bitangent/motion/delay.py",
                   "src/bitangent/run/simulation.py", *_NOT_SUBPROCESS],
     },
@@ -67,7 +69,8 @@ def stage_dir(stage: str) -> Path:
         "use_git_change_detection = false",
         # the clean run only re-checks that the selected tests pass unmutated, which costs a
         # whole run of them under load; run them once by pytest instead (docs/testing.md)
-        'pytest_add_cli_args_clean_run = ["--collect-only"]', ""])
+        'pytest_add_cli_args_clean_run = ["-W", "ignore::pytest.PytestAssertRewriteWarning",'
+        ' "--collect-only"]', ""])
     text = (ROOT / "pyproject.toml").read_text()
     text = re.sub(r"^\[tool\.mutmut\]\n(?:(?!\[).*\n)*", section, text, flags=re.M)
     if (out / "pyproject.toml").exists() and (out / "pyproject.toml").read_text() == text:
