@@ -154,3 +154,13 @@ def test_the_angular_rule_counts_no_paper_rule_repairs_where_tangents_are_occlud
     assert r.info["direct_blocked"] and r.info["paper_rule_repairs"] == 0
     assert bitangent.plan(scene, "pst", tangent_rule="paper_perpendicular").info[
         "paper_rule_repairs"] > 0
+
+
+# -- the exact planner's answers ------------------------------------------------------------
+
+def test_the_exact_planner_counts_at_least_the_start_and_each_corner_it_turns_at():
+    # round the square [4, 6]^2 from (0, 5) to (10, 5): two corners, each expanded
+    scene = make_scenario([rect(4, 4, 6, 6)], start=(0, 5), goal=(10, 5))
+    r = bitangent.plan(scene, "visibility")
+    assert len(r.path) == 4 and r.length == pytest.approx(2 * math.hypot(4, 1) + 2)
+    assert r.nodes_expanded >= len(r.path) - 1
