@@ -98,7 +98,10 @@ def generate(stage: str) -> None:
 
 
 def verdicts(stage: str) -> dict[str, int | None]:
-    """Every mutant of the stage -> mutmut's exit code (None: not checked)."""
+    """Every mutant of the stage -> mutmut's exit code (None: not checked). mutmut forgets
+    the verdicts of a function's mutants once a test of it changes; only tests are added
+    here, which cannot revive a killed mutant, so a verdict it forgot is kept from the last
+    look, in .mutation/<stage>/verdicts.json."""
     out = {}
     for meta in sorted((stage_dir(stage) / "mutants").rglob("*.py.meta")):
         for _ in range(20):  # a running mutmut rewrites the file now and then
@@ -109,6 +112,10 @@ def verdicts(stage: str) -> dict[str, int | None]:
                 time.sleep(0.5)
         else:
             raise SystemExit(f"{meta} stays unreadable")
+    kept = stage_dir(stage) / "verdicts.json"
+    last = json.loads(kept.read_text()) if kept.exists() else {}
+    out = {k: last.get(k) if v is None else v for k, v in out.items()}
+    kept.write_text(json.dumps(out, indent=0, sort_keys=True))
     return out
 
 
