@@ -113,3 +113,25 @@ def test_a_layer_reaches_every_node_up_to_full_speed_over_free_blocks_only(free,
     # if either block it lies on is free
     new, step = _advance(np.array([True, False, False, False]), np.array(free), 2)
     assert new.tolist() == reached and step.tolist() == steps
+
+
+# -- motion: a point robot, the coarsest wait grid ----------------------------------------
+
+def test_a_point_robot_waits_until_the_crossing_is_a_radius_away():
+    from bitangent.motion import Mover, plan_delay, plan_wait
+
+    # the robot at (t - d, 0), the person (radius 1) at (10, t - 10): nearest |d| / sqrt 2
+    # apart, so the least whole delay is 2; `wait` on the coarsest grid (one cell a layer)
+    # is safe and never later
+    person = Mover.linear("p", 1.0, p0=(10.0, -10.0), velocity=(0.0, 1.0))
+    path = [(0.0, 0.0), (20.0, 0.0)]
+    by_delay = plan_delay(path, speed=1.0, robot_radius=0.0, movers=[person])
+    assert (by_delay.policy, by_delay.delay_steps, by_delay.arrival_step) == ("delay", 2, 22)
+    assert by_delay.min_clearance == pytest.approx(math.sqrt(2) - 1)
+    waited = plan_wait(path, 1.0, 0.0, [person], t_max=40, substeps=1, cells_per_substep=1)
+    assert waited.policy == "wait" and waited.arrival_time <= by_delay.arrival_time
+    rows = np.array(waited.to_rows(1.0))
+    person_doc = {"robot": {"dt": 1.0}, "moving": [{"id": "p", "radius": 1.0,
+                                                     "start": [10, -10], "velocity": [0, 1]}]}
+    gap, *_ = exact_gap(rows[:, 0], rows[:, 1:], walks_of_document(person_doc), 0.0)
+    assert gap >= -1e-9
