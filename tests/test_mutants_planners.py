@@ -164,3 +164,20 @@ def test_the_exact_planner_counts_at_least_the_start_and_each_corner_it_turns_at
     r = bitangent.plan(scene, "visibility")
     assert len(r.path) == 4 and r.length == pytest.approx(2 * math.hypot(4, 1) + 2)
     assert r.nodes_expanded >= len(r.path) - 1
+
+
+def test_wrapping_a_cluster_is_the_same_wherever_the_scene_is_moved():
+    # five boxes, three of them overlapping in a cluster before the start; the swing around
+    # the cluster (errata E2) is measured from the ray P->t, whatever P's coordinates
+    boxes = [rect(3.04, 1.08, 8.83, 4.3), rect(11.1, -2.82, 13.45, 1.01),
+             rect(2.25, -3.15, 6.57, 2.63), rect(12.07, -2.93, 15.2, -1.65),
+             rect(2.69, 2.54, 4.58, 5.31)]
+
+    def moved(dx, dy):
+        return make_scenario([[(x + dx, y + dy) for x, y in b] for b in boxes],
+                             start=(-1.39 + dx, -3.36 + dy), goal=(20.0 + dx, -1.0 + dy))
+
+    optimum = bitangent.plan(moved(0, 0), "visibility").length
+    for dx, dy in ((0, 0), (0, 4), (4, 0), (-3, 2)):
+        r = bitangent.plan(moved(dx, dy), "pst", blocked="wrap_cluster")
+        assert r.length == pytest.approx(optimum, rel=1e-9), (dx, dy)
