@@ -1,8 +1,9 @@
 """A seeded random sample of one layer's mutants, run by mutmut and scored (docs/testing.md).
 
-    python benchmarks/mutation_stages.py motion_run --n 160   # generate, sample, run, report
-    python benchmarks/mutation_stages.py motion_run --report  # the report again, no run
-    python benchmarks/mutation_stages.py motion_run --survivors  # re-run the sample's survivors
+    python benchmarks/mutation_stages.py planners             # generate, sample, run, report
+    python benchmarks/mutation_stages.py motion_run --sub 60  # a seeded 60 of the 160 a group
+    python benchmarks/mutation_stages.py planners --report    # the report again, no run
+    python benchmarks/mutation_stages.py planners --survivors  # re-run the sample's survivors
 
 Each stage (a few layers sharing their tests) runs in its own directory, .mutation/<stage>/:
 symlinks to src/, tests/ and examples/, and the repository's pyproject.toml with [tool.mutmut]
