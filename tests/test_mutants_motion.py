@@ -135,3 +135,12 @@ def test_a_point_robot_waits_until_the_crossing_is_a_radius_away():
                                                      "start": [10, -10], "velocity": [0, 1]}]}
     gap, *_ = exact_gap(rows[:, 0], rows[:, 1:], walks_of_document(person_doc), 0.0)
     assert gap >= -1e-9
+
+
+def test_a_schedules_rows_default_to_steps_of_a_tenth_of_a_second():
+    from bitangent.motion import Mover, plan_delay
+
+    person = Mover.linear("p", 1.0, p0=(10.0, -10.0), velocity=(0.0, 1.0))
+    r = plan_delay([(0.0, 0.0), (20.0, 0.0)], speed=1.0, robot_radius=1.0, movers=[person])
+    rows = r.to_rows()
+    assert rows[0] == [0.0, 0.0, 0.0] and rows[-1] == [2.3, 20.0, 0.0]  # arrival at step 23
