@@ -144,3 +144,13 @@ def test_a_schedules_rows_default_to_steps_of_a_tenth_of_a_second():
     r = plan_delay([(0.0, 0.0), (20.0, 0.0)], speed=1.0, robot_radius=1.0, movers=[person])
     rows = r.to_rows()
     assert rows[0] == [0.0, 0.0, 0.0] and rows[-1] == [2.3, 20.0, 0.0]  # arrival at step 23
+
+
+def test_a_recorded_person_gone_before_the_robot_leaves_is_no_one_to_keep_clear_of():
+    from bitangent.motion import Mover, Trajectory
+    from bitangent.motion.clearance import clearance
+
+    # recorded at steps 50 to 60 only: absent over the robot's run, [0, 10]
+    late = Mover("p", 1.0, np.array([50.0, 60.0]), np.array([[5.0, 0.0], [5.0, 1.0]]), False)
+    c = clearance(Trajectory.along([(0.0, 0.0), (10.0, 0.0)], speed=1.0), [late], 1.0)
+    assert c.min_gap == math.inf and math.isnan(c.time) and c.mover_id is None
