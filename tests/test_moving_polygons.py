@@ -11,7 +11,6 @@ import pytest
 from bitangent import Scenario
 from bitangent.errors import MotionError
 from bitangent.motion import Mover, Trajectory, clearance, plan_delay, plan_wait
-from bitangent.motion.delay import _plan_delay_bruteforce
 from bitangent.run import simulate
 
 from judge import Walk, exact_gap, sampled_gap, timed_path
@@ -90,8 +89,15 @@ def test_a_fine_regular_polygon_is_nearly_its_circumscribed_disc(n):
 def test_delay_with_polygons_equals_one_exact_check_per_delay(seed):
     path, speed, radius, movers, walks = polygon_case(np.random.default_rng(seed))
     fast = plan_delay(path, speed, radius, movers, d_max=60)
-    slow = _plan_delay_bruteforce(path, speed, radius, movers, d_max=60)
-    assert (fast.status, fast.delay_steps) == (slow.status, slow.delay_steps)
+    # the brute force: the tests' own exact gap (judge.py, shapely) at every delay in order
+    gaps = [exact_gap(*timed_path(path, speed, d), walks, radius)[0] for d in range(61)]
+    safe = [d for d, g in enumerate(gaps) if g >= -1e-6]
+    assert fast.status == ("arrived" if safe else "no_safe_schedule")
+    if safe:  # the first safe delay, up to ties within the tolerance
+        assert gaps[fast.delay_steps] >= -1e-6
+        assert all(g < 1e-6 for g in gaps[:fast.delay_steps])
+    else:  # the least bad delay
+        assert gaps[fast.delay_steps] >= max(gaps) - 1e-6
     times, xy = timed_path(path, speed, fast.delay_steps)
     gap = exact_gap(times, xy, walks, radius)[0]
     if fast.status == "arrived":
