@@ -75,18 +75,22 @@ def _prefix(pts: np.ndarray, cum: np.ndarray, length: float) -> np.ndarray:
 
 
 def sidestep_gaps(here, targets, people: Predicted, now: float, dt: float,
-                  robot_radius: float, horizon: float) -> np.ndarray:
+                  robot_radius: float, horizon: float, keep_going: bool = False) -> np.ndarray:
     """Smallest predicted gap over the horizon for each one-step move (targets (m, 2)): at
-    `here` at now, at the target from now + dt on, standing there. Standing still is a target
-    at `here`; inf without people."""
+    `here` at now, at the target at now + dt, standing there from then on (or, with
+    `keep_going`, moving on at the same velocity). Standing still is a target at `here`;
+    inf without people."""
     targets = np.asarray(targets, float).reshape(-1, 2)
     if not len(people):
         return np.full(len(targets), np.inf)
     grid = np.unique(np.concatenate([[now, now + dt], now + PIECE * np.arange(
         1, math.ceil(horizon / PIECE - 1e-9) + 1)]))
     grid = grid[grid <= now + horizon + 1e-9]
-    robot = np.broadcast_to(targets[:, None], (len(targets), len(grid), 2)).copy()
-    robot[:, 0] = here
+    if keep_going:
+        robot = here + (targets - here)[:, None] * ((grid - now) / dt)[None, :, None]
+    else:
+        robot = np.broadcast_to(targets[:, None], (len(targets), len(grid), 2)).copy()
+        robot[:, 0] = here
     rel = robot[None] - people.centres(grid[None])[:, None]  # (N, M, G, 2)
     gaps = _piece_distances(rel) - robot_radius - people.radii(grid[None, 1:])[:, None]
     return gaps.min(axis=(0, 2))

@@ -33,7 +33,9 @@ from .sightings import predict_people, sightings_of
 __all__ = ["OnlineRun", "run_online", "HORIZON"]
 
 HORIZON = 3.0  # seconds of look-ahead
-_SIDESTEPS = 8  # directions of the one-step evasion
+FAR_CAP = 1.0  # seconds: plans keep clear of discs grown at most this far (see `capped`)
+EVADE = 1.5  # seconds of look-ahead of the one-step evasion
+_SIDESTEPS = 16  # directions of the one-step evasion
 _REMEMBERED = 64  # static paths kept between steps
 
 
@@ -119,23 +121,32 @@ class _Chooser:
     def __call__(self, sightings, now, here, plan):
         """(the plan to follow from now, or None to stand still; how it was chosen)."""
         people = self.people = predict_people(sightings, now, self.predictor, self.margin)
+        far = people.capped(FAR_CAP)
         if plan is not None and plan.to_goal:
             path = plan.rest(now, self.speed)
             wait = max(0, math.ceil((plan.leave - now) / self.dt - 1e-9))
-            if self._gaps(path, people, now, np.array([wait]))[0] >= 0:
-                return _Plan(path, now + wait * self.dt), "kept"
+            kept = _Plan(path, now + wait * self.dt)
+            if self._gaps(path, far, now, np.array([wait]))[0] >= 0 and \
+                    self._step_ok(kept, people, now, here):
+                return kept, "kept"
         best, how = None, "stand"
         for kind, path in self._candidates(people, now, here):
             drive = arc_lengths(path)[-1] / self.speed
             if best is not None and drive >= best[0]:
                 continue  # cannot beat the best even without waiting
-            gaps = self._gaps(path, people, now, self.delays)
+            gaps = self._gaps(path, far, now, self.delays)
             safe = np.flatnonzero(gaps >= 0)
             if len(safe) and (best is None or safe[0] * self.dt + drive < best[0]):
                 best, how = (safe[0] * self.dt + drive, _Plan(path, now + safe[0] * self.dt)), kind
-        if best is not None:
+        if best is not None and self._step_ok(best[1], people, now, here):
             return best[1], how
-        return self._evade(people, now, here)
+        return self._evade(people, far, now, here)
+
+    def _step_ok(self, plan, people, now, here) -> bool:
+        """Whether the plan's next step keeps clear of the full predicted discs, or moves
+        away (`step_allowed`): the one step the robot commits to."""
+        target = plan.at(now + self.dt, self.speed)
+        return bool(step_allowed(here, target[None], people, now, self.dt, self.radius)[0])
 
     def _gaps(self, path, people, now, delays, stays: bool = False):
         return delay_gaps(path, self.speed, self.radius, people, now, delays, self.dt,
@@ -165,25 +176,45 @@ class _Chooser:
             if first is not None and rest is not None:
                 yield "detour", np.vstack([first, rest[1:]])
 
-    def _evade(self, people, now, here):
+    def _evade(self, people, far, now, here):
         """Stand still, or take the allowed one-step move (`step_allowed`: clear of every
-        predicted disc, or moving away from it) that keeps the largest predicted gap."""
+        predicted disc, or moving away from it) that keeps the largest predicted gap over
+        the next EVADE seconds (capped discs), standing after the step or going on, whichever
+        is larger; moves that keep every gap non-negative are ranked by progress towards the
+        next corner of the static path. So a robot about to be walked into steps aside, and
+        one blocked far ahead creeps on while the near future is clear."""
         step = self.speed * self.dt
         angles = np.arange(_SIDESTEPS) * 2 * math.pi / _SIDESTEPS
-        targets = np.vstack([here, here + step * np.column_stack([np.cos(angles),
-                                                                  np.sin(angles)])])
-        people = people.near(here - step - self.radius, here + step + self.radius, now,
-                             now + self.horizon)
-        gaps = sidestep_gaps(here, targets, people, now, self.dt, self.radius, self.horizon)
-        gaps[1:][~step_allowed(here, targets[1:], people, now, self.dt, self.radius)] = -np.inf
-        for i in np.argsort(-gaps[1:], kind="stable") + 1:
-            if not gaps[i] > gaps[0] + 1e-6:
+        ring = np.column_stack([np.cos(angles), np.sin(angles)])
+        targets = np.vstack([here, here + step * ring])
+        reach = self.speed * EVADE + self.radius
+        far = far.near(here - reach, here + reach, now, now + EVADE)
+        gaps = sidestep_gaps(here, targets, far, now, self.dt, self.radius, EVADE)
+        going = sidestep_gaps(here, targets, far, now, self.dt, self.radius, EVADE, True)
+        allowed = step_allowed(here, targets[1:], people.near(here - reach, here + reach, now,
+                                                                 now + self.dt),
+                               now, self.dt, self.radius)
+        direct = self._static(here, self.goal)
+        corner = direct[1] if direct is not None else self.goal
+        progress = np.linalg.norm(corner - here) - np.linalg.norm(corner - targets, axis=1)
+        score = np.minimum(gaps, 0.0)
+        better = np.flatnonzero(going > gaps)
+        for i in better[better > 0]:  # going on counts only where no wall is in the way
+            if self._free(here, here + self.speed * EVADE * ring[i - 1]):
+                score[i] = min(going[i], 0.0)
+        for i in np.lexsort((-progress, -score)):
+            if i == 0:
                 break
-            path = self._static(here, targets[i])
-            if path is not None and arc_lengths(path)[-1] <= step * 1.01:
+            path = self._static(here, targets[i]) if allowed[i - 1] else None
+            if path is not None and arc_lengths(path)[-1] <= step * 1.01:  # no wall in the way
                 return _Plan(path, now, to_goal=False), "sidestep"
         return None, "stand"
 
+    def _free(self, a, b) -> bool:
+        """Whether the segment a-b is clear of the static obstacles (not remembered: these
+        segments rarely repeat)."""
+        path = self.prepared.query(tuple(a), tuple(b)).path
+        return bool(path) and arc_lengths(np.asarray(path))[-1] <= np.linalg.norm(b - a) * 1.01
 
 def _tangent_waypoints(path, people, now, here, speed, radius, spread: float = 1.2):
     """Two points beside the predicted disc nearest to the robot's path at the moment the

@@ -16,7 +16,7 @@ from the last sighting, its disc growing, until then).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -53,13 +53,14 @@ class Sighting:
 @dataclass(frozen=True, eq=False)
 class Predicted:
     """Each predicted person (arrays over people): at `last_xy` at `last_t`, moving at
-    `velocity`, a disc of `radius + growth * (t - last_t)`."""
+    `velocity`, a disc of `radius + growth * min(t - last_t, cap)` (`capped` sets the cap)."""
     ids: tuple[str, ...]
     last_t: np.ndarray
     last_xy: np.ndarray
     velocity: np.ndarray
     radius: np.ndarray
     growth: np.ndarray
+    cap: float = math.inf
 
     def __len__(self) -> int:
         return len(self.ids)
@@ -75,7 +76,13 @@ class Predicted:
         """Only the people where `keep` (a mask over people) is true."""
         return Predicted(tuple(np.asarray(self.ids, object)[keep]), self.last_t[keep],
                          self.last_xy[keep], self.velocity[keep], self.radius[keep],
-                         self.growth[keep])
+                         self.growth[keep], self.cap)
+
+    def capped(self, cap: float) -> Predicted:
+        """The same people whose discs stop growing `cap` seconds after the last sighting:
+        for planning far ahead (the robot replans every step; only its next step must keep
+        clear of the full disc)."""
+        return replace(self, cap=cap)
 
     def near(self, lo, hi, now: float, until: float) -> Predicted:
         """The people whose predicted disc over [now, until] may touch the box lo..hi: each
@@ -88,7 +95,7 @@ class Predicted:
     def radii(self, t) -> np.ndarray:
         t = np.asarray(t, float)
         lead = (-1,) + (1,) * (t.ndim - 1)
-        ahead = np.maximum(t - self.last_t.reshape(lead), 0.0)
+        ahead = np.clip(t - self.last_t.reshape(lead), 0.0, self.cap)
         return self.radius.reshape(lead) + self.growth.reshape(lead) * ahead
 
 
