@@ -76,10 +76,11 @@ def _prefix(pts: np.ndarray, cum: np.ndarray, length: float) -> np.ndarray:
 
 def sidestep_gaps(here, targets, people: Predicted, now: float, dt: float,
                   robot_radius: float, horizon: float, keep_going: bool = False) -> np.ndarray:
-    """Smallest predicted gap over the horizon for each one-step move (targets (m, 2)): at
-    `here` at now, at the target at now + dt, standing there from then on (or, with
-    `keep_going`, moving on at the same velocity). Standing still is a target at `here`;
-    inf without people."""
+    """Smallest predicted gap from now + dt to now + horizon for each one-step move (targets
+    (m, 2)): at `here` at now, at the target at now + dt, standing there from then on (or,
+    with `keep_going`, moving on at the same velocity). The step itself is left to
+    `step_allowed` (every move shares its start, which would tie them all). Standing still is
+    a target at `here`; inf without people."""
     targets = np.asarray(targets, float).reshape(-1, 2)
     if not len(people):
         return np.full(len(targets), np.inf)
@@ -92,7 +93,8 @@ def sidestep_gaps(here, targets, people: Predicted, now: float, dt: float,
         robot = np.broadcast_to(targets[:, None], (len(targets), len(grid), 2)).copy()
         robot[:, 0] = here
     rel = robot[None] - people.centres(grid[None])[:, None]  # (N, M, G, 2)
-    gaps = _piece_distances(rel) - robot_radius - people.radii(grid[None, 1:])[:, None]
+    after = rel[:, :, 1:]  # from now + dt on
+    gaps = _piece_distances(after) - robot_radius - people.radii(grid[None, 2:])[:, None]
     return gaps.min(axis=(0, 2))
 
 

@@ -35,6 +35,7 @@ __all__ = ["OnlineRun", "run_online", "HORIZON"]
 HORIZON = 3.0  # seconds of look-ahead
 FAR_CAP = 1.0  # seconds: plans keep clear of discs grown at most this far (see `capped`)
 EVADE = 1.5  # seconds of look-ahead of the one-step evasion
+EVADE_CAP = 0.5  # seconds: its discs grow this far at most
 _SIDESTEPS = 16  # directions of the one-step evasion
 _REMEMBERED = 64  # static paths kept between steps
 
@@ -188,7 +189,7 @@ class _Chooser:
         ring = np.column_stack([np.cos(angles), np.sin(angles)])
         targets = np.vstack([here, here + step * ring])
         reach = self.speed * EVADE + self.radius
-        far = far.near(here - reach, here + reach, now, now + EVADE)
+        far = people.capped(EVADE_CAP).near(here - reach, here + reach, now, now + EVADE)
         gaps = sidestep_gaps(here, targets, far, now, self.dt, self.radius, EVADE)
         going = sidestep_gaps(here, targets, far, now, self.dt, self.radius, EVADE, True)
         allowed = step_allowed(here, targets[1:], people.near(here - reach, here + reach, now,
