@@ -1,0 +1,76 @@
+"""The online robot among people who do not react: it steps out of the way of someone walking
+straight at it (standing is not safe then), its plans look far ahead with capped discs while
+every step it takes keeps clear of the full predicted disc, and it is judged by the tests' own
+exact gap."""
+
+import numpy as np
+import pytest
+
+import bitangent
+from bitangent.online import PREDICTORS, Sighting, predict_people
+from bitangent.online.gaps import step_allowed
+from bitangent.run import execute_online
+from test_crowds import crossing_doc, run_and_judge, walker
+
+
+def stream(n, spacing=1.0, speed=1.2, y=0.0):
+    """A single file of n people walking head-on along y from x = 3, `spacing` apart: no gap
+    the robot could pass through, and they do not give way."""
+    rows = []
+    for i in range(n):
+        rows += walker(i, 0, 14, (3 + i * spacing, y), (-speed, 0))
+    return rows
+
+
+ROOM = walker(98, 0, 14, (9, 9), (0, 0)) + walker(99, 0, 14, (-9, -9), (0, 0))  # far away
+HEAD_ON = {
+    # two people abreast, 1 m apart, walking at a robot standing between their lines
+    "abreast": walker(1, 0, 14, (3, 0.5), (-1.0, 0)) + walker(2, 0, 14, (3, -0.5), (-1.0, 0)),
+    # a group of six, three abreast, two deep
+    "group": sum([walker(i, 0, 14, (3 + 0.9 * (i // 3), -0.9 + 0.9 * (i % 3)), (-1.1, 0))
+                  for i in range(6)], []),
+}
+
+
+@pytest.mark.parametrize("case", HEAD_ON)
+@pytest.mark.parametrize("predictor", sorted(PREDICTORS))
+def test_a_robot_in_the_way_of_people_walking_at_it_steps_aside_and_is_not_hit(case, predictor):
+    # standing still would be walked into; the robot has room to step out of the way (the
+    # first version stood between the two lines, every move tied at the shared start, and
+    # was walked into by two people in both cases)
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(HEAD_ON[case] + ROOM) + "\n",
+                       start=(0.0, 0.0), goal=(5.0, 0.0))
+    result, gap, _ = run_and_judge(doc, predictor)
+    assert result.status == "arrived"
+    assert result.crowd["caused_collisions"] == 0 and result.crowd["suffered_collisions"] == 0
+    assert gap >= -1e-6  # the tests' own judge agrees
+    assert result.crowd["time_to_goal"] < 12.0  # it went round them, not waited for them to go
+
+
+def test_every_step_of_a_run_keeps_clear_of_the_full_predicted_discs():
+    # plans are checked against capped discs; the step the robot takes must still be allowed
+    # by the full ones (`step_allowed`), at every step of a crowded run
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(stream(4, y=0.4) + walker(9, 0, 14, (1.0, -3), (0, 1.0))) + "\n",
+                       start=(0.0, 0.0), goal=(4.0, 0.0))
+    scenario = bitangent.Scenario.from_dict(doc)
+    result = execute_online(scenario, record_predictions=True)
+    rows = np.array(result.rows())
+    knots = {round(t / scenario.robot.dt): xy for t, *xy in rows}
+    steps = 0
+    for k, people in enumerate(result.predictions):
+        if k + 1 in knots and len(people):
+            here, there = np.asarray(knots[k]), np.asarray(knots[k + 1])
+            assert step_allowed(here, there[None], people, k * 0.1, 0.1, 0.3)[0]
+            steps += not np.allclose(here, there)
+    assert steps > 20  # it moved among them, so the check above tested something
+
+
+def test_a_capped_disc_stops_growing_and_the_full_one_does_not():
+    s = Sighting("p", 0.25, np.array([0.0, 0.4]), np.array([[0.0, 0.0], [0.4, 0.0]]))
+    people = predict_people([s], 0.4, PREDICTORS["last2"])
+    t = np.array([[0.4, 1.4, 3.4]])
+    full, capped = people.radii(t)[0], people.capped(1.0).radii(t)[0]
+    sigma = PREDICTORS["last2"].sigma
+    assert full.tolist() == pytest.approx([0.25, 0.25 + sigma, 0.25 + 3 * sigma])
+    assert capped.tolist() == pytest.approx([0.25, 0.25 + sigma, 0.25 + sigma])
+    assert people.capped(1.0).centres(t).tolist() == people.centres(t).tolist()
