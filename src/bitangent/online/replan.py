@@ -2,19 +2,21 @@
 
 At time t the robot knows each person's samples up to t (`sightings`), predicts them as
 growing discs (`predict`), and picks the plan that arrives first among candidates that keep
-clear of every predicted disc over the horizon, static obstacles always (the exact planner's
-paths): the remaining plan, if still clear (checked first, cheap); the exact shortest path
-from here; and detours through the tangent points of the disc that blocks it (the paper's
-tangent idea applied to predicted moving discs). Each candidate path is tried with every start
-delay up to the horizon (waiting where the robot stands), vectorised. The robot then moves
-one step of the chosen plan (standing still if it starts later) and repeats.
+clear over the horizon of the discs capped at FAR_CAP seconds of growth (the robot replans
+every step, so the far future need not be certain), static obstacles always (the exact
+planner's paths): the remaining plan, if still clear (checked first, cheap); the exact
+shortest path from here; and detours through the tangent points of the disc that blocks it
+(the paper's tangent idea applied to predicted moving discs). Each candidate path is tried
+with every start delay up to the horizon (waiting where the robot stands), vectorised. The
+robot then moves one step of the chosen plan (standing still if it starts later) and repeats;
+that step must be allowed against the full discs (`gaps.step_allowed`: clear of every
+predicted disc over the step, or moving away from that person).
 
-When no candidate is clear it stands still, unless a one-step sidestep keeps a larger
-predicted gap and is itself allowed: clear of every predicted disc over the step, or moving
-away from that person (`gaps.step_allowed`). So the robot never moves into a predicted disc:
-every move it makes is either clear over the whole horizon or over its own step. Limits, stated: safety is as good as the
-predicted discs (95 % coverage each, fitted on UCY), people beyond the horizon are ignored,
-and with instant stops the robot commits to one step at a time only.
+When no candidate passes, the evasion scores standing and one-step moves over the next EVADE
+seconds and takes the best allowed one (`_Chooser._evade`): a robot about to be walked into
+steps aside. So the robot never moves into a full predicted disc. Limits, stated: safety is as
+good as the predicted discs (95 % coverage each, fitted on UCY), people beyond the horizon are
+ignored, and with instant stops the robot commits to one step at a time only.
 """
 
 from __future__ import annotations
