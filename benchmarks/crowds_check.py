@@ -1,0 +1,42 @@
+"""Independent check of a crowds.py CSV's online-smooth rows: rerun each pair, judge the
+driven motion with the tests' own exact gap (tests/judge.py), compare with the CSV.
+
+    python benchmarks/crowds_check.py docs/crowds.csv [--pairs 34] [--seed 20240011]
+"""
+import argparse
+import csv
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).parent
+sys.path[:0] = [str(HERE), str(HERE.parent / "tests")]
+import crowds  # noqa: E402
+from judge import exact_gap, walks_of_document  # noqa: E402
+
+from bitangent.run import execute_online  # noqa: E402
+
+ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+ap.add_argument("csv")
+ap.add_argument("--pairs", type=int, default=34)
+ap.add_argument("--seed", type=int, default=20240011)
+args = ap.parse_args()
+with open(args.csv) as f:
+    rows = {(r["scene"], r["t0"]): r for r in csv.DictReader(f) if r["method"] == "online-smooth"}
+rng = np.random.default_rng(args.seed)
+bad = n = 0
+for scene in crowds.SCENES:
+    for t0, scenario in crowds.pairs(scene, rng, args.pairs, 40 * args.pairs):
+        row = rows[(scene, str(round(t0, 3)))]
+        knots = np.array(execute_online(scenario, "smooth").rows())
+        gap, _, _ = exact_gap(knots[:, 0], knots[:, 1:], walks_of_document(scenario.to_dict()),
+                              scenario.robot.radius)
+        reported = float(row["min_people_clearance"] or "inf")
+        collided = row["caused_collisions"] != "0" or row["suffered_collisions"] != "0"
+        n += 1
+        if not (abs(gap - reported) < 1e-6 and (gap < 0) == collided):
+            bad += 1
+            print(f"DISAGREE {scene} t0={t0:.3f}: gap {gap} csv {reported} collided {collided}")
+print(f"checked {n} online-smooth runs; disagreements {bad}")
+sys.exit(1 if bad else 0)
