@@ -175,7 +175,7 @@ def cmd_simulate(args) -> int:
     result = simulate(load(args.scenario), args.planner, policy, d_max=args.d_max,
                       max_delay=args.max_delay, people_margin=args.people_margin,
                       predictor=args.predictor or "smooth", footprints=args.footprints,
-                      **options)
+                      record_predictions=bool(viz), **options)
     _warn(result.plan.info.get("warnings", ()))
     pictures = []
     if viz and result.schedule is None:

@@ -31,6 +31,7 @@ from ..motion.movers import arc_lengths
 from .gaps import delay_gaps, sidestep_gaps, step_allowed
 from .predict import PREDICTORS
 from .sightings import predict_people, sightings_of
+from .trace import StepRecord
 
 __all__ = ["OnlineRun", "run_online", "HORIZON"]
 
@@ -45,14 +46,14 @@ _REMEMBERED = 64  # static paths kept between steps
 @dataclass
 class OnlineRun:
     """The executed motion: knot times (s) and positions, whether it arrived, planning
-    milliseconds per step, how each step was decided, and (when asked) the people as they
-    were predicted at each step (`Predicted`, one per step)."""
+    milliseconds per step, how each step was decided, and (when asked) what the robot
+    predicted and chose at each step (`StepRecord`, one per step)."""
     times: list = field(default_factory=list)
     xy: list = field(default_factory=list)
     arrived: bool = False
     planning_ms: list = field(default_factory=list)
     decisions: dict = field(default_factory=dict)
-    predictions: list | None = None
+    trace: list | None = None
 
 
 @dataclass
@@ -78,14 +79,14 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
                record_predictions: bool = False) -> OnlineRun:
     """Drive the scenario's robot from start to goal by replanning every step; `prepared` is
     the exact planner's map of its static obstacles (`VisibilityPlanner().prepare`).
-    `record_predictions` keeps what the robot predicted at each step (`run.predictions`)."""
+    `record_predictions` keeps what the robot predicted and chose at each step (`run.trace`)."""
     robot = scenario.robot
     dt, speed, radius = robot.dt, robot.max_speed, robot.radius
     margin = robot.people_margin if people_margin is None else people_margin
     goal = np.asarray(robot.goal, float)
     first = prepared.query(robot.start, robot.goal)
     run = OnlineRun([0.0], [np.asarray(robot.start, float)],
-                    predictions=[] if record_predictions else None)
+                    trace=[] if record_predictions else None)
     if not first.path:
         return run
     max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
@@ -97,8 +98,9 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
         clock = time.process_time()  # CPU time: the machine may be shared
         plan, how = choose(sightings, now, here, plan)
         run.planning_ms.append((time.process_time() - clock) * 1e3)
-        if run.predictions is not None:
-            run.predictions.append(choose.people)
+        if run.trace is not None:  # references only: nothing the robot decides on changes
+            run.trace.append(StepRecord(now, choose.people, how, plan.path if plan else None,
+                                        plan.leave if plan else math.nan, FAR_CAP))
         run.decisions[how] = run.decisions.get(how, 0) + 1
         arrive = (plan.leave + arc_lengths(plan.path)[-1] / speed if plan and plan.to_goal
                   else math.inf)

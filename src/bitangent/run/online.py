@@ -25,7 +25,7 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
                  record_predictions: bool = False) -> dict:
     """Drive the robot by replanning every step (the exact planner's paths, the people
     predicted by `predictor`), and verify the driven motion against the true people: the
-    fields of a `SimulationResult` (with `predictions`, per step, when asked)."""
+    fields of a `SimulationResult` (with `trace`, a `StepRecord` per step, when asked)."""
     if predictor not in PREDICTORS:
         raise MotionError(f"unknown predictor {predictor!r}; choose one of "
                           f"{', '.join(PREDICTORS)}")
@@ -47,7 +47,7 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
                         traj.arrival - free_steps, traj, movers, robot.radius)
     return {"status": schedule.status, "plan": plan, "schedule": schedule, "movers": movers,
             "static": static_clearance(scenario, driven), "planning_ms": tuple(run.planning_ms),
-            "predictions": tuple(run.predictions or ())}
+            "trace": tuple(run.trace or ())}
 
 
 def _polyline(xy: np.ndarray) -> np.ndarray:

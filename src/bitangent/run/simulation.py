@@ -64,7 +64,7 @@ class SimulationResult:
     scenario: Scenario = field(repr=False)
     static: StaticClearance | None = None
     planning_ms: tuple[float, ...] = ()  # per control step, online runs only
-    predictions: tuple = ()  # per control step, online runs asked to record them
+    trace: tuple = ()  # online runs asked to record it: a `online.StepRecord` per step
 
     @property
     def crowd(self) -> dict | None:
@@ -75,6 +75,11 @@ class SimulationResult:
         return crowd_metrics(self.schedule.trajectory, self.movers, self.scenario.robot.radius,
                              self.dt, self.status == "arrived", self.static.gap,
                              self.planning_ms)
+
+    @property
+    def predictions(self) -> tuple:
+        """The people as predicted at each step (`online.Predicted`), from `trace`."""
+        return tuple(step.people for step in self.trace)
 
     @property
     def dt(self) -> float:
@@ -250,8 +255,8 @@ def execute_online(scenario: Scenario, predictor: str = "smooth", *,
                    record_predictions: bool = False) -> SimulationResult:
     """Drive online (policy `replan`): the exact planner replans the path and its timing
     every step among the people as `predictor` predicts them from their past; the run is
-    verified against the true people. `record_predictions` keeps, in `predictions`, the
-    people as predicted at each step (`online.Predicted`), for a replay."""
+    verified against the true people. `record_predictions` keeps, in `trace`, what the
+    robot predicted and chose at each step (`online.StepRecord`), for a replay."""
     fields = drive_online(scenario, predictor, people_margin=people_margin, horizon=horizon,
                           record_predictions=record_predictions)
     return SimulationResult(planner="visibility", policy=REPLAN, scenario=scenario, **fields)
@@ -261,7 +266,7 @@ def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
              d_max: int | None = None, max_delay: float | None = None,
              people_margin: float | None = None, margin: float | None = None,
              predictor: str = "smooth", footprints: str = "polygon",
-             **planner_options) -> SimulationResult:
+             record_predictions: bool = False, **planner_options) -> SimulationResult:
     """Plan `scenario` with `planner`, time the path among its people by `policy`, verify it.
 
     `d_max` caps the start delay in steps, or `max_delay` in seconds (not both; default
@@ -269,8 +274,9 @@ def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
     `people_margin` is extra clearance demanded from people (default: the scenario's
     `robot.people_margin`); other options go to the planner. `margin` is the deprecated
     name of `people_margin`. Policy `replan` drives online (the exact planner replans
-    every step, people predicted by `predictor`). `footprints="disc"` times and verifies a
-    polygon mover as its enclosing disc (default: as its polygon).
+    every step, people predicted by `predictor`; `record_predictions` keeps its `trace`).
+    `footprints="disc"` times and verifies a polygon mover as its enclosing disc (default:
+    as its polygon).
     """
     if margin is not None:
         warnings.warn("simulate(margin=...) is deprecated; use people_margin=...",
@@ -278,7 +284,8 @@ def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
         people_margin = margin
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     if policy == REPLAN:
-        return execute_online(scenario, predictor, people_margin=people_margin)
+        return execute_online(scenario, predictor, people_margin=people_margin,
+                              record_predictions=record_predictions)
     check_footprints(footprints)
     plan = get_planner(planner, **planner_options).plan(scenario)
     return execute(scenario, plan, policy, d_max=d_max, people_margin=people_margin,

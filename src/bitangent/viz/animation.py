@@ -6,7 +6,10 @@ coloured disc with its predicted motion over the run (dashed) and the points whe
 crosses the robot's path (x); the robot is the blue disc with its trail. A moving obstacle
 given as a polygon is drawn as that polygon inside a dashed circle, its enclosing disc; the
 run is timed and checked with the polygon, or with the disc under `footprints="disc"`. A
-shape outlined in red overlaps the robot at that instant, as the run checks it.
+shape outlined in red overlaps the robot at that instant, as the run checks it (in purple
+when the run counts that person's overlap as suffered: they walked into the robot). An
+online run recorded with its trace shows instead what the robot predicted and planned at
+each step (`predictions`), and no motion over the run: the robot did not know it.
 """
 
 from __future__ import annotations
@@ -26,17 +29,31 @@ from ..run import predicted_motion
 from .canvas import aspect_of, new_figure
 from .outputs import animation_path, picture_path
 from .plotting import plot_scenario
+from .predictions import PredictionArtists, legend_handles
 
 __all__ = ["draw_run", "animate", "frames_figure", "frame_times"]
 
 ROBOT_COLOR = "tab:blue"
 HIT_COLOR = "red"
+SUFFERED_COLOR = "darkviolet"  # an overlap the person walked into (run.crowd_metrics)
 
 
-def _figure(scenario, width: float, extra: float = 0.7):
-    """A new figure whose axes fit the workspace's aspect ratio."""
-    fig = new_figure(figsize=(width, min(width * aspect_of(scenario) + extra, 2.2 * width)))
+def _figure(scenario, width: float, extra: float = 0.7, box=None):
+    """A new figure whose axes fit the workspace's aspect ratio (or the box's, lo and hi)."""
+    aspect = aspect_of(scenario) if box is None else (box[1][1] - box[0][1]) / (
+        box[1][0] - box[0][0])
+    fig = new_figure(figsize=(width, min(width * aspect + extra, 2.2 * width)))
     return fig, fig.subplots()
+
+
+def _around(result, metres: float | None):
+    """(lo, hi): the box of the robot's motion grown by `metres`, inside the workspace;
+    None for the whole workspace."""
+    if metres is None:
+        return None
+    xy, ws = result.schedule.trajectory.positions, result.scenario.workspace
+    lo = np.maximum(xy.min(axis=0) - metres, ws.min)
+    return lo, np.minimum(xy.max(axis=0) + metres, ws.max)
 
 
 def _need_schedule(result, what: str) -> None:
@@ -62,8 +79,9 @@ class _Person:
     """One mover's artists: its disc (filled), or for a polygon footprint the polygon with
     its enclosing disc dashed round it."""
 
-    def __init__(self, mover, ax, color, moving_obstacle, labels: bool, tol: float):
-        self.mover, self.color, self.tol = mover, color, tol
+    def __init__(self, mover, ax, color, moving_obstacle, labels: bool, tol: float,
+                 hit_color: str = HIT_COLOR):
+        self.mover, self.color, self.tol, self.hit_color = mover, color, tol, hit_color
         polygon = moving_obstacle is not None
         self.disc = ax.add_patch(Circle((0, 0), max(mover.radius, tol), fc=color, ec=color,
                                         alpha=0.85, lw=1.5, zorder=6, fill=not polygon,
@@ -97,7 +115,8 @@ class _Person:
         else:
             gap = float(signed_distance_at(np.asarray(robot_at, float) - p, self.mover.shape))
             overlap = gap < robot_radius - self.tol
-        self.disc.set_edgecolor(HIT_COLOR if overlap else self.color)
+        self.disc.set_edgecolor(self.hit_color if overlap else self.color)
+        self.disc.set_linewidth(3.0 if overlap else 1.5)
         if self.name is not None:
             self.name.set_position((p[0], p[1] + self.mover.radius * 1.1))
         return overlap
@@ -106,24 +125,40 @@ class _Person:
 class _RunArtists:
     """The background of a run drawn once, and the artists that move, updated by `show(t)`."""
 
-    def __init__(self, result, ax, labels: bool, clock: bool = True):
+    def __init__(self, result, ax, labels: bool, clock: bool = True, box=None):
         self.result, self.ax = result, ax
         self.traj = result.schedule.trajectory
         self.robot_radius = result.scenario.robot.radius
         self.tol = result.scenario.tolerance  # touching is not overlapping, at any scale
         plot_scenario(result.scenario, ax=ax, hulls=False, circles=False, inflated=False,
                       labels=labels)
-        ax.plot(*np.asarray(result.path).T, "--", color=ROBOT_COLOR, lw=1, alpha=0.45, zorder=3)
+        online = bool(result.trace)
+        if not online:  # an online robot never had one path over the run
+            ax.plot(*np.asarray(result.path).T, "--", color=ROBOT_COLOR, lw=1, alpha=0.45,
+                    zorder=3)
         colors = _people_colors(len(result.movers))
         footprints = {m.id: m for m in result.scenario.moving if m.footprint is not None}
+        suffered = set(result.crowd["suffered_from"])
         self.people = []
+        self.predicted = (PredictionArtists(result, ax, {m.id: c for m, c in
+                                                         zip(result.movers, colors)})
+                          if online else None)
         for m, c in zip(result.movers, colors):
-            motion = predicted_motion(m, self.traj.arrival)
+            motion = None if online else predicted_motion(m, self.traj.arrival)
             if motion is not None:
                 ax.plot(*motion.T, ":", color=c, lw=1.1, alpha=0.8, zorder=2)
                 cross = _crossings(result.path, motion)
                 ax.plot(*cross.T, "x", color=c, ms=7, mew=2, zorder=4)
-            self.people.append(_Person(m, ax, c, footprints.get(m.id), labels, self.tol))
+            self.people.append(_Person(m, ax, c, footprints.get(m.id), labels, self.tol,
+                                       SUFFERED_COLOR if m.id in suffered else HIT_COLOR))
+        if online:
+            ax.legend(handles=legend_handles({"caused": HIT_COLOR,
+                                              "suffered": SUFFERED_COLOR}),
+                      loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=3,
+                      fontsize=7, frameon=False)
+        if box is not None:
+            ax.set_xlim(box[0][0], box[1][0])
+            ax.set_ylim(box[0][1], box[1][1])
         self.trail, = ax.plot([], [], "-", color=ROBOT_COLOR, lw=2.2, zorder=5)
         self.robot = ax.add_patch(Circle(result.path[0], max(self.robot_radius, self.tol),
                                          fc=ROBOT_COLOR, ec="navy", lw=1.5, zorder=8))
@@ -137,15 +172,18 @@ class _RunArtists:
         past = np.vstack([traj.positions[traj.times < t], here[None]])
         self.trail.set_data(past[:, 0], past[:, 1])
         self.robot.center = tuple(here)
-        hit = False
-        for person in self.people:
-            hit |= person.show(t, here, self.robot_radius)
-        self.robot.set_edgecolor(HIT_COLOR if hit else "navy")
+        hits = [p for p in self.people if p.show(t, here, self.robot_radius)]
+        self.robot.set_edgecolor(hits[0].hit_color if hits else "navy")
         moving = bool(np.any(traj.position(t + 1e-3) != here))  # waiting: the same point
         state = "at goal" if t >= traj.arrival else ("moving" if moving else "waiting")
+        if hits:
+            kinds = {"suffered" if p.hit_color == SUFFERED_COLOR else "CAUSED" for p in hits}
+            state += f"  {'/'.join(sorted(kinds))} OVERLAP"
+        step = self.predicted.show(t, here) if self.predicted is not None else None
+        if step is not None:
+            state += f"\n{len(step.people)} predicted; plan: {step.how}"
         dt = self.result.dt
-        self.clock.set_text(f"t = {t * dt:6.2f} s  step {math.floor(t + 1e-9):3d}\n{state}"
-                            + ("  COLLISION" if hit else ""))
+        self.clock.set_text(f"t = {t * dt:6.2f} s  step {math.floor(t + 1e-9):3d}\n{state}")
         return self.moving
 
     @property
@@ -153,6 +191,7 @@ class _RunArtists:
         """The artists `show` changes, in drawing order."""
         found = [self.trail, self.robot, self.clock]
         found += [a for person in self.people for a in person.artists]
+        found += self.predicted.artists if self.predicted is not None else []
         return sorted(found, key=lambda a: a.get_zorder())
 
 
@@ -163,12 +202,14 @@ def _headline(result) -> str:
             f"min clearance {gap}{', COLLIDED' if result.collided else ''}")
 
 
-def draw_run(result, t: float, ax=None, labels: bool = True):
-    """The run at time t (seconds): obstacles, people, predictions, robot and trail."""
+def draw_run(result, t: float, ax=None, labels: bool = True, around: float | None = None):
+    """The run at time t (seconds): obstacles, people, predictions, robot and trail; only
+    the robot's motion and `around` metres about it, when given."""
     _need_schedule(result, "draw")
+    box = _around(result, around)
     if ax is None:
-        _, ax = _figure(result.scenario, 7)
-    _RunArtists(result, ax, labels).show(t / result.dt)
+        _, ax = _figure(result.scenario, 7, 1.2 if result.trace else 0.7, box)
+    _RunArtists(result, ax, labels, box=box).show(t / result.dt)
     return ax
 
 
@@ -183,18 +224,20 @@ def frame_times(arrival_s: float, fps: float, max_frames: int, hold_s: float = 1
 
 
 def animate(result, path: str, fps: float = 12.0, max_frames: int = 300, width: float = 6.4,
-            dpi: int = 80) -> str:
+            dpi: int = 80, labels: bool = True, around: float | None = None) -> str:
     """Write the run as an animated GIF (matplotlib's PillowWriter), or as an .mp4 when
-    ffmpeg is on PATH (FFMpegWriter); returns `path`.
+    ffmpeg is on PATH (FFMpegWriter); returns `path`. `labels` names the people; `around`
+    shows only the robot's motion and that many metres about it.
 
     The background is drawn once and only the moving artists are drawn per frame (blitting),
     which is about five times faster than redrawing the whole figure.
     """
     _need_schedule(result, "animate")
     path = animation_path(path)
-    fig, ax = _figure(result.scenario, width)
+    box = _around(result, around)
+    fig, ax = _figure(result.scenario, width, 1.2 if result.trace else 0.7, box)  # a legend
     fig.set_dpi(dpi)
-    artists = _RunArtists(result, ax, labels=True)
+    artists = _RunArtists(result, ax, labels=labels, box=box)
     times, speedup = frame_times(result.arrival_time, fps, max_frames)
     ax.set_title(_headline(result) + (f"\n(played {speedup:.1f}x faster)" if speedup > 1.05
                                       else ""), fontsize=8)
