@@ -4,9 +4,12 @@
 
 Scenes are the paper-like study scenes (bitangent.study.scenes: 4 static obstacles, 6 people who
 really walk straight, so the prediction is exact). For each policy it prints how many runs
-ended with a collision (verified by the exact continuous clearance), how many found no safe
-schedule, the arrival-time saving of `wait` over `delay`, and the CPU time of a whole run
-(planning included) per policy.
+arrived and how many ended with a collision (verified by the exact continuous clearance), how
+many found no safe schedule, the median and p90 arrival time and path length of the runs that
+arrived, the arrival-time saving of `wait` over `delay`, and the CPU time of a whole run
+(planning included) per policy. `replan` is the online loop (`bitangent.online`): it sees
+each person only up to now, at every step, and predicts them at constant velocity, which is
+exact here; it replans timing and path every step.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ import bitangent
 from bitangent.errors import require
 from bitangent.study.scenes import study_scenes
 
-POLICIES = ("delay", "wait", "paper", "paper_fixed")
+POLICIES = ("delay", "wait", "paper", "paper_fixed", "replan")
 
 
 def main(argv=None) -> int:
@@ -44,15 +47,20 @@ def main(argv=None) -> int:
             cpu[policy].append(time.process_time() - t0)
     print(f"seed {args.seed}, {args.scenes} scenes, {args.static} static, {args.people} people, "
           f"planner {args.planner}")
-    print(f"{'policy':<12} {'arrived':>8} {'no safe':>8} {'collided':>9} {'median arrival s':>17} "
-          f"{'median ms':>10} {'p95 ms':>8}")
+    print(f"{'policy':<12} {'arrived':>8} {'%':>6} {'no safe':>8} {'collided':>9} "
+          f"{'arrival s median / p90':>23} {'path median / p90':>19} {'median ms':>10} "
+          f"{'p95 ms':>8}")
     for policy, rs in runs.items():
         arrived = [r for r in rs if r.status == "arrived"]
         ms = sorted(1e3 * t for t in cpu[policy])
-        print(f"{policy:<12} {len(arrived):>8} {sum(r.status == 'no_safe_schedule' for r in rs):>8} "
-              f"{sum(bool(r.collided) for r in rs):>9} "
-              f"{statistics.median(r.arrival_time for r in arrived):>17.2f} "
+        times = _quantiles([r.arrival_time for r in arrived])
+        lengths = _quantiles([r.length for r in arrived])
+        print(f"{policy:<12} {len(arrived):>8} {100 * len(arrived) / len(rs):>6.1f} "
+              f"{sum(r.status == 'no_safe_schedule' for r in rs):>8} "
+              f"{sum(bool(r.collided) for r in rs):>9} {times:>23} {lengths:>19} "
               f"{statistics.median(ms):>10.2f} {ms[int(0.95 * (len(ms) - 1))]:>8.2f}")
+    failed = [(i, r.status) for i, r in enumerate(runs["replan"]) if r.status != "arrived"]
+    print(f"replan not arrived (scene index, status): {failed}")
     pairs = [(d, w) for d, w in zip(runs["delay"], runs["wait"])
              if d.status == "arrived" and w.status == "arrived"]
     saving = [d.arrival_time - w.arrival_time for d, w in pairs]
@@ -65,6 +73,14 @@ def main(argv=None) -> int:
                   for d, w in zip(runs["delay"], runs["wait"]))
     print(f"scenes where no start delay is safe but wait arrives safely: {rescued}")
     return 1 if later else 0
+
+
+def _quantiles(xs) -> str:
+    """'median / p90' of the values, '-' without any."""
+    if not xs:
+        return "-"
+    xs = sorted(xs)
+    return f"{statistics.median(xs):.2f} / {xs[int(0.9 * (len(xs) - 1))]:.2f}"
 
 
 if __name__ == "__main__":

@@ -38,7 +38,7 @@ def cmd_import_crowd(args) -> int:
         recording, args.start, args.goal, args.t0, duration=args.duration, walls=walls,
         name=os.path.splitext(os.path.basename(args.file))[0],
         robot_radius=args.robot_radius, robot_speed=args.robot_speed,
-        person_radius=args.person_radius)
+        person_radius=args.person_radius, max_accel=args.max_accel)
     scenario = Scenario.from_dict(doc)  # checks everything before the file is written
     with open(out, "w", encoding="utf-8") as f:
         json.dump(doc, f, indent=1)  # as built: keeps the description, the credit
@@ -85,6 +85,9 @@ def add_crowd_commands(command, number) -> None:
                    help="top speed, m/s")
     c.add_argument("--person-radius", type=number(0), default=d["person_radius"],
                    metavar="P")
+    c.add_argument("--max-accel", type=number(1e-9), metavar="A",
+                   help="the robot's acceleration limit, m/s² (default: none, instant "
+                        "speed changes; only --online honours it)")
     c.add_argument("--out", required=True, metavar="JSON", help="the scenario file to write")
     e = command("predict-eval", "ADE/FDE of each people predictor on a recording",
                 cmd_predict_eval)

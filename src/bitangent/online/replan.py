@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..motion.movers import arc_lengths
+from .accel import AccelLimit
 from .gaps import delay_gaps, sidestep_gaps, step_allowed
 from .predict import PREDICTORS
 from .sightings import predict_people, sightings_of
@@ -87,14 +88,26 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
     sightings = sightings_of(scenario, max_time + dt)
     choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin)
     plan, k = _Plan(np.asarray(first.path, float), 0.0), 0
+    limit = AccelLimit.of(robot, prepared)
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
         clock = time.process_time()  # CPU time: the machine may be shared
         plan, how = choose(sightings, now, here, plan)
+        if limit is not None:  # the limit makes the move; next step plans from where it is
+            xy, run.arrived, moved = limit.step(here, plan.at(now + dt, speed) if plan
+                                                else here, choose.people, now)
+            plan, how = None, f"{how}, {moved}"
         run.planning_ms.append((time.process_time() - clock) * 1e3)
         if run.predictions is not None:
             run.predictions.append(choose.people)
         run.decisions[how] = run.decisions.get(how, 0) + 1
+        if limit is not None:
+            run.times.append(now + dt)
+            run.xy.append(xy)
+            if run.arrived:
+                return run
+            k += 1
+            continue
         arrive = (plan.leave + arc_lengths(plan.path)[-1] / speed if plan and plan.to_goal
                   else math.inf)
         if arrive <= now + dt:

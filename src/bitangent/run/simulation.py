@@ -284,6 +284,11 @@ def _timing(scenario, policy, d_max, max_delay, people_margin) -> tuple[int, flo
     if policy not in POLICIES:
         raise MotionError(f"unknown policy {policy!r}; choose one of {', '.join(POLICIES)}")
     check_timing("delay" if policy == REPLAN else policy, d_max, people_margin)
+    if scenario.robot.max_accel is not None and policy != REPLAN:
+        # the offline schedules start at full speed and turn corners at it: no ramp fixes that
+        raise MotionError(f"robot.max_accel is {scenario.robot.max_accel:g}, but policy "
+                          f"{policy!r} changes speed and direction at once; only policy "
+                          f"'replan' (--online) honours an acceleration limit")
     return d_max, people_margin
 
 

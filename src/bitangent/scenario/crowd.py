@@ -153,10 +153,12 @@ def crowd_scenario_dict(recording: Recording, start, goal, t0: float, *,
                         robot_speed: float = CROWD_DEFAULTS["robot_speed"],
                         person_radius: float = CROWD_DEFAULTS["person_radius"],
                         dt: float = CROWD_DEFAULTS["dt"],
-                        margin: float = CROWD_DEFAULTS["margin"]) -> dict:
+                        margin: float = CROWD_DEFAULTS["margin"],
+                        max_accel: float | None = None) -> dict:
     """A scenario document: the people of [t0, t0 + duration] (default: to the recording's
     end) as tracks with t0 as time 0, the walls as thin obstacles, the workspace the box of
-    tracks, walls, start and goal plus `margin`. The Scenario made from it checks the rest."""
+    tracks, walls, start and goal plus `margin`; the robot's `max_accel` (m/s²) when given.
+    The Scenario made from it checks the rest."""
     rows = recording.rows
     first, last = float(rows[:, 0].min()), float(rows[:, 0].max())
     if not (math.isfinite(t0) and first <= t0 < last):
@@ -167,5 +169,7 @@ def crowd_scenario_dict(recording: Recording, start, goal, t0: float, *,
         raise ScenarioError(f"must be a number of seconds > 0, got {duration:g}", "--duration")
     robot = {"start": list(start), "goal": list(goal), "radius": robot_radius,
              "max_speed": robot_speed, "dt": dt}
+    if max_accel is not None:
+        robot["max_accel"] = max_accel
     return ucy.scenario_dict(rows, walls, t0, duration, None, robot, name,
                              f"{ucy.CREDIT} From t0 = {t0:g} s.", person_radius, margin)

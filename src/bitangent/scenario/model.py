@@ -78,7 +78,8 @@ class Robot:
     """A disc robot: `speed` is distance per step and `dt` seconds per step (so its top
     speed is `max_speed` = speed / dt per second); `static_margin` is extra clearance kept
     from static obstacles and walls when planning, `people_margin` extra clearance kept from
-    moving people when timing.
+    moving people when timing. `max_accel` (distance per second squared) limits how fast the
+    velocity may change; None, the default, lets it change at once (the paper's robot).
 
     A file may give `max_speed` (distance per second) instead of `speed`; the value keeps
     one representation, the speed per step, and writes it back as `speed`.
@@ -90,6 +91,7 @@ class Robot:
     dt: float = 0.1
     static_margin: float = 0.0
     people_margin: float = 0.0
+    max_accel: float | None = None
 
     def __post_init__(self):
         set_ = object.__setattr__
@@ -98,6 +100,8 @@ class Robot:
         for key, allow_zero in (("radius", True), ("speed", False), ("dt", False),
                                 ("static_margin", True), ("people_margin", True)):
             set_(self, key, size(getattr(self, key), f"robot.{key}", allow_zero))
+        if self.max_accel is not None:
+            set_(self, "max_accel", size(self.max_accel, "robot.max_accel", allow_zero=False))
 
     @property
     def clearance(self) -> float:
@@ -122,7 +126,7 @@ class Robot:
         try:
             speed = _per_step(d["max_speed"], dt) if "max_speed" in d else d.get("speed", 1.0)
             return cls(d["start"], d["goal"], d.get("radius", 0.0), speed, dt, margin,
-                       d.get("people_margin", 0.0))
+                       d.get("people_margin", 0.0), d.get("max_accel"))
         except ScenarioError as e:
             renamed = {"robot.static_margin": "robot.margin" if "margin" in d else None,
                        "robot.speed": "robot.max_speed" if "max_speed" in d else None}
@@ -131,9 +135,10 @@ class Robot:
             raise
 
     def to_dict(self) -> dict:
-        return {"start": list(self.start), "goal": list(self.goal), "radius": self.radius,
-                "speed": self.speed, "dt": self.dt, "static_margin": self.static_margin,
-                "people_margin": self.people_margin}
+        d = {"start": list(self.start), "goal": list(self.goal), "radius": self.radius,
+             "speed": self.speed, "dt": self.dt, "static_margin": self.static_margin,
+             "people_margin": self.people_margin}
+        return d if self.max_accel is None else {**d, "max_accel": self.max_accel}
 
 
 def _per_step(max_speed, dt) -> float:

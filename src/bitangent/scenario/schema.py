@@ -53,7 +53,7 @@ SCENARIO_SCHEMA = {
             "properties": {
                 "start": _ANY, "goal": _ANY, "radius": _ANY, "speed": _ANY,
                 "max_speed": _ANY, "dt": _ANY, "margin": _ANY, "static_margin": _ANY,
-                "people_margin": _ANY,
+                "people_margin": _ANY, "max_accel": _ANY,
                 "comment": _NOTE,
             },
             "required": ["start", "goal"],

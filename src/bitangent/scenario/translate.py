@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..geometry.frame import shifted
-from .model import Obstacle, Robot, Scenario, Workspace
+from .model import Obstacle, Scenario, Workspace
 from .moving import MovingObstacle
 
 __all__ = ["translated"]
@@ -33,7 +33,7 @@ def translated(scenario: Scenario, by: Point) -> Scenario:
     return replace(
         scenario,
         workspace=Workspace(lo, hi),
-        robot=Robot(start, goal, robot.radius, robot.speed, robot.dt, robot.static_margin),
+        robot=replace(robot, start=start, goal=goal),
         obstacles=tuple(Obstacle(o.id, shifted(o.polygon, by),
                                  tuple(shifted(h, by) for h in o.holes))
                         for o in scenario.obstacles),

@@ -1,0 +1,140 @@
+"""The acceleration limit (`robot.max_accel`): a checked field of the robot, honoured by the
+online policy (the recorded motion, differentiated here, never changes velocity by more than
+a·dt a step, and still causes no collision), refused by the offline ones; and the braking
+rule itself: a move is allowed only with room to brake to a stop clear of predicted people.
+
+Data: the zara01 excerpt of tests/data (UCY, Lerner, Chrysanthou, Lischinski 2007)."""
+
+import json
+
+import numpy as np
+import pytest
+
+import bitangent
+from bitangent.errors import MotionError, ScenarioError
+from bitangent.online.accel import AccelLimit, brake_clear, braking_distance
+from bitangent.online.gaps import step_allowed
+from bitangent.online.sightings import Predicted
+from bitangent.scenario.crowd import crowd_scenario_dict, read_recording, scene_walls
+from test_crowds import OBSMAT, SURPRISES, WALLS, cli, crossing_doc, judge_online
+
+A = 1.0  # m/s², the limit every benchmark is also run with
+
+ROBOT = {"start": [1, 1], "goal": [9, 9]}
+DOC = {"workspace": {"min": [0, 0], "max": [10, 10]}, "robot": ROBOT}
+
+
+# -- the field ------------------------------------------------------------------------------
+
+def test_max_accel_defaults_to_none_and_round_trips_through_a_document():
+    assert bitangent.Scenario.from_dict(DOC).robot.max_accel is None
+    assert "max_accel" not in bitangent.Scenario.from_dict(DOC).to_dict()["robot"]
+    s = bitangent.Scenario.from_dict({**DOC, "robot": {**ROBOT, "max_accel": 1.5}})
+    assert s.robot.max_accel == 1.5
+    assert bitangent.Scenario.from_dict(json.loads(json.dumps(s.to_dict()))) == s
+
+
+@pytest.mark.parametrize("bad, shown", [(0, "got 0.0"), (-1, "got -1.0"),
+                                        (float("nan"), "got NaN"), (float("inf"), "Infinity"),
+                                        ("fast", "got 'fast'"), (True, "got True")])
+def test_a_bad_max_accel_is_refused_naming_the_field_and_value(bad, shown):
+    with pytest.raises(ScenarioError, match=r"robot\.max_accel") as e:
+        bitangent.Scenario.from_dict({**DOC, "robot": {**ROBOT, "max_accel": bad}})
+    assert shown in str(e.value)
+
+
+def test_offline_policies_refuse_a_limit_and_the_cli_exits_2(tmp_path, capsys):
+    s = bitangent.Scenario.from_dict({**DOC, "robot": {**ROBOT, "max_accel": 1.0}})
+    for policy in ("delay", "wait", "paper"):
+        with pytest.raises(MotionError, match=rf"max_accel is 1.*{policy!r}.*'replan'"):
+            bitangent.simulate(s, "visibility", policy)
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(s.to_dict()))
+    code, out, err = cli("simulate", path, capsys=capsys)
+    assert code == 2 and "max_accel" in err and "Traceback" not in err + out
+    code, out, _ = cli("simulate", path, "--online", "--json", capsys=capsys)
+    assert code == 0 and json.loads(out)["status"] == "arrived"
+
+
+def test_import_crowd_writes_the_limit_and_refuses_a_bad_one(tmp_path, capsys):
+    out = tmp_path / "s.json"
+    args = ("import-crowd", OBSMAT, "--start", -6, 12, "--goal", 0.5, 12, "--t0", 2)
+    assert cli(*args, "--max-accel", 1.0, "--out", out, capsys=capsys)[0] == 0
+    assert bitangent.Scenario.from_dict(json.loads(out.read_text())).robot.max_accel == 1.0
+    code, _, err = cli(*args, "--max-accel", 0, "--out", out, capsys=capsys)
+    assert code == 2 and "--max-accel" in err
+
+
+# -- the rule -------------------------------------------------------------------------------
+
+def standing_at(x: float) -> Predicted:
+    """One person standing at (x, 0), radius 0.25, predicted exactly (no growth)."""
+    return Predicted(("p",), np.zeros(1), np.array([[x, 0.0]]), np.zeros((1, 2)),
+                     np.array([0.25]), np.zeros(1))
+
+
+def test_braking_distance_matches_summing_the_steps():
+    for v in (0.0, 0.05, 0.1, 0.55, 1.2, 2.0):
+        speeds, d = v, 0.0
+        while speeds > 1e-12:
+            d, speeds = d + 0.1 * speeds, speeds - A * 0.1
+        assert braking_distance(v, A, 0.1) == pytest.approx(d, abs=1e-9)
+
+
+def test_a_step_clear_by_itself_is_refused_without_room_to_brake():
+    # at 1.2 m/s towards someone standing 1.25 m ahead: the step (0.12 m) is clear, but
+    # braking takes 0.78 m and would end 0.08 m inside them; braking now (0.66 m) does not
+    people, here, fast = standing_at(1.25), np.zeros(2), np.array([1.2, 0.0])
+    assert step_allowed(here, [here + 0.1 * fast], people, 0.0, 0.1, 0.3).all()
+    assert brake_clear(here, [fast], people, 0.0, 0.1, 0.3, A)[0] < 0
+    assert brake_clear(here, [fast - [0.1, 0]], people, 0.0, 0.1, 0.3, A)[0] >= 0
+    prepared = bitangent.get_planner("visibility").prepare(
+        bitangent.Scenario.from_dict({"workspace": {"min": [-5, -5], "max": [5, 5]},
+                                      "robot": {"start": [0, 0], "goal": [4, 0]}}))
+    limit = AccelLimit(prepared, (4.0, 0.0), 1.2, A, 0.1, 0.3)
+    limit.velocity = fast
+    xy, arrived, how = limit.step(here, here + 0.12 * np.array([1, 0]), people, 0.0)
+    assert how == "braked" and not arrived and xy == pytest.approx([0.11, 0.0])
+
+
+# -- the recorded motion ----------------------------------------------------------------------
+
+def velocities(rows: np.ndarray):
+    """(piece durations, piece velocities) of a run's knots (t, x, y), repeats dropped."""
+    rows = rows[np.append(True, np.diff(rows[:, 0]) > 1e-12)]
+    dt = np.diff(rows[:, 0])
+    return dt, np.diff(rows[:, 1:], axis=0) / dt[:, None]
+
+
+def crowd_runs():
+    rec = read_recording(OBSMAT)
+    yield "zara01", crowd_scenario_dict(rec, (-6, 12), (0.5, 12), 1.0, walls=scene_walls(WALLS))
+    yield "zara01 later", crowd_scenario_dict(rec, (0.5, 12), (-6, 11), 4.0, walls=[])
+    for case, rows in SURPRISES.items():
+        walls = [(0.0, 0.6, 0.0, 3.0)] if case == "appears" else []
+        yield case, crossing_doc("t,id,x,y\n" + "\n".join(rows) + "\n", walls=walls)
+
+
+@pytest.mark.parametrize("name, doc", list(crowd_runs()), ids=lambda v: str(v)[:12])
+def test_the_recorded_motion_keeps_the_limit_and_causes_no_collision(name, doc):
+    doc["robot"]["max_accel"] = A
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    assert result.status == "arrived"
+    durations, v = velocities(np.array(result.rows()))
+    # from rest, each piece's velocity within a·dt of the last (every piece is one step,
+    # the last possibly shorter)
+    assert (durations <= 0.1 + 1e-9).all()
+    change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
+    assert (change <= A * 0.1 + 1e-6).all(), change.max()
+    assert np.linalg.norm(v, axis=1).max() <= 1.2 + 1e-6
+    gap, wall_gap = judge_online(result, doc)
+    assert result.crowd["caused_collisions"] == 0
+    assert gap >= -1e-6 and wall_gap >= -1e-6
+
+
+def test_without_the_limit_the_same_run_changes_speed_at_once():
+    """The check above can fail: the unlimited robot starts at full speed in one step."""
+    name, doc = next(crowd_runs())
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    durations, v = velocities(np.array(result.rows()))
+    assert np.linalg.norm(v[0]) > 10 * A * durations[0]
