@@ -57,19 +57,33 @@ def _toward(prepared, here, goal, speed):
 
 
 def _drive(scenario, step):
-    """Run `step(k, here, pref) -> next position` until the goal or MAX_TIME."""
+    """Run `step(k, here, pref) -> next position` until the goal or MAX_TIME. With
+    `robot.max_accel`, the velocity the method chooses is clipped to within max_accel * dt
+    of the last one (the method itself does not plan with the limit)."""
     movers, prepared, dt, speed, radius, goal = _world(scenario)
-    here = np.asarray(scenario.robot.start, float)
+    accel = scenario.robot.max_accel
+    here, velocity = np.asarray(scenario.robot.start, float), np.zeros(2)
     xy, ms = [here], []
     for k in range(int(MAX_TIME / dt)):
         clock = time.process_time()
-        if np.hypot(*(goal - here)) <= speed * dt:
+        last = goal - here
+        if np.hypot(*last) <= speed * dt and (accel is None
+                                              or np.hypot(*(last / dt - velocity)) <= accel * dt):
             xy.append(goal)
             return Trajectory(np.arange(len(xy), dtype=float), np.array(xy)), True, ms
-        here = np.asarray(step(k, here, _toward(prepared, here, goal, speed)), float)
+        nxt = np.asarray(step(k, here, _toward(prepared, here, goal, speed)), float)
+        if accel is not None:
+            velocity = velocity + _clip((nxt - here) / dt - velocity, accel * dt)
+            nxt = here + velocity * dt
+        here = nxt
         ms.append((time.process_time() - clock) * 1e3)
         xy.append(here)
     return Trajectory(np.arange(len(xy), dtype=float), np.array(xy)), False, ms
+
+
+def _clip(v, most: float):
+    n = float(np.hypot(*v))
+    return v * (most / n) if n > most else v
 
 
 def orca(scenario):

@@ -11,6 +11,11 @@ radius 0.25 m, dt 0.1 s, 40 s of recording. ORCA (`pyrvo`) and social forces
 crowd_peers.py); the recorded people are replayed, and do not react to the robot. Planning
 milliseconds are CPU time per step (the machine may be shared).
 
+`--max-accel none 1.0` runs every pair without and with a limit of 1.0 m/s² (one CSV, a
+`max_accel` column, one table each): the online modes honour it (`online/accel.py`), the
+straight drive speeds up at it, ORCA's and social forces' chosen velocities are clipped to it;
+the plan-once rule refuses it.
+
 Data: UCY "Crowds by Example" (Lerner, Chrysanthou, Lischinski, Eurographics 2007), obsmat and
 walls from OpenTraj (Amirian et al., ACCV 2020); /work/shared/data/README.md.
 """
@@ -39,6 +44,7 @@ from crowd_peers import PEERS  # noqa: E402
 DATA = Path("/work/shared/data/ucy")
 SCENES = {"zara01": "zara01.map.xml", "zara02": "zara02.map.xml", "students03": None}
 DURATION, MIN_APART, NEAR = 40.0, 6.0, 0.5
+OFFLINE = ("plan-once delay",)  # refuses an acceleration limit (run.simulation)
 
 
 def pairs(name: str, rng, wanted: int, tries: int):
@@ -82,9 +88,19 @@ def crowded(scenario) -> bool:
 
 
 def straight(scenario):
+    """Full speed on the line from start to goal; with a limit, speeding up at it."""
     r = scenario.robot
-    traj = Trajectory.along([r.start, r.goal], r.speed)
-    return traj, True, [0.0]
+    if r.max_accel is None:
+        return Trajectory.along([r.start, r.goal], r.speed), True, [0.0]
+    line = np.subtract(r.goal, r.start)
+    length = float(np.hypot(*line))
+    n = int(length / r.speed + r.max_speed / (r.max_accel * r.dt)) + 2  # enough steps
+    steps = np.minimum(r.speed, r.max_accel * r.dt ** 2 * np.arange(1, n + 1))  # m a step
+    cum = np.concatenate([[0.0], np.cumsum(steps)])
+    cum = np.append(cum[cum < length], length)
+    knots = np.arange(len(cum), dtype=float)  # in steps; the last one partial
+    knots[-1] = len(cum) - 2 + (length - cum[-2]) / steps[len(cum) - 2]
+    return Trajectory(knots, np.asarray(r.start) + cum[:, None] / length * line), True, [0.0]
 
 
 def plan_once(scenario):
@@ -136,6 +152,9 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=20240011)
     ap.add_argument("--scenes", nargs="+", default=list(SCENES), choices=list(SCENES))
     ap.add_argument("--out", default="crowds.csv")
+    ap.add_argument("--max-accel", nargs="+", type=acceleration, default=[None], metavar="A",
+                    help="the robot's acceleration limits to run, m/s², each on the same "
+                         "pairs ('none': instant speed changes; default none)")
     args = ap.parse_args(argv)
     rng = np.random.default_rng(args.seed)
     methods = {"online-smooth": online("smooth"), "online-last2": online("last2"),
@@ -143,25 +162,44 @@ def main(argv=None) -> int:
     rows = []
     for scene in args.scenes:
         for t0, scenario in pairs(scene, rng, args.pairs, 40 * args.pairs):
-            for method, run in methods.items():
-                traj, arrived, ms = run(scenario)
-                m = judged(scenario, traj, arrived, ms)
-                rows.append({"scene": scene, "t0": round(t0, 3), "method": method,
-                             "start": scenario.robot.start, "goal": scenario.robot.goal,
-                             **m, "_ms": ms})
-            print(f"{scene} t0={t0:.1f}: " + ", ".join(
-                f"{r['method']} {'ok' if r['arrived'] else 'no'}/{r['caused_collisions']}"
-                for r in rows[-len(methods):]), file=sys.stderr)
+            for accel in args.max_accel:
+                limited = scenario.with_robot(max_accel=accel)
+                mine = {k: v for k, v in methods.items() if accel is None or k not in OFFLINE}
+                for method, run in mine.items():
+                    traj, arrived, ms = run(limited)
+                    m = judged(limited, traj, arrived, ms)
+                    rows.append({"scene": scene, "t0": round(t0, 3), "method": method,
+                                 "max_accel": "" if accel is None else accel,
+                                 "start": scenario.robot.start, "goal": scenario.robot.goal,
+                                 **m, "_ms": ms})
+                print(f"{scene} t0={t0:.1f} max_accel {accel}: " + ", ".join(
+                    f"{r['method']} {'ok' if r['arrived'] else 'no'}/{r['caused_collisions']}"
+                    for r in rows[-len(mine):]), file=sys.stderr)
     keys = [k for k in rows[0] if not k.startswith("_")] + ["seed"]
     with open(args.out, "w", newline="") as f:
         w = csv.DictWriter(f, keys)
         w.writeheader()
         for r in rows:
             w.writerow({**{k: r[k] for k in keys if k != "seed"}, "seed": args.seed})
-    print(f"seed {args.seed}, {args.pairs} pairs per scene asked, "
-          f"{len(rows) // len(methods)} kept; scenes {', '.join(args.scenes)}")
-    print(table(rows))
+    kept = len({(r["scene"], r["t0"]) for r in rows})
+    print(f"seed {args.seed}, {args.pairs} pairs per scene asked, {kept} kept; scenes "
+          f"{', '.join(args.scenes)}")
+    for accel in args.max_accel:
+        print(f"\nmax_accel {'none (instant speed changes)' if accel is None else accel}"
+              + ("" if accel is None else f"; not run: {', '.join(OFFLINE)} (refused: "
+                                          f"its schedule changes speed at once)"))
+        print(table([r for r in rows if r["max_accel"] == ("" if accel is None else accel)]))
     return 0
+
+
+def acceleration(text: str):
+    """`none` (instant speed changes) or a limit in m/s² > 0."""
+    if text.lower() == "none":
+        return None
+    value = float(text)
+    if not (np.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"expected 'none' or a number > 0, got {text!r}")
+    return value
 
 
 if __name__ == "__main__":
