@@ -9,7 +9,8 @@ many found no safe schedule, the median and p90 arrival time and path length of 
 arrived, the arrival-time saving of `wait` over `delay`, and the CPU time of a whole run
 (planning included) per policy. `replan` is the online loop (`bitangent.online`): it sees
 each person only up to now, at every step, and predicts them at constant velocity, which is
-exact here; it replans timing and path every step.
+exact here; it replans timing and path every step. `--max-accel A` adds a replan run with
+that acceleration limit (`robot.max_accel`).
 """
 
 from __future__ import annotations
@@ -23,7 +24,8 @@ import bitangent
 from bitangent.errors import require
 from bitangent.study.scenes import study_scenes
 
-POLICIES = ("delay", "wait", "paper", "paper_fixed", "replan")
+REPLAN = "replan"
+POLICIES = ("delay", "wait", "paper", "paper_fixed", REPLAN)
 
 
 def main(argv=None) -> int:
@@ -33,21 +35,27 @@ def main(argv=None) -> int:
     ap.add_argument("--static", type=int, default=4)
     ap.add_argument("--people", type=int, default=6)
     ap.add_argument("--planner", default="pst")
+    ap.add_argument("--max-accel", type=float, metavar="A",
+                    help="also run replan with this acceleration limit (scene units/s²; "
+                         "33.3 is 1 m/s² at the crowd benchmark's scale, 0.3 m = 10 px)")
     args = ap.parse_args(argv)
     tqdm = require("tqdm", "study", "the progress bar").tqdm
 
-    runs = {p: [] for p in POLICIES}
-    cpu = {p: [] for p in POLICIES}
+    limited = f"replan a={args.max_accel:g}" if args.max_accel else None
+    names = POLICIES + ((limited,) if limited else ())
+    runs = {p: [] for p in names}
+    cpu = {p: [] for p in names}
     for scene in tqdm(study_scenes(args.seed, args.scenes), desc="scenes", file=sys.stderr):
         scenario = scene.scenario(args.static, args.people)
-        for policy in POLICIES:
+        for name in names:
+            policy, s = ((REPLAN, scenario.with_robot(max_accel=args.max_accel))
+                         if name == limited else (name, scenario))
             t0 = time.process_time()
-            runs[policy].append(bitangent.simulate(scenario, planner=args.planner,
-                                                   policy=policy))
-            cpu[policy].append(time.process_time() - t0)
+            runs[name].append(bitangent.simulate(s, planner=args.planner, policy=policy))
+            cpu[name].append(time.process_time() - t0)
     print(f"seed {args.seed}, {args.scenes} scenes, {args.static} static, {args.people} people, "
           f"planner {args.planner}")
-    print(f"{'policy':<12} {'arrived':>8} {'%':>6} {'no safe':>8} {'collided':>9} "
+    print(f"{'policy':<14} {'arrived':>8} {'%':>6} {'no safe':>8} {'collided':>9} "
           f"{'arrival s median / p90':>23} {'path median / p90':>19} {'median ms':>10} "
           f"{'p95 ms':>8}")
     for policy, rs in runs.items():
@@ -55,12 +63,13 @@ def main(argv=None) -> int:
         ms = sorted(1e3 * t for t in cpu[policy])
         times = _quantiles([r.arrival_time for r in arrived])
         lengths = _quantiles([r.length for r in arrived])
-        print(f"{policy:<12} {len(arrived):>8} {100 * len(arrived) / len(rs):>6.1f} "
+        print(f"{policy:<14} {len(arrived):>8} {100 * len(arrived) / len(rs):>6.1f} "
               f"{sum(r.status == 'no_safe_schedule' for r in rs):>8} "
               f"{sum(bool(r.collided) for r in rs):>9} {times:>23} {lengths:>19} "
               f"{statistics.median(ms):>10.2f} {ms[int(0.95 * (len(ms) - 1))]:>8.2f}")
-    failed = [(i, r.status) for i, r in enumerate(runs["replan"]) if r.status != "arrived"]
-    print(f"replan not arrived (scene index, status): {failed}")
+    for name in names[len(POLICIES) - 1:]:
+        failed = [(i, r.status) for i, r in enumerate(runs[name]) if r.status != "arrived"]
+        print(f"{name} not arrived (scene index, status): {failed}")
     pairs = [(d, w) for d, w in zip(runs["delay"], runs["wait"])
              if d.status == "arrived" and w.status == "arrived"]
     saving = [d.arrival_time - w.arrival_time for d, w in pairs]

@@ -91,7 +91,7 @@ def test_a_step_clear_by_itself_is_refused_without_room_to_brake():
     prepared = bitangent.get_planner("visibility").prepare(
         bitangent.Scenario.from_dict({"workspace": {"min": [-5, -5], "max": [5, 5]},
                                       "robot": {"start": [0, 0], "goal": [4, 0]}}))
-    limit = AccelLimit(prepared, (4.0, 0.0), 1.2, A, 0.1, 0.3)
+    limit = AccelLimit(prepared, (4.0, 0.0), 1.2, A, 0.1, 0.3, 3.0)
     limit.velocity = fast
     xy, arrived, how = limit.step(here, here + 0.12 * np.array([1, 0]), people, 0.0)
     assert how == "braked" and not arrived and xy == pytest.approx([0.11, 0.0])

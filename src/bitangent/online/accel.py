@@ -60,12 +60,18 @@ def _braking_knots(here, velocities, max_accel: float, dt: float):
 
 
 def brake_clear(here, velocities, people: Predicted, now: float, dt: float,
-                robot_radius: float, max_accel: float) -> np.ndarray:
+                robot_radius: float, max_accel: float, until: float | None = None) -> np.ndarray:
     """For each velocity (M, 2) held for one step from `here` at `now`, then braked to a stop,
     the smallest predicted gap while the robot moves (inf for standing still, or without
-    anyone near): each piece exact, the disc at its largest, the piece's end."""
+    anyone near): each piece exact, the disc at its largest, the piece's end. With `until`,
+    the gap to that time, standing where it stopped counted too."""
     knots, moving = _braking_knots(here, velocities, max_accel, dt)
     times = now + dt * np.arange(knots.shape[1])
+    if until is not None:
+        moving[:] = True
+        if until > times[-1]:
+            knots, times = np.concatenate([knots, knots[:, -1:]], axis=1), np.append(times, until)
+            moving = np.ones(knots.shape[:2], bool)[:, 1:]
     lo, hi = knots.reshape(-1, 2).min(axis=0), knots.reshape(-1, 2).max(axis=0)
     people = people.near(lo - robot_radius, hi + robot_radius, now, times[-1])
     if not len(people):
@@ -79,18 +85,19 @@ class AccelLimit:
     """The robot's velocity between steps, and the rule for its next move (`step`)."""
 
     def __init__(self, prepared, goal, max_speed: float, max_accel: float, dt: float,
-                 radius: float):
+                 radius: float, horizon: float):
         self.prepared, self.goal = prepared, np.asarray(goal, float)
         self.max_speed, self.max_accel, self.dt, self.radius = max_speed, max_accel, dt, radius
-        self.velocity = np.zeros(2)
+        self.horizon, self.velocity = horizon, np.zeros(2)
 
     @classmethod
-    def of(cls, robot, prepared) -> AccelLimit | None:
-        """The limit of the scenario's robot, or None when it has none."""
+    def of(cls, robot, prepared, horizon: float) -> AccelLimit | None:
+        """The limit of the scenario's robot (`horizon`: seconds of look-ahead when it
+        cannot follow its plan), or None when it has none."""
         if robot.max_accel is None:
             return None
         return cls(prepared, robot.goal, robot.max_speed, robot.max_accel, robot.dt,
-                   robot.radius)
+                   robot.radius, horizon)
 
     def step(self, here, wanted, people: Predicted, now: float):
         """(where the robot is one step on, whether that is the goal, how it was decided),
@@ -105,16 +112,19 @@ class AccelLimit:
         brake = v0 - _clip(v0, dv)
         if self._allowed(here, follow, people, now):
             return self._moved(here, follow, "followed")
-        if not np.any(brake) or self._allowed(here, brake, people, now):
-            return self._moved(here, brake, "braked")
+        # else brake, or turn, whichever can brake clear and keeps the largest predicted gap
+        # to the horizon, standing where it stops (people walk into a robot that stops in
+        # their way); when none can (someone seen first too close), the least bad
         angles = np.arange(_EVASIONS) * 2 * math.pi / _EVASIONS
-        turns = [_clip(v0 + dv * np.array([math.cos(t), math.sin(t)]), self.max_speed)
-                 for t in angles]
-        gaps = brake_clear(here, turns, people, now, self.dt, self.radius, self.max_accel)
-        for i in np.argsort(-gaps, kind="stable"):
-            if gaps[i] >= 0 and self._static_free(here, turns[i]):
-                return self._moved(here, turns[i], "turned")
-        return self._moved(here, brake, "braked")  # nothing clear: brake, as checked before
+        options = [brake] + [_clip(v0 + dv * np.array([math.cos(t), math.sin(t)]),
+                                   self.max_speed) for t in angles]
+        clear = brake_clear(here, options, people, now, self.dt, self.radius, self.max_accel)
+        lasting = brake_clear(here, options, people, now, self.dt, self.radius,
+                              self.max_accel, until=now + self.horizon)
+        for i in np.argsort(-np.where(clear >= 0, lasting, clear - 1e12), kind="stable"):
+            if self._static_free(here, options[i]):
+                return self._moved(here, options[i], "braked" if i == 0 else "turned")
+        return self._moved(here, brake, "braked")  # its segment was checked one step ago
 
     def _allowed(self, here, velocity, people, now) -> bool:
         gap = brake_clear(here, [velocity], people, now, self.dt, self.radius, self.max_accel)

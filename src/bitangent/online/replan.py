@@ -88,15 +88,16 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
     sightings = sightings_of(scenario, max_time + dt)
     choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin)
     plan, k = _Plan(np.asarray(first.path, float), 0.0), 0
-    limit = AccelLimit.of(robot, prepared)
+    limit = AccelLimit.of(robot, prepared, horizon)
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
         clock = time.process_time()  # CPU time: the machine may be shared
         plan, how = choose(sightings, now, here, plan)
-        if limit is not None:  # the limit makes the move; next step plans from where it is
-            xy, run.arrived, moved = limit.step(here, plan.at(now + dt, speed) if plan
-                                                else here, choose.people, now)
-            plan, how = None, f"{how}, {moved}"
+        if limit is not None:  # the limit makes the move; off the plan, replan from there
+            wanted = plan.at(now + dt, speed) if plan else here
+            xy, run.arrived, moved = limit.step(here, wanted, choose.people, now)
+            plan = plan if np.hypot(*(xy - wanted)) <= 1e-9 * (1 + abs(xy).max()) else None
+            how = f"{how}, {moved}"
         run.planning_ms.append((time.process_time() - clock) * 1e3)
         if run.predictions is not None:
             run.predictions.append(choose.people)
