@@ -138,3 +138,25 @@ def test_without_the_limit_the_same_run_changes_speed_at_once():
     result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
     durations, v = velocities(np.array(result.rows()))
     assert np.linalg.norm(v[0]) > 10 * A * durations[0]
+
+
+def test_with_the_limit_the_motion_up_to_t_ignores_the_recording_after_t():
+    rec = read_recording(OBSMAT)
+
+    def driven(rows):
+        doc = crowd_scenario_dict(type(rec)(rows), (-6, 12), (0.5, 12), 1.0, duration=10.0,
+                                  walls=[], max_accel=A)
+        return np.array(bitangent.simulate(bitangent.Scenario.from_dict(doc),
+                                           policy="replan").rows())
+
+    whole, cut = driven(rec.rows), 4.0
+    altered = rec.rows.copy()
+    later = altered[:, 0] > 1.0 + cut + 1e-9
+    # after T everyone jumps onto the robot's line just ahead of it: seen only after T
+    ahead = whole[np.searchsorted(whole[:, 0], cut), 1] + 0.8
+    altered[later, 2:4] = np.column_stack([ahead + 0.3 * altered[later, 1],
+                                           np.full(later.sum(), 12.0)])
+    changed = driven(altered)
+    upto = lambda k: k[k[:, 0] <= cut + 1e-9]  # noqa: E731
+    assert np.array_equal(upto(changed), upto(whole))
+    assert not np.array_equal(changed, whole)
