@@ -107,11 +107,17 @@ class AccelLimit:
         v0 = self.velocity
         cap = min(self.max_speed, stopping_speed(float(np.hypot(*(self.goal - here))),
                                                  self.max_accel, self.dt))
-        target = _clip(_clip((np.asarray(wanted, float) - here) / self.dt, cap) - v0, dv)
-        follow = _clip(v0 + target, self.max_speed)
-        brake = v0 - _clip(v0, dv)
+        wanted = np.asarray(wanted, float)
+        follow = self._towards(wanted - here, v0, cap)
         if self._allowed(here, follow, people, now):
             return self._moved(here, follow, "followed")
+        corner = self._first_corner(here, wanted)
+        if corner is not None:  # the plan turns a corner within the step: aim along its leg
+            lead = (corner - here) * (np.hypot(*(wanted - here)) / np.hypot(*(corner - here)))
+            follow = self._towards(lead, v0, cap)
+            if self._allowed(here, follow, people, now):
+                return self._moved(here, follow, "followed")
+        brake = v0 - _clip(v0, dv)
         # else brake, or turn, whichever can brake clear and keeps the largest predicted gap
         # to the horizon, standing where it stops (people walk into a robot that stops in
         # their way); when none can (someone seen first too close), the least bad
@@ -125,6 +131,17 @@ class AccelLimit:
             if self._static_free(here, options[i]):
                 return self._moved(here, options[i], "braked" if i == 0 else "turned")
         return self._moved(here, brake, "braked")  # its segment was checked one step ago
+
+    def _towards(self, move, v0, cap: float) -> np.ndarray:
+        """The velocity within the limit of v0 nearest to making `move` in a step (at most
+        `cap` fast)."""
+        change = _clip(_clip(move / self.dt, cap) - v0, self.max_accel * self.dt)
+        return _clip(v0 + change, self.max_speed)
+
+    def _first_corner(self, here, wanted):
+        """The first corner of the exact static path from here to `wanted`, if it has one."""
+        path = self.prepared.query(tuple(here), tuple(wanted)).path
+        return np.asarray(path[1], float) if len(path) > 2 else None
 
     def _allowed(self, here, velocity, people, now) -> bool:
         gap = brake_clear(here, [velocity], people, now, self.dt, self.radius, self.max_accel)
