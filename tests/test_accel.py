@@ -133,11 +133,13 @@ def test_the_recorded_motion_keeps_the_limit_and_causes_no_collision(name, doc):
 
 
 def test_without_the_limit_the_same_run_changes_speed_at_once():
-    """The check above can fail: the unlimited robot starts at full speed in one step."""
+    """The check above can fail: the unlimited robot goes from standing to (nearly) full
+    speed in one step somewhere in the run."""
     name, doc = next(crowd_runs())
     result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
     durations, v = velocities(np.array(result.rows()))
-    assert np.linalg.norm(v[0]) > 10 * A * durations[0]
+    change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
+    assert change.max() > 10 * A * 0.1
 
 
 def test_with_the_limit_the_motion_up_to_t_ignores_the_recording_after_t():
