@@ -50,7 +50,9 @@ def test_the_summary_says_no_people_a_budget_that_ran_out_and_a_disc_note():
     assert failed.summary() == "pst + delay: budget_exhausted: " + failed.plan.info["reason"]
     square = {"id": "sq", "polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "start": [10, -9],
               "velocity": [0, 0]}
-    lines = bitangent.simulate(_scene(moving=[square])).summary().split("\n")
+    # a polygon person is timed as its polygon: no note; as its enclosing disc, a note says so
+    assert "\n" not in bitangent.simulate(_scene(moving=[square])).summary()
+    lines = bitangent.simulate(_scene(moving=[square]), footprints="disc").summary().split("\n")
     assert len(lines) == 2 and lines[0].endswith("no collision")
     assert lines[1].startswith("note: moving obstacle 'sq' (radius 1.414): its polygon")
 
