@@ -1,0 +1,86 @@
+"""Plant issue 10's bugs one at a time and check that a test catches each (docs/testing.md).
+
+    python benchmarks/planted_bugs.py
+
+Each plant is a one-line edit made in a scratch `git worktree` of HEAD (your checkout is not
+touched), then the tests named for it run with that tree's `src` first on the path. Exit 0 when
+every plant is caught (pytest exits 1), 1 otherwise. About a minute on 2 cores.
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+# (name, file, the line as it is, the line planted, the tests that must catch it)
+P = [
+    ("least_bad worst", "src/bitangent/motion/delay.py",
+     "return int(np.flatnonzero(gaps >= gaps.max() - tol)[0])", "return int(np.argmin(gaps))",
+     ["tests/test_reported_outcomes.py"]),
+    ("limit 1e300", "src/bitangent/scenario/checks.py",
+     "MAX_MAGNITUDE = 1e12", "MAX_MAGNITUDE = 1e300", ["tests/test_values_check_themselves.py"]),
+    ("json collided no static", "src/bitangent/run/simulation.py",
+     '"collided": self.collided,', '"collided": bool(self.schedule and self.schedule.collided),',
+     ["tests/test_one_run_path.py"]),
+    ("property collided no static", "src/bitangent/run/simulation.py",
+     "return bool(self.schedule.collided or self.static.gap < -self.scenario.tolerance)",
+     "return bool(self.schedule.collided)",
+     ["tests/test_one_run_path.py", "tests/test_simulate.py"]),
+    ("paired sign", "src/bitangent/study/stats.py",
+     "diff = np.asarray(vct, float) - np.asarray(pst, float)",
+     "diff = np.asarray(pst, float) - np.asarray(vct, float)", ["tests/test_study_stats.py"]),
+    ("bootstrap 90", "src/bitangent/study/intervals.py",
+     "level: float = 0.95", "level: float = 0.90", ["tests/test_study_stats.py"]),
+    ("length invariant no-op", "src/bitangent/study/invariants.py",
+     '    return _check("Λ identical', '    bad = []\n    return _check("Λ identical',
+     ["tests/test_study_invariants.py"]),
+    ("rows collided False", "src/bitangent/study/runner.py",
+     '"collided": run.collided,', '"collided": False,', ["tests/test_experiments.py"]),
+    ("opt_gap +0.1", "src/bitangent/study/runner.py",
+     "plan.length / optimum - 1 if", "plan.length / optimum - 1 + 0.1 if",
+     ["tests/test_experiments.py"]),
+    ("plan exits 0", "src/bitangent/cli/main.py",
+     '        print(f"export: {args.export}")\n    return _exit_code(result)',
+     '        print(f"export: {args.export}")\n    return EXIT_OK',
+     ["tests/test_reported_outcomes.py"]),
+]
+
+
+def main() -> int:
+    repo = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True,
+                          text=True, check=True).stdout.strip()
+    missed = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        root = os.path.join(tmp, "plants")
+        subprocess.run(["git", "-C", repo, "worktree", "add", "-q", "--detach", root, "HEAD"],
+                       check=True)
+        try:
+            for name, f, old, new, tests in P:
+                missed += not _caught(root, name, f, old, new, tests)
+        finally:
+            subprocess.run(["git", "-C", repo, "worktree", "remove", "--force", root], check=True)
+    print("every plant caught" if not missed else f"{missed} plant(s) not caught")
+    return int(missed > 0)
+
+
+def _caught(root, name, f, old, new, tests) -> bool:
+    path = os.path.join(root, f)
+    with open(path) as fh:
+        src = fh.read()
+    if src.count(old) != 1:
+        print(f"{name:30s} cannot plant: the line is not there once ({f})")
+        return False
+    with open(path, "w") as fh:
+        fh.write(src.replace(old, new))
+    env = dict(os.environ, PYTHONPATH=os.path.join(root, "src"))
+    run = subprocess.run([sys.executable, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider",
+                          *tests], cwd=root, env=env, capture_output=True, text=True)
+    with open(path, "w") as fh:
+        fh.write(src)
+    first = next((line for line in run.stdout.splitlines() if line.startswith("FAILED")), "")
+    caught = run.returncode == 1
+    print(f"{name:30s} {'caught' if caught else 'NOT CAUGHT'} {first}", flush=True)
+    return caught
+
+
+if __name__ == "__main__":
+    sys.exit(main())
