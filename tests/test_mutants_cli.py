@@ -153,6 +153,24 @@ def test_simulate_writes_the_frames_the_animation_and_the_export_it_names(tmp_pa
     assert lines[-3:] == [f"picture: {gif}", f"picture: {png}", f"export: {csv}"]
 
 
+def test_simulate_zooms_and_leaves_the_names_out_when_asked(tmp_path, capsys, monkeypatch):
+    import bitangent.viz as viz
+
+    full, seen = viz.animate, []
+
+    def few_frames(*a, **kw):
+        seen.append({k: kw.get(k) for k in ("labels", "around")})
+        return full(*a, **{**kw, "max_frames": 2})
+
+    monkeypatch.setattr(viz, "animate", few_frames)
+    gifs = [tmp_path / "whole.gif", tmp_path / "zoomed.gif"]
+    assert _run(capsys, "simulate", CROSSING, "--gif", gifs[0])[0] == 0
+    assert _run(capsys, "simulate", CROSSING, "--gif", gifs[1], "--zoom", "1.5",
+                "--no-names")[0] == 0
+    assert seen == [{"labels": True, "around": None}, {"labels": False, "around": 1.5}]
+    assert gifs[0].read_bytes() != gifs[1].read_bytes()
+
+
 def test_simulate_with_no_run_to_draw_says_so_and_draws_nothing(tmp_path, capsys):
     png = tmp_path / "frames.png"
     code, _, err = _run(capsys, "simulate", CRATE, "--planner", "vct", "-o", "max_nodes=1",

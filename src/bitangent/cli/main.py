@@ -181,7 +181,8 @@ def cmd_simulate(args) -> int:
     if viz and result.schedule is None:
         _warn([f"no picture written: there is no run to draw (status {result.status})"])
     elif viz:
-        pictures += [viz.animate(result, args.gif)] if args.gif else []
+        view = {"labels": not args.no_names, "around": args.zoom}
+        pictures += [viz.animate(result, args.gif, **view)] if args.gif else []
         pictures += [viz.frames_figure(result, args.frames)] if args.frames else []
     if args.export:
         export_run(result, args.export)
@@ -290,6 +291,11 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--gif", metavar="GIF", help="write an animation of the run (.gif; .mp4 "
                                                 "with ffmpeg on PATH)")
     s.add_argument("--frames", metavar="PNG", help="write a panel of six instants of the run")
+    s.add_argument("--zoom", type=_number(0), metavar="DISTANCE",
+                   help="the animation shows only the robot's motion and DISTANCE about it "
+                        "(default: the whole workspace)")
+    s.add_argument("--no-names", action="store_true",
+                   help="the animation does not name the people (for crowds)")
 
     add_import_map(command, _number)
 
