@@ -24,6 +24,7 @@ import os
 import random
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -31,12 +32,27 @@ KILLED = {"killed", "timeout", "segfault", "caught by type check"}
 SURVIVED = {"survived", "no tests"}
 
 
-def exit_codes() -> dict:
-    """{mutant name: mutmut's exit code, or None if not checked} over every generated mutant."""
+def exit_codes(root: Path = ROOT) -> dict:
+    """{mutant name: mutmut's exit code, or None if not checked} over every mutant generated
+    under root/mutants/ (mutation_stages.py passes a stage's own folder)."""
     out = {}
-    for meta in sorted((ROOT / "mutants").rglob("*.py.meta")):
-        out.update(json.loads(meta.read_text())["exit_code_by_key"])
+    for meta in sorted((root / "mutants").rglob("*.py.meta")):
+        for _ in range(20):  # a running mutmut rewrites the file now and then
+            try:
+                out.update(json.loads(meta.read_text())["exit_code_by_key"])
+                break
+            except ValueError:
+                time.sleep(0.5)
+        else:
+            raise SystemExit(f"{meta} stays unreadable")
     return out
+
+
+def wilson(killed: int, checked: int):
+    """The Wilson 95 % interval of the killed share (scipy's)."""
+    from scipy.stats import binomtest
+
+    return binomtest(killed, checked).proportion_ci(0.95, method="wilson")
 
 
 def draw(names, size: int, seed: int) -> list[str]:
@@ -46,7 +62,6 @@ def draw(names, size: int, seed: int) -> list[str]:
 
 def report(sample, codes) -> int:
     from mutmut.stats import status_by_exit_code
-    from scipy.stats import binomtest
 
     status = {n: status_by_exit_code[codes.get(n)] for n in sample}
     killed = sum(s in KILLED for s in status.values())
@@ -55,7 +70,7 @@ def report(sample, codes) -> int:
     print(f"sample {len(sample)}: killed {killed}, survived {len(survivors)}, "
           f"unchecked {len(sample) - checked}")
     if checked:
-        ci = binomtest(killed, checked).proportion_ci(method="wilson")
+        ci = wilson(killed, checked)
         print(f"killed share {killed / checked:.3f}, Wilson 95 % [{ci.low:.3f}, {ci.high:.3f}]")
     for n in survivors:
         print(f"  {status[n]}: {n}")

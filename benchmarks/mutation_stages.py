@@ -22,9 +22,10 @@ import random
 import re
 import subprocess
 import sys
-import time
 from collections import Counter
 from pathlib import Path
+
+from mutation_sample import KILLED, SURVIVED, draw, exit_codes, wilson
 
 ROOT = Path(__file__).resolve().parent.parent
 SEED = 20261218
@@ -103,16 +104,7 @@ def verdicts(stage: str) -> dict[str, int | None]:
     the verdicts of a function's mutants once a test of it changes; only tests are added
     here, which cannot revive a killed mutant, so a verdict it forgot is kept from the last
     look, in .mutation/<stage>/verdicts.json."""
-    out = {}
-    for meta in sorted((stage_dir(stage) / "mutants").rglob("*.py.meta")):
-        for _ in range(20):  # a running mutmut rewrites the file now and then
-            try:
-                out.update(json.loads(meta.read_text())["exit_code_by_key"])
-                break
-            except ValueError:
-                time.sleep(0.5)
-        else:
-            raise SystemExit(f"{meta} stays unreadable")
+    out = exit_codes(stage_dir(stage))
     kept = stage_dir(stage) / "verdicts.json"
     last = json.loads(kept.read_text()) if kept.exists() else {}
     out = {k: last.get(k) if v is None else v for k, v in out.items()}
@@ -130,8 +122,7 @@ def sample(stage: str, n: int, seed: int) -> dict[str, list[str]]:
         return {g: [k for k in kept if k.startswith(f"bitangent.{g}.")]
                 for g in STAGES[stage]["groups"]}
     names = sorted(verdicts(stage))
-    picked = {g: sorted(random.Random(seed).sample(mine, min(n, len(mine))))
-              for g in STAGES[stage]["groups"]
+    picked = {g: draw(mine, n, seed) for g in STAGES[stage]["groups"]
               for mine in [[k for k in names if k.startswith(f"bitangent.{g}.")]]}
     path.parent.mkdir(exist_ok=True)
     path.write_text("".join(f"{k}\n" for names in picked.values() for k in names))
@@ -150,20 +141,18 @@ LEFT = ("survived", "no tests", "suspicious")
 def report(stage: str, picked: dict[str, list[str]], file=sys.stdout) -> None:
     """A markdown table of the sample's verdicts, then its survivors. A sampled mutant whose
     code is gone since (dead code deleted) is "removed" and left out of the score."""
-    from scipy.stats import binomtest
-
     codes = verdicts(stage)
     print("| group | mutants | sampled | killed | survived | no tests | unchecked | removed "
           "| score | Wilson 95 % |\n|---|---|---|---|---|---|---|---|---|---|", file=file)
     left = []
     for group, names in picked.items():
         c = Counter(status(codes.get(k, "removed")) for k in names)
-        killed = c["killed"] + c["timeout"] + c["segfault"] + c["caught by type check"]
-        checked = killed + c["survived"] + c["no tests"]
+        killed = sum(c[s] for s in KILLED)
+        checked = killed + sum(c[s] for s in SURVIVED)
         total = sum(k.startswith(f"bitangent.{group}.") for k in codes)
         cell = "- | -"
         if checked:
-            ci = binomtest(killed, checked).proportion_ci(0.95, method="wilson")
+            ci = wilson(killed, checked)
             cell = f"{100 * killed / checked:.1f} % | {100 * ci.low:.1f}-{100 * ci.high:.1f} %"
         print(f"| {group} | {total} | {len(names)} | {killed} | {c['survived']} | "
               f"{c['no tests']} | {c['not checked']} | {c['removed']} | {cell} |", file=file)
