@@ -97,6 +97,24 @@ def test_a_step_clear_by_itself_is_refused_without_room_to_brake():
     assert how == "braked" and not arrived and xy == pytest.approx([0.11, 0.0])
 
 
+
+def test_braking_away_from_someone_close_behind_is_allowed_and_towards_them_is_not():
+    # someone 0.5 m behind, inside the robot's reach: every piece of braking forwards
+    # overlaps their growing disc, but the robot moves away from every centre they may
+    # have, so it cannot move into them (caused); braking backwards would
+    people = Predicted(("p",), np.zeros(1), np.array([[-0.5, 0.0]]), np.zeros((1, 2)),
+                       np.array([0.25]), np.array([0.2]))
+    here, forward = np.zeros(2), np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0]])
+    strict = brake_clear(here, forward, people, 0.0, 0.1, 0.3, A)
+    relaxed = brake_clear(here, forward, people, 0.0, 0.1, 0.3, A, away=True)
+    assert (strict < 0).all()
+    assert relaxed[0] == np.inf and relaxed[1] < 0 and relaxed[2] < 0  # sideways: not away
+    # the person's doubt (0.2 m/s of growth) is what "away" must clear: a person whose
+    # possible centres reach past the robot's heading is not left behind
+    doubtful = Predicted(("p",), np.full(1, -5.0), np.array([[-0.5, 0.0]]), np.zeros((1, 2)),
+                         np.array([0.25]), np.array([0.2]))  # seen 5 s ago: 1 m of doubt
+    assert brake_clear(here, forward[:1], doubtful, 0.0, 0.1, 0.3, A, away=True)[0] < 0
+
 # -- the recorded motion ----------------------------------------------------------------------
 
 def velocities(rows: np.ndarray):

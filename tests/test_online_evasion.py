@@ -74,3 +74,25 @@ def test_a_capped_disc_stops_growing_and_the_full_one_does_not():
     assert full.tolist() == pytest.approx([0.25, 0.25 + sigma, 0.25 + 3 * sigma])
     assert capped.tolist() == pytest.approx([0.25, 0.25 + sigma, 0.25 + sigma])
     assert people.capped(1.0).centres(t).tolist() == people.centres(t).tolist()
+
+
+@pytest.mark.parametrize("extra, kept", [(0.3, True), (3.0, False)])
+def test_a_clear_plan_is_kept_unless_a_new_one_arrives_switch_seconds_sooner(extra, kept):
+    # the robot follows a plan that still keeps clear; a new plan replaces it only when it
+    # arrives more than SWITCH (0.5 s) sooner (the first version kept any clear plan, so a
+    # long detour once chosen was driven to its end)
+    from bitangent.online.replan import SWITCH, _Chooser, _Plan
+    doc = {"workspace": {"min": [-10, -10], "max": [10, 10]},
+           "robot": {"start": [0, 0], "goal": [8, 0]}}
+    scenario = bitangent.Scenario.from_dict(doc)
+    prepared = bitangent.get_planner("visibility").prepare(scenario)
+    choose = _Chooser(prepared, np.array([8.0, 0.0]), 1.2, 0.3, 0.1, 3.0,
+                      PREDICTORS["smooth"], 0.0)
+    # a detour whose extra length is `extra` seconds at 1.2 m/s
+    half = np.hypot(4.0, 0.0)
+    side = np.sqrt(((2 * half + 1.2 * extra) / 2) ** 2 - half ** 2)
+    detour = _Plan(np.array([[0, 0], [4, side], [8, 0]], float), 0.0, 1.2)
+    assert (SWITCH > extra) == kept
+    plan, how = choose([], 0.0, np.zeros(2), detour)
+    assert (how == "kept") == kept
+    assert len(plan.path) == (3 if kept else 2)

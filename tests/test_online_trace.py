@@ -68,7 +68,7 @@ def test_the_recorded_plan_is_the_one_driven(recorded):
             assert np.allclose(knots[k + 1], knots[k])
             continue
         cum = np.append(0.0, np.cumsum(np.linalg.norm(np.diff(step.path, axis=0), axis=1)))
-        s = np.clip((step.now + dt - step.leave) * speed, 0.0, cum[-1])
+        s = np.clip((step.now + dt - step.leave) * step.speed, 0.0, cum[-1])
         target = [np.interp(s, cum, step.path[:, i]) for i in (0, 1)]
         assert np.allclose(step.path[0], knots[k]) and np.allclose(knots[k + 1], target)
         moved += not np.allclose(knots[k + 1], knots[k])

@@ -5,8 +5,9 @@ is given changes by at most `max_accel * dt` a step, towards the velocity the pl
 and its speed is capped so that it can still stop at the goal. Standing still is no longer
 instant, so a move is made only when the robot can brake to a stop after it: the step and
 the braking that follows (straight on, the speed falling by `max_accel * dt` a step) must
-keep clear of every predicted disc, each taken at its largest on each step, and of the
-static obstacles (one straight segment, checked by the exact map). Braking from the last
+keep clear of every predicted disc, each taken at its largest on each step (or, on a
+piece, move strictly away from every centre the person may have, so the robot cannot move
+into them there), and of the static obstacles (one straight segment, checked by the exact map). Braking from the last
 move is always there as the fallback, as standing still is without a limit: it is the
 braking checked clear one step earlier, against the predictions of then.
 
@@ -60,11 +61,15 @@ def _braking_knots(here, velocities, max_accel: float, dt: float):
 
 
 def brake_clear(here, velocities, people: Predicted, now: float, dt: float,
-                robot_radius: float, max_accel: float, until: float | None = None) -> np.ndarray:
+                robot_radius: float, max_accel: float, until: float | None = None,
+                away: bool = False) -> np.ndarray:
     """For each velocity (M, 2) held for one step from `here` at `now`, then braked to a stop,
     the smallest predicted gap while the robot moves (inf for standing still, or without
     anyone near): each piece exact, the disc at its largest, the piece's end. With `until`,
-    the gap to that time, standing where it stopped counted too."""
+    the gap to that time, standing where it stopped counted too. With `away`, a piece on
+    which the robot moves strictly away from every centre a person may have (as
+    `gaps.step_allowed` asks of a step) counts as clear of them: the robot cannot move into
+    them there."""
     knots, moving = _braking_knots(here, velocities, max_accel, dt)
     times = now + dt * np.arange(knots.shape[1])
     if until is not None:
@@ -78,6 +83,12 @@ def brake_clear(here, velocities, people: Predicted, now: float, dt: float,
         return np.full(len(knots), np.inf)
     rel = knots[None] - people.centres(times[None])[:, None]  # (N, M, K + 1, 2)
     gaps = _piece_distances(rel) - robot_radius - people.radii(times[None, 1:])[:, None]
+    if away:  # the heading is fixed while braking; rel . unit - doubt is linear on a piece
+        v = np.asarray(velocities, float).reshape(-1, 2)
+        unit = v / np.maximum(np.linalg.norm(v, axis=1), 1e-300)[:, None]
+        doubt = np.maximum(times[None] - people.last_t[:, None], 0.0) * people.growth[:, None]
+        ahead = np.einsum("nmkd,md->nmk", rel, unit) > doubt[:, None, :]
+        gaps = np.where(ahead[..., :-1] & ahead[..., 1:], np.inf, gaps)
     return np.where(moving[None], gaps, np.inf).min(axis=(0, 2))
 
 
@@ -124,7 +135,8 @@ class AccelLimit:
         angles = np.arange(_EVASIONS) * 2 * math.pi / _EVASIONS
         options = [brake] + [_clip(v0 + dv * np.array([math.cos(t), math.sin(t)]),
                                    self.max_speed) for t in angles]
-        clear = brake_clear(here, options, people, now, self.dt, self.radius, self.max_accel)
+        clear = brake_clear(here, options, people, now, self.dt, self.radius, self.max_accel,
+                            away=True)
         lasting = brake_clear(here, options, people, now, self.dt, self.radius,
                               self.max_accel, until=now + self.horizon)
         for i in np.argsort(-np.where(clear >= 0, lasting, clear - 1e12), kind="stable"):
@@ -144,7 +156,8 @@ class AccelLimit:
         return np.asarray(path[1], float) if len(path) > 2 else None
 
     def _allowed(self, here, velocity, people, now) -> bool:
-        gap = brake_clear(here, [velocity], people, now, self.dt, self.radius, self.max_accel)
+        gap = brake_clear(here, [velocity], people, now, self.dt, self.radius, self.max_accel,
+                          away=True)
         return bool(gap[0] >= 0) and self._static_free(here, velocity)
 
     def _static_free(self, here, velocity) -> bool:

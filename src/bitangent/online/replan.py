@@ -4,9 +4,11 @@ At time t the robot knows each person's samples up to t (`sightings`), predicts 
 growing discs (`predict`), and picks the plan that arrives first among candidates that keep
 clear over the horizon of the discs capped at FAR_CAP seconds of growth (the robot replans
 every step, so the far future need not be certain), static obstacles always (the exact
-planner's paths): the remaining plan, if still clear (checked first, cheap); the exact
-shortest path from here; and detours through the tangent points of the disc that blocks it
-(the paper's tangent idea applied to predicted moving discs). Each candidate path is tried
+planner's paths): the remaining plan, if still clear, which a new plan replaces only when it
+arrives SWITCH seconds sooner (so a detour chosen once is left when the way clears, without
+dithering between near-equal plans); the exact shortest path from here; and detours through
+the tangent points of the disc that blocks it (the paper's tangent idea applied to predicted
+moving discs). Each candidate path is tried
 with every start delay up to the horizon (waiting where the robot stands), vectorised. The
 robot then moves one step of the chosen plan (standing still if it starts later) and repeats;
 that step must be allowed against the full discs (`gaps.step_allowed`: clear of every
@@ -37,11 +39,12 @@ from .trace import StepRecord
 __all__ = ["OnlineRun", "run_online", "HORIZON"]
 
 HORIZON = 3.0  # seconds of look-ahead
-FAR_CAP = 1.0  # seconds: plans keep clear of discs grown at most this far (see `capped`)
+FAR_CAP = 0.5  # seconds: plans keep clear of discs grown at most this far (see `capped`)
 EVADE = 1.5  # seconds of look-ahead of the one-step evasion
 EVADE_CAP = 0.5  # seconds: its discs grow this far at most
 _SIDESTEPS = 16  # directions of the one-step evasion
 _REMEMBERED = 64  # static paths kept between steps
+SWITCH = 0.5  # seconds: a new plan replaces a still clear one only when it arrives this sooner
 
 
 @dataclass
@@ -60,19 +63,23 @@ class OnlineRun:
 @dataclass
 class _Plan:
     path: np.ndarray  # from where the robot stood when it was made
-    leave: float  # seconds: when the robot leaves path[0] at full speed
+    leave: float  # seconds: when the robot leaves path[0] at `speed`
+    speed: float  # m/s
     to_goal: bool = True  # a sidestep ends short of the goal, and is never kept
 
-    def at(self, t: float, speed: float) -> np.ndarray:
+    def at(self, t: float) -> np.ndarray:
         cum = arc_lengths(self.path)
-        s = np.clip((t - self.leave) * speed, 0.0, cum[-1])
+        s = np.clip((t - self.leave) * self.speed, 0.0, cum[-1])
         return np.array([np.interp(s, cum, self.path[:, i]) for i in (0, 1)])
 
-    def rest(self, t: float, speed: float) -> np.ndarray:
+    def rest(self, t: float) -> np.ndarray:
         """The path still ahead at time t."""
         cum = arc_lengths(self.path)
-        s = max(0.0, (t - self.leave) * speed)
-        return np.vstack([self.at(t, speed), self.path[1:][cum[1:] > s]])
+        s = max(0.0, (t - self.leave) * self.speed)
+        return np.vstack([self.at(t), self.path[1:][cum[1:] > s]])
+
+    def arrival(self) -> float:
+        return self.leave + arc_lengths(self.path)[-1] / self.speed if self.to_goal else math.inf
 
 
 def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float = HORIZON,
@@ -93,21 +100,22 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
     max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
     sightings = sightings_of(scenario, max_time + dt)
     choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin)
-    plan, k = _Plan(np.asarray(first.path, float), 0.0), 0
+    plan, k = _Plan(np.asarray(first.path, float), 0.0, speed), 0
     limit = AccelLimit.of(robot, prepared, horizon)
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
         clock = time.process_time()  # CPU time: the machine may be shared
         plan, how = choose(sightings, now, here, plan)
         if limit is not None:  # the limit makes the move; off the plan, replan from there
-            wanted = plan.at(now + dt, speed) if plan else here
+            wanted = plan.at(now + dt) if plan else here
             xy, run.arrived, moved = limit.step(here, wanted, choose.people, now)
             plan = plan if np.hypot(*(xy - wanted)) <= 1e-9 * (1 + abs(xy).max()) else None
             how = f"{how}, {moved}"
         run.planning_ms.append((time.process_time() - clock) * 1e3)
         if run.trace is not None:  # references only: nothing the robot decides on changes
             run.trace.append(StepRecord(now, choose.people, how, plan.path if plan else None,
-                                        plan.leave if plan else math.nan, FAR_CAP))
+                                        plan.leave if plan else math.nan, FAR_CAP,
+                                        plan.speed if plan else math.nan))
         run.decisions[how] = run.decisions.get(how, 0) + 1
         if limit is not None:
             run.times.append(now + dt)
@@ -116,15 +124,14 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
                 return run
             k += 1
             continue
-        arrive = (plan.leave + arc_lengths(plan.path)[-1] / speed if plan and plan.to_goal
-                  else math.inf)
+        arrive = plan.arrival() if plan else math.inf
         if arrive <= now + dt:
             run.times.append(arrive)
             run.xy.append(goal.copy())
             run.arrived = True
             return run
         run.times.append(now + dt)
-        run.xy.append(plan.at(now + dt, speed) if plan else here)
+        run.xy.append(plan.at(now + dt) if plan else here)
         k += 1
     return run
 
@@ -141,35 +148,37 @@ class _Chooser:
         """(the plan to follow from now, or None to stand still; how it was chosen)."""
         people = self.people = predict_people(sightings, now, self.predictor, self.margin)
         far = people.capped(FAR_CAP)
-        if plan is not None and plan.to_goal:
-            path = plan.rest(now, self.speed)
-            wait = max(0, math.ceil((plan.leave - now) / self.dt - 1e-9))
-            kept = _Plan(path, now + wait * self.dt)
-            if self._gaps(path, far, now, np.array([wait]))[0] >= 0 and \
-                    self._step_ok(kept, people, now, here):
-                return kept, "kept"
         best, how = None, "stand"
+        if plan is not None and plan.to_goal:
+            path = plan.rest(now)
+            wait = max(0, math.ceil((plan.leave - now) / self.dt - 1e-9))
+            kept = _Plan(path, now + wait * self.dt, plan.speed)
+            if self._gaps(path, far, now, np.array([wait]), plan.speed)[0] >= 0 and \
+                    self._step_ok(kept, people, now, here):
+                # kept unless a new plan arrives SWITCH seconds sooner (no dithering)
+                best, how = (kept.arrival() - now - SWITCH, kept), "kept"
         for kind, path in self._candidates(people, now, here):
             drive = arc_lengths(path)[-1] / self.speed
             if best is not None and drive >= best[0]:
                 continue  # cannot beat the best even without waiting
-            gaps = self._gaps(path, far, now, self.delays)
+            gaps = self._gaps(path, far, now, self.delays, self.speed)
             safe = np.flatnonzero(gaps >= 0)
             if len(safe) and (best is None or safe[0] * self.dt + drive < best[0]):
-                best, how = (safe[0] * self.dt + drive, _Plan(path, now + safe[0] * self.dt)), kind
-        if best is not None and self._step_ok(best[1], people, now, here):
+                new = _Plan(path, now + safe[0] * self.dt, self.speed)
+                if self._step_ok(new, people, now, here):
+                    best, how = (safe[0] * self.dt + drive, new), kind
+        if best is not None:
             return best[1], how
         return self._evade(people, far, now, here)
 
     def _step_ok(self, plan, people, now, here) -> bool:
         """Whether the plan's next step keeps clear of the full predicted discs, or moves
         away (`step_allowed`): the one step the robot commits to."""
-        target = plan.at(now + self.dt, self.speed)
+        target = plan.at(now + self.dt)
         return bool(step_allowed(here, target[None], people, now, self.dt, self.radius)[0])
 
-    def _gaps(self, path, people, now, delays, stays: bool = False):
-        return delay_gaps(path, self.speed, self.radius, people, now, delays, self.dt,
-                          self.horizon, stays)
+    def _gaps(self, path, people, now, delays, speed):
+        return delay_gaps(path, speed, self.radius, people, now, delays, self.dt, self.horizon)
 
     def _static(self, a, b):
         """The exact shortest path from a to b among the static obstacles, or None; the last
@@ -226,7 +235,7 @@ class _Chooser:
                 break
             path = self._static(here, targets[i]) if allowed[i - 1] else None
             if path is not None and arc_lengths(path)[-1] <= step * 1.01:  # no wall in the way
-                return _Plan(path, now, to_goal=False), "sidestep"
+                return _Plan(path, now, self.speed, to_goal=False), "sidestep"
         return None, "stand"
 
     def _free(self, a, b) -> bool:

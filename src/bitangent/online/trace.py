@@ -29,13 +29,15 @@ class StepRecord:
     """One step of an online run: made at `now` (s), the people as predicted then (full
     discs), how the plan was chosen ("kept", "replanned", "detour", "sidestep", "stand"),
     the plan's path from where the robot stood and when it leaves path[0] (None and nan when
-    it stood), and `cap`, the seconds of growth its plans kept clear of."""
+    it stood), `cap`, the seconds of growth its plans kept clear of, and the plan's speed
+    (m/s; nan when it stood)."""
     now: float
     people: Predicted
     how: str
     path: np.ndarray | None = None
     leave: float = math.nan
     cap: float = math.inf
+    speed: float = math.nan
 
     def discs(self, look_aheads, capped: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """(centres (n, k, 2), radii (n, k)): each person's predicted disc `look_aheads`
