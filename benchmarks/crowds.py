@@ -209,8 +209,42 @@ def main(argv=None) -> int:
         print(f"\nmax_accel {'none (instant speed changes)' if accel is None else accel}"
               + ("" if accel is None else f"; not run: {', '.join(OFFLINE)} (refused: "
                                           f"its schedule changes speed at once)"))
-        print(table([r for r in rows if r["max_accel"] == ("" if accel is None else accel)]))
+        mine = [r for r in rows if r["max_accel"] == ("" if accel is None else accel)]
+        print(table(mine))
+        print(against_peers(mine))
     return 0
+
+
+def succeeded(r) -> bool:
+    return r["arrived"] and not r["caused_collisions"] and not r["suffered_collisions"]
+
+
+def against_peers(rows, ours: str = "online-smooth") -> str:
+    """Each method's success with its Wilson 95 % interval, and our median time to goal
+    against each other method's: over all arrived runs (the table's medians), and paired
+    over the runs both succeeded in (the same pairs, so a peer's fast collided runs do not
+    count)."""
+    from scipy.stats import binomtest
+    lines, by = [], {}
+    for r in rows:
+        by.setdefault((r["scene"], r["t0"]), {})[r["method"]] = r
+    for method in dict.fromkeys(r["method"] for r in rows):
+        mine = [r for r in rows if r["method"] == method]
+        k = sum(map(succeeded, mine))
+        ci = binomtest(k, len(mine)).proportion_ci(method="wilson")
+        line = (f"{method}: success {k}/{len(mine)} = {100 * k / len(mine):.1f} % "
+                f"[{100 * ci.low:.1f}, {100 * ci.high:.1f}]")
+        both = [(d[ours]["time_to_goal"], d[method]["time_to_goal"]) for d in by.values()
+                if ours in d and method in d and succeeded(d[ours]) and succeeded(d[method])]
+        arrived = [r["time_to_goal"] for r in mine if r["arrived"]]
+        own = [r["time_to_goal"] for r in rows if r["method"] == ours and r["arrived"]]
+        if method != ours and both and arrived and own:
+            a = np.array(both)
+            line += (f"; {ours} time to goal / its: medians {np.median(own) / np.median(arrived):.2f}"
+                     f", paired median {np.median(a[:, 0] / a[:, 1]):.2f} over the {len(a)} "
+                     f"pairs both succeeded in")
+        lines.append(line)
+    return "\n".join(lines)
 
 
 def acceleration(text: str):
