@@ -209,9 +209,13 @@ def excerpt_rows():
 
 
 def driven(rows, until=None):
-    """The knots (s, x, y) of the online run on the excerpt, up to `until` seconds."""
+    """The knots (s, x, y) of the online run on the excerpt, up to `until` seconds. The
+    workspace is the whole excerpt's (import-crowd draws it round every track): it is the
+    map the robot is given, not something it sees, so it stays when the recording changes."""
     doc = crowd_scenario_dict(type(read_recording(OBSMAT))(rows), (-6, 12), (0.5, 12), 1.0,
                               duration=10.0, walls=[])
+    doc["workspace"] = crowd_scenario_dict(read_recording(OBSMAT), (-6, 12), (0.5, 12), 1.0,
+                                           duration=10.0, walls=[])["workspace"]
     result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
     knots = np.array(result.rows())
     return knots if until is None else knots[knots[:, 0] <= until + 1e-9]

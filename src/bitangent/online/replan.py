@@ -35,6 +35,7 @@ from .gaps import delay_gaps, sidestep_gaps, step_allowed
 from .predict import PREDICTORS
 from .sightings import predict_people, sightings_of
 from .trace import StepRecord
+from .wavefront import static_test, wavefront
 
 __all__ = ["OnlineRun", "run_online", "HORIZON"]
 
@@ -44,6 +45,9 @@ EVADE = 1.5  # seconds of look-ahead of the one-step evasion
 EVADE_CAP = 0.5  # seconds: its discs grow this far at most
 _SIDESTEPS = 16  # directions of the one-step evasion
 _REMEMBERED = 64  # static paths kept between steps
+WAVE = 2.0  # seconds of look-ahead of the space-time grid search (`wavefront`)
+WAVE_BUFFER = 0.6  # metres kept from its discs beyond touching
+WAVE_CAP = 0.5  # seconds: its discs grow this far at most (it goes near people: kept wider)
 SWITCH = 0.5  # seconds: a new plan replaces a still clear one only when it arrives this sooner
 
 
@@ -99,9 +103,10 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
         return run
     max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
     sightings = sightings_of(scenario, max_time + dt)
-    choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin)
-    plan, k = _Plan(np.asarray(first.path, float), 0.0, speed), 0
     limit = AccelLimit.of(robot, prepared, horizon)
+    choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin,
+                      wavefront=limit is None)
+    plan, k = _Plan(np.asarray(first.path, float), 0.0, speed), 0
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
         clock = time.process_time()  # CPU time: the machine may be shared
@@ -137,12 +142,14 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
 
 
 class _Chooser:
-    def __init__(self, prepared, goal, speed, radius, dt, horizon, predictor, margin):
+    def __init__(self, prepared, goal, speed, radius, dt, horizon, predictor, margin,
+                 wavefront: bool = True):
         self.prepared, self.goal, self.speed, self.radius = prepared, goal, speed, radius
         self.dt, self.horizon, self.predictor, self.margin = dt, horizon, predictor, margin
         self.delays = np.arange(0, int(round(horizon / dt)) + 1)
         self.people = None  # the last call's predictions
         self._paths = {}
+        self._open = static_test(prepared.space) if wavefront else None
 
     def __call__(self, sightings, now, here, plan):
         """(the plan to follow from now, or None to stand still; how it was chosen)."""
@@ -167,9 +174,39 @@ class _Chooser:
                 new = _Plan(path, now + safe[0] * self.dt, self.speed)
                 if self._step_ok(new, people, now, here):
                     best, how = (safe[0] * self.dt + drive, new), kind
+        if self._open and (best is None or best[1].leave > now + 1e-9):  # a way on?
+            way = self._way(far, people, now, here, best[0] if best else math.inf)
+            if way is not None:
+                return way, "wavefront"
         if best is not None:
             return best[1], how
         return self._evade(people, far, now, here)
+
+    def _way(self, far, people, now, here, to_beat: float):
+        """The first move of the wavefront's way on (`wavefront`) when it arrives SWITCH
+        seconds sooner than `to_beat` (seconds from now), by the exact static distance from
+        where it ends, and its first step is allowed; else None."""
+        direct = self._static(here, self.goal)
+        if direct is None:
+            return None
+        corners = direct[1:]
+        rest = arc_lengths(direct)[-1] - arc_lengths(direct)[1:]
+
+        def cost_to_go(points):
+            return (np.linalg.norm(points[:, None] - corners[None], axis=-1) + rest).min(axis=1)
+        way = wavefront(here, people.capped(WAVE_CAP), now, self.dt, self.speed, self.radius,
+                        WAVE, self._open, cost_to_go, WAVE_BUFFER)
+        if way is None or np.allclose(way.cells[1], here, atol=1e-12, rtol=0):
+            return None
+        end = self._static(way.cells[-1], self.goal)
+        if end is None or WAVE + arc_lengths(end)[-1] / self.speed >= to_beat - SWITCH:
+            return None
+        path = self._static(here, way.cells[1])
+        step = float(np.hypot(*(way.cells[1] - here)))
+        if path is None or arc_lengths(path)[-1] > self.speed * self.dt * 1.0001:
+            return None  # a corner in the way
+        plan = _Plan(path, now, arc_lengths(path)[-1] / self.dt, to_goal=False)
+        return plan if step > 0 and self._step_ok(plan, people, now, here) else None
 
     def _step_ok(self, plan, people, now, here) -> bool:
         """Whether the plan's next step keeps clear of the full predicted discs, or moves
