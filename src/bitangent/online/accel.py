@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from .gaps import _piece_distances
+from .gaps import piece_gaps
 from .sightings import Predicted
 
 __all__ = ["AccelLimit", "braking_distance", "stopping_speed", "brake_clear"]
@@ -81,12 +81,12 @@ def brake_clear(here, velocities, people: Predicted, now: float, dt: float,
     people = people.near(lo - robot_radius, hi + robot_radius, now, times[-1])
     if not len(people):
         return np.full(len(knots), np.inf)
-    rel = knots[None] - people.centres(times[None])[:, None]  # (N, M, K + 1, 2)
-    gaps = _piece_distances(rel) - robot_radius - people.radii(times[None, 1:])[:, None]
+    gaps = piece_gaps(knots, times, people, robot_radius)  # (N, M, K)
     if away:  # the heading is fixed while braking; rel . unit - doubt is linear on a piece
         v = np.asarray(velocities, float).reshape(-1, 2)
         unit = v / np.maximum(np.linalg.norm(v, axis=1), 1e-300)[:, None]
         doubt = np.maximum(times[None] - people.last_t[:, None], 0.0) * people.growth[:, None]
+        rel = knots[None] - people.centres(times[None])[:, None]  # (N, M, K + 1, 2)
         ahead = np.einsum("nmkd,md->nmk", rel, unit) > doubt[:, None, :]
         gaps = np.where(ahead[..., :-1] & ahead[..., 1:], np.inf, gaps)
     return np.where(moving[None], gaps, np.inf).min(axis=(0, 2))

@@ -24,7 +24,7 @@ from ..motion.clearance import closest_on_pieces
 from ..motion.movers import arc_lengths
 from .sightings import Predicted
 
-__all__ = ["delay_gaps", "sidestep_gaps", "step_allowed", "PIECE"]
+__all__ = ["delay_gaps", "sidestep_gaps", "step_allowed", "piece_gaps", "PIECE"]
 
 PIECE = 0.25  # seconds: the longest piece on which a disc is taken at its largest
 
@@ -51,9 +51,23 @@ def delay_gaps(path, speed: float, robot_radius: float, people: Predicted, now: 
         return np.full(len(start), np.inf)
     arc = np.clip((grid - start) * speed, 0.0, cum[-1])
     robot = np.stack([np.interp(arc, cum, pts[:, i] - pts[0, i]) for i in (0, 1)], axis=-1)
-    rel = robot[None] - (people.centres(grid[None]) - pts[0])  # (N, D, G, 2)
-    gaps = _piece_distances(rel) - robot_radius - people.radii(grid[None, :, 1:])
-    return gaps.min(axis=(0, 2))
+    return piece_gaps(robot, grid, people, robot_radius, pts[0]).min(axis=(0, 2))
+
+
+def piece_gaps(robot: np.ndarray, times: np.ndarray, people: Predicted,
+               robot_radius: float, origin=(0.0, 0.0)) -> np.ndarray:
+    """The least gap on each piece between the robot's knots (..., G, 2), linear between
+    them, at `times` ((G,) or the knots' own shape (..., G)), and each predicted person, the
+    disc taken at its largest (the piece's end): shape (N, ..., G - 1). The knots may be
+    given relative to `origin` (far from 0, differences keep their digits)."""
+    times = np.asarray(times, float)
+    lead = (1,) * (robot.ndim - 1 - times.ndim)  # the robot's axes the times do not have
+    centres = people.centres(times[None])
+    radii = people.radii(times[None])[..., 1:]
+    rel = robot[None] - (centres - np.asarray(origin, float)).reshape(
+        len(people), *lead, *centres.shape[1:])
+    return _piece_distances(rel) - robot_radius - radii.reshape(len(people), *lead,
+                                                                 *radii.shape[1:])
 
 
 def _piece_distances(rel: np.ndarray) -> np.ndarray:
@@ -92,10 +106,8 @@ def sidestep_gaps(here, targets, people: Predicted, now: float, dt: float,
     else:
         robot = np.broadcast_to(targets[:, None], (len(targets), len(grid), 2)).copy()
         robot[:, 0] = here
-    rel = robot[None] - people.centres(grid[None])[:, None]  # (N, M, G, 2)
-    after = rel[:, :, 1:]  # from now + dt on
-    gaps = _piece_distances(after) - robot_radius - people.radii(grid[None, 2:])[:, None]
-    return gaps.min(axis=(0, 2))
+    after = piece_gaps(robot[:, 1:], grid[1:], people, robot_radius)  # from now + dt on
+    return after.min(axis=(0, 2))
 
 
 def step_allowed(here, targets, people: Predicted, now: float, dt: float,
