@@ -2,10 +2,10 @@
 
     python benchmarks/crowd_animation.py --out docs/crowds_online.gif [--stills DIR]
 
-The run is the benchmark's students03 pair at t0 87.475 s (benchmarks/crowds.py, seed
-20240011; docs/crowds.csv): 118 people in the recording, about 50 predicted at a step,
-predictor `smooth`; it arrives after 24.3 s and suffers one overlap (ped-377 walks into it). The same
-with the command line:
+The run is a students03 pair at t0 87.475 s (drawn by benchmarks/crowds.py's generator for
+an earlier run): 118 people in the recording, about 50 predicted at a step, predictor
+`smooth`; on 2026-12-19 it arrives after 32.3 s with no collision (its closest gap 0.22 m,
+ped-121 at 4.66 s). The same with the command line:
 
     bitangent import-crowd /work/shared/data/ucy/students03.obsmat.txt --t0 87.475 \\
         --duration 40 --start 2.995 2.368 --goal -1.593 6.598 --out s.json
@@ -44,6 +44,7 @@ def main() -> None:
     print(animate(result, args.out, fps=FPS, max_frames=FRAMES, width=WIDTH, dpi=DPI,
                   labels=False, around=AROUND))
     if args.stills:
+        Path(args.stills).mkdir(parents=True, exist_ok=True)
         for t in (2.0, 6.6, 8.0, 14.0, 20.0):
             ax = draw_run(result, t, labels=False, around=AROUND)
             ax.figure.savefig(Path(args.stills) / f"t{t:04.1f}.png", dpi=100)

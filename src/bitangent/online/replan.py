@@ -8,17 +8,22 @@ planner's paths): the remaining plan, if still clear, which a new plan replaces 
 arrives SWITCH seconds sooner (so a detour chosen once is left when the way clears, without
 dithering between near-equal plans); the exact shortest path from here; and detours through
 the tangent points of the disc that blocks it (the paper's tangent idea applied to predicted
-moving discs). Each candidate path is tried
-with every start delay up to the horizon (waiting where the robot stands), vectorised. The
-robot then moves one step of the chosen plan (standing still if it starts later) and repeats;
-that step must be allowed against the full discs (`gaps.step_allowed`: clear of every
-predicted disc over the step, or moving away from that person).
+moving discs). Each candidate path is tried with every start delay up to the horizon
+(waiting where the robot stands), vectorised. The robot then moves one step of the chosen
+plan (standing still if it starts later) and repeats; that step must be allowed against the
+full discs (`gaps.step_allowed`: clear of every predicted disc over the step, or moving away
+from that person).
 
-When no candidate passes, the evasion scores standing and one-step moves over the next EVADE
-seconds and takes the best allowed one (`_Chooser._evade`): a robot about to be walked into
-steps aside. So the robot never moves into a full predicted disc. Limits, stated: safety is as
-good as the predicted discs (95 % coverage each, fitted on UCY), people beyond the horizon are
-ignored, and with instant stops the robot commits to one step at a time only.
+When the best candidate has to wait, or none passes, the wavefront (`wavefront`, a search
+over space and time on a grid around the robot, its discs kept WAVE_BUFFER wider) looks for
+a way on that arrives SWITCH seconds sooner: walking up to a crossing stream, following
+behind. It is off under an acceleration limit (its moves change velocity at once). When no
+candidate passes and the wavefront finds nothing, the evasion scores standing and one-step
+moves over the next EVADE seconds and takes the best allowed one (`_Chooser._evade`): a
+robot about to be walked into steps aside. So the robot never moves into a full predicted
+disc. Limits, stated: safety is as good as the predicted discs (95 % coverage each, fitted
+on UCY), people beyond the horizon are ignored, and with instant stops the robot commits to
+one step at a time only.
 """
 
 from __future__ import annotations
