@@ -106,3 +106,18 @@ def test_before_a_stream_of_people_crossing_its_way_the_robot_waits_near_it_not_
     rows = np.array(result.rows())
     waiting = rows[(rows[:, 0] >= 3.0) & (rows[:, 0] <= 10.0)]
     assert (waiting[:, 1] >= 1.2).all() and (waiting[:, 1] <= 3.0 - 0.55).all()
+
+
+def test_under_an_acceleration_limit_the_wavefront_is_off():
+    # its king's moves change velocity at once; with a limit the robot follows the candidate
+    # plans only (the same stream as above)
+    rows = sum((walker(i, 0, 30, (3.0, -2.0 - 0.8 * i), (0.0, 1.0)) for i in range(15)), [])
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(rows + walker(99, 0, 30, (-3, 5), (0, 0))),
+                       start=(0.0, 0.0), goal=(6.0, 0.0))
+    doc["workspace"] = {"min": [-4.0, -3.0], "max": [8.0, 3.0]}
+    doc["robot"]["max_accel"] = 1.0
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    assert result.status == "arrived"
+    assert not any(k.startswith("wavefront") for k in result.plan.info["decisions"])
+    gap, wall_gap = judge_online(result, doc)
+    assert gap >= 0 and wall_gap >= -1e-9
