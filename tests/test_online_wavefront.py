@@ -90,14 +90,22 @@ def test_no_way_when_the_robot_cannot_stay_clear():
                      lambda p: np.hypot(*p.T)) is None
 
 
+def stream_doc(dx: float = 0.0, dy: float = 0.0):
+    """Fifteen people in single file crossing the robot's line 3 m ahead for about 12 s,
+    the whole scene moved by (dx, dy)."""
+    rows = sum((walker(i, 0, 30, (3.0 + dx, -2.0 - 0.8 * i + dy), (0.0, 1.0))
+                for i in range(15)), [])
+    rows += walker(99, 0, 30, (-3 + dx, 5 + dy), (0, 0))
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(rows), start=(dx, dy), goal=(6.0 + dx, dy))
+    doc["workspace"] = {"min": [-4.0 + dx, -3.0 + dy], "max": [8.0 + dx, 3.0 + dy]}
+    return doc
+
+
 def test_before_a_stream_of_people_crossing_its_way_the_robot_waits_near_it_not_far_back():
     # fifteen people in single file crossing the robot's line 3 m ahead for about 12 s: every
     # candidate path waits; the wavefront walks up to the stream and waits there (without
     # it the robot stood 0.5 m from its start), judged clear by the tests' own exact gap
-    rows = sum((walker(i, 0, 30, (3.0, -2.0 - 0.8 * i), (0.0, 1.0)) for i in range(15)), [])
-    doc = crossing_doc("t,id,x,y\n" + "\n".join(rows + walker(99, 0, 30, (-3, 5), (0, 0))),
-                       start=(0.0, 0.0), goal=(6.0, 0.0))
-    doc["workspace"] = {"min": [-4.0, -3.0], "max": [8.0, 3.0]}
+    doc = stream_doc()
     result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
     assert result.status == "arrived"
     gap, wall_gap = judge_online(result, doc)
@@ -111,13 +119,24 @@ def test_before_a_stream_of_people_crossing_its_way_the_robot_waits_near_it_not_
 def test_under_an_acceleration_limit_the_wavefront_is_off():
     # its king's moves change velocity at once; with a limit the robot follows the candidate
     # plans only (the same stream as above)
-    rows = sum((walker(i, 0, 30, (3.0, -2.0 - 0.8 * i), (0.0, 1.0)) for i in range(15)), [])
-    doc = crossing_doc("t,id,x,y\n" + "\n".join(rows + walker(99, 0, 30, (-3, 5), (0, 0))),
-                       start=(0.0, 0.0), goal=(6.0, 0.0))
-    doc["workspace"] = {"min": [-4.0, -3.0], "max": [8.0, 3.0]}
+    doc = stream_doc()
     doc["robot"]["max_accel"] = 1.0
     result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
     assert result.status == "arrived"
     assert not any(k.startswith("wavefront") for k in result.plan.info["decisions"])
     gap, wall_gap = judge_online(result, doc)
     assert gap >= 0 and wall_gap >= -1e-9
+
+
+def test_far_from_the_origin_the_stream_is_driven_as_at_it():
+    # the exact planner keeps a far map in a local frame; the wavefront's free-space test must
+    # take the cells there too (at first it tested survey coordinates against the local
+    # shapes, found no free cell, and the wavefront never ran)
+    runs = []
+    for dx, dy in ((0.0, 0.0), (5e5, 4.2e6)):
+        result = bitangent.simulate(bitangent.Scenario.from_dict(stream_doc(dx, dy)),
+                                    policy="replan")
+        runs.append((np.array(result.rows()) - [0.0, dx, dy], result.plan.info["decisions"]))
+    (near, near_how), (far, far_how) = runs
+    assert far_how == near_how and near_how.get("wavefront", 0) > 10
+    assert far.shape == near.shape and np.abs(far - near).max() <= 1e-6

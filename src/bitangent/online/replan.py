@@ -154,7 +154,7 @@ class _Chooser:
         self.delays = np.arange(0, int(round(horizon / dt)) + 1)
         self.people = None  # the last call's predictions
         self._paths = {}
-        self._open = static_test(prepared.space) if wavefront else None
+        self._open = static_test(prepared) if wavefront else None
 
     def __call__(self, sightings, now, here, plan):
         """(the plan to follow from now, or None to stand still; how it was chosen)."""

@@ -108,9 +108,12 @@ def _backwards(reached, grid, end: int) -> np.ndarray:
     return np.array([grid[a, b] for a, b in path[::-1]])
 
 
-def static_test(space):
-    """`free(points)` for a prepared map's free space: inside its box and outside every
-    inflated obstacle (a point on an obstacle's boundary counts as free, as in the map)."""
+def static_test(prepared):
+    """`free(points)` for the exact planner's prepared map: inside its free space's box and
+    outside every inflated obstacle (a point on an obstacle's boundary counts as free, as in
+    the map). The map is kept in its local frame (`prepared.origin`, far from 0), so the
+    points are taken there first."""
+    space, origin = prepared.space, np.asarray(prepared.origin, float)
     shapes = list(space.shapes)
     union = shapely.union_all(shapes) if shapes else None
     if union is not None:
@@ -118,7 +121,8 @@ def static_test(space):
     x0, y0, x1, y1 = space.box
 
     def free(points: np.ndarray) -> np.ndarray:
-        x, y = points[:, 0], points[:, 1]
+        local = np.asarray(points, float) - origin
+        x, y = local[:, 0], local[:, 1]
         ok = (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
         if union is not None and ok.any():
             ok[ok] = ~shapely.contains_xy(union, x[ok], y[ok])
