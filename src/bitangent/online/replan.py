@@ -110,7 +110,7 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
     sightings = sightings_of(scenario, max_time + dt)
     limit = AccelLimit.of(robot, prepared, horizon)
     choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin,
-                      wavefront=limit is None)
+                      use_wavefront=limit is None)
     plan, k = _Plan(np.asarray(first.path, float), 0.0, speed), 0
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
@@ -148,13 +148,13 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
 
 class _Chooser:
     def __init__(self, prepared, goal, speed, radius, dt, horizon, predictor, margin,
-                 wavefront: bool = True):
+                 use_wavefront: bool = True):
         self.prepared, self.goal, self.speed, self.radius = prepared, goal, speed, radius
         self.dt, self.horizon, self.predictor, self.margin = dt, horizon, predictor, margin
         self.delays = np.arange(0, int(round(horizon / dt)) + 1)
         self.people = None  # the last call's predictions
         self._paths = {}
-        self._open = static_test(prepared) if wavefront else None
+        self._open = static_test(prepared) if use_wavefront else None
 
     def __call__(self, sightings, now, here, plan):
         """(the plan to follow from now, or None to stand still; how it was chosen)."""
@@ -194,8 +194,8 @@ class _Chooser:
         direct = self._static(here, self.goal)
         if direct is None:
             return None
-        corners = direct[1:]
-        rest = arc_lengths(direct)[-1] - arc_lengths(direct)[1:]
+        corners, cum = direct[1:], arc_lengths(direct)
+        rest = cum[-1] - cum[1:]
 
         def cost_to_go(points):
             return (np.linalg.norm(points[:, None] - corners[None], axis=-1) + rest).min(axis=1)
@@ -207,11 +207,11 @@ class _Chooser:
         if end is None or WAVE + arc_lengths(end)[-1] / self.speed >= to_beat - SWITCH:
             return None
         path = self._static(here, way.cells[1])
-        step = float(np.hypot(*(way.cells[1] - here)))
-        if path is None or arc_lengths(path)[-1] > self.speed * self.dt * 1.0001:
+        length = arc_lengths(path)[-1] if path is not None else math.inf
+        if length > self.speed * self.dt * 1.0001:
             return None  # a corner in the way
-        plan = _Plan(path, now, arc_lengths(path)[-1] / self.dt, to_goal=False)
-        return plan if step > 0 and self._step_ok(plan, people, now, here) else None
+        plan = _Plan(path, now, length / self.dt, to_goal=False)
+        return plan if self._step_ok(plan, people, now, here) else None
 
     def _step_ok(self, plan, people, now, here) -> bool:
         """Whether the plan's next step keeps clear of the full predicted discs, or moves
