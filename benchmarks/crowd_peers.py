@@ -154,11 +154,28 @@ def social_force(scenario):
     return _drive(scenario, step)
 
 
+def _import_quietly(name: str):
+    """Import a peer's package. pysocialforce, on import, turns the root logger to DEBUG,
+    adds a console handler and opens `file.log` in the working directory; here it does none
+    of that (the user's folder and console stay clean)."""
+    root, file_handler = logging.getLogger(), logging.FileHandler
+    level, handlers = root.level, list(root.handlers)
+    logging.FileHandler = lambda *args, **kwargs: logging.NullHandler()
+    logging.disable(logging.CRITICAL)
+    try:
+        return importlib.import_module(name)
+    finally:
+        logging.disable(logging.NOTSET)
+        logging.FileHandler = file_handler
+        root.setLevel(level)
+        for handler in [h for h in root.handlers if h not in handlers]:
+            root.removeHandler(handler)
+
+
 for _module, _name, _run in (("pyrvo", "orca (pyrvo)", orca),
                              ("pysocialforce", "social force (pysocialforce)", social_force)):
     try:
-        importlib.import_module(_module)
-        logging.getLogger().setLevel(logging.WARNING)  # pysocialforce turns on DEBUG
+        _import_quietly(_module)
         PEERS[_name] = _run
     except Exception as e:  # noqa: BLE001 - any failure to import is a reason to report
         UNAVAILABLE[_module] = f"cannot import: {type(e).__name__}: {e}"
