@@ -78,7 +78,7 @@ def test_a_slow_scene_returns_budget_exhausted_with_the_reason(server):
 
 def test_a_request_past_the_servers_limit_is_stopped_and_the_server_serves_on(server,
                                                                            crate_doc):
-    doc = slow_scene(60)  # the exact planner: about 0.4 s unloaded, and no budget of its own
+    doc = slow_scene(800)  # the exact planner: about 0.5 s (2026 machine), no budget of its own
     before = server.worker.pid
     with time_limit(server, 0.05):
         clock = time.perf_counter()
