@@ -179,6 +179,20 @@ def test_online_causes_no_collision_when_truth_departs_from_prediction(case, pre
     assert result.crowd["min_people_clearance"] == pytest.approx(gap, abs=1e-6)
 
 
+def test_online_follows_its_plan_round_a_wall_end_and_does_not_cut_into_it():
+    # the shortest way bends round the wall's end through the corners of its grown outline,
+    # which fall between the robot's steps; the first version drove the chord of each step
+    # and cut 1.2 mm into the wall (the benchmark's runs, 0.1 mm); it now passes each
+    # corner at its own time, touching the grown outline and no more
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(walker(9, 0, 30, (9, 9), (0, 0))) + "\n",
+                       walls=[(0.0, -3.0, 0.0, 0.5)])
+    result, _, wall_gap = run_and_judge(doc)
+    rows = np.array(result.rows())
+    between = ~np.isclose(rows[:, 0] / 0.1, np.round(rows[:, 0] / 0.1), rtol=0, atol=1e-6)
+    assert result.status == "arrived" and wall_gap >= -1e-9  # the tests' judge, raw wall
+    assert between[:-1].sum() >= 3  # knots at corners, within steps
+
+
 def test_online_on_the_zara01_excerpt_arrives_clear_of_people_and_walls(tmp_path, capsys):
     out = tmp_path / "s.json"
     cli("import-crowd", OBSMAT, "--map", WALLS, "--start", -6, 12, "--goal", 0.5, 12,

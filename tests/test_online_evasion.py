@@ -55,7 +55,8 @@ def test_every_step_of_a_run_keeps_clear_of_the_full_predicted_discs():
     scenario = bitangent.Scenario.from_dict(doc)
     result = execute_online(scenario, record_predictions=True)
     rows = np.array(result.rows())
-    knots = {round(t / scenario.robot.dt): xy for t, *xy in rows}
+    on_step = np.isclose(rows[:, 0] / 0.1, np.round(rows[:, 0] / 0.1), rtol=0, atol=1e-6)
+    knots = {round(t / scenario.robot.dt): xy for t, *xy in rows[on_step]}  # not corners
     steps = 0
     for k, people in enumerate(result.predictions):
         if k + 1 in knots and len(people):

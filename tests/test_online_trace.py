@@ -59,20 +59,25 @@ def test_each_step_predicts_from_the_last_sample_seen_extrapolated(predictor):
 
 def test_the_recorded_plan_is_the_one_driven(recorded):
     scenario, result = recorded
-    rows, dt, speed = np.array(result.rows()), scenario.robot.dt, scenario.robot.max_speed
+    rows, dt = np.array(result.rows()), scenario.robot.dt
     assert result.status == "arrived"
-    knots = {round(t / dt): xy for t, *xy in rows[:-1]}  # the last row: arriving, off-step
-    moved = 0
+    on_step = np.isclose(rows[:, 0] / dt, np.round(rows[:, 0] / dt), rtol=0, atol=1e-6)
+    knots = {round(t / dt): xy for t, *xy in rows[:-1][on_step[:-1]]}  # the last: arriving
+    moved = corners = 0
     for k, step in enumerate(result.trace[:-1]):  # the last step may end at the goal
+        within = rows[(rows[:, 0] > (k + 1e-6) * dt) & (rows[:, 0] < (k + 1 - 1e-6) * dt), 1:]
         if step.path is None:
-            assert np.allclose(knots[k + 1], knots[k])
+            assert np.allclose(knots[k + 1], knots[k]) and not len(within)
             continue
+        for corner in within:  # between steps, only the plan's corners, in its order
+            assert np.isclose(np.linalg.norm(step.path - corner, axis=1), 0, atol=1e-9).any()
+            corners += 1
         cum = np.append(0.0, np.cumsum(np.linalg.norm(np.diff(step.path, axis=0), axis=1)))
         s = np.clip((step.now + dt - step.leave) * step.speed, 0.0, cum[-1])
         target = [np.interp(s, cum, step.path[:, i]) for i in (0, 1)]
         assert np.allclose(step.path[0], knots[k]) and np.allclose(knots[k + 1], target)
         moved += not np.allclose(knots[k + 1], knots[k])
-    assert moved > 10
+    assert moved > 10 and corners > 0  # it turned corners within steps, and followed them
 
 
 def test_no_step_of_the_trace_uses_the_recording_after_it(recorded):

@@ -10,7 +10,8 @@ dithering between near-equal plans); the exact shortest path from here; and deto
 the tangent points of the disc that blocks it (the paper's tangent idea applied to predicted
 moving discs). Each candidate path is tried with every start delay up to the horizon
 (waiting where the robot stands), vectorised. The robot then moves one step of the chosen
-plan (standing still if it starts later) and repeats; that step must be allowed against the
+plan (standing still if it starts later; through the plan's corners within the step, each a
+knot at its own time, so it never cuts a corner of a wall's grown outline) and repeats; that step must be allowed against the
 full discs (`gaps.step_allowed`: clear of every predicted disc over the step, or moving away
 from that person).
 
@@ -87,6 +88,14 @@ class _Plan:
         s = max(0.0, (t - self.leave) * self.speed)
         return np.vstack([self.at(t), self.path[1:][cum[1:] > s]])
 
+    def corners(self, t0: float, t1: float):
+        """(time, vertex) of each corner of the path passed strictly between t0 and t1."""
+        cum = arc_lengths(self.path)
+        s0, s1 = (t0 - self.leave) * self.speed, (t1 - self.leave) * self.speed
+        tiny = 1e-9 * (1 + cum[-1])
+        inner = np.flatnonzero((cum[1:-1] > s0 + tiny) & (cum[1:-1] < s1 - tiny)) + 1
+        return [(self.leave + cum[i] / self.speed, self.path[i].copy()) for i in inner]
+
     def arrival(self) -> float:
         return self.leave + arc_lengths(self.path)[-1] / self.speed if self.to_goal else math.inf
 
@@ -135,6 +144,9 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
             k += 1
             continue
         arrive = plan.arrival() if plan else math.inf
+        for t, corner in plan.corners(now, min(now + dt, arrive)) if plan else ():
+            run.times.append(t)  # the robot follows the plan round its corners, not the chord
+            run.xy.append(corner)
         if arrive <= now + dt:
             run.times.append(arrive)
             run.xy.append(goal.copy())
