@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import importlib
 import logging
+import math
 import time
 import warnings
 
@@ -47,13 +48,25 @@ def _people_at(movers, k: int, dt: float):
     return np.where(present[:, None], xy, far), np.where(present[:, None], v, 0.0)
 
 
-def _toward(prepared, here, goal, speed):
-    """The preferred velocity: full speed to the next corner of the exact static path."""
-    path = prepared.query(tuple(here), tuple(goal)).path
+def _toward(prepared, here, goal, speed, accel=None, dt: float = 0.1):
+    """The preferred velocity: full speed to the next corner of the exact static path; with
+    an acceleration limit, no faster than lets the robot stop at the goal braking at it
+    (else it overshoots the goal and circles it, never allowed to stop there)."""
+    result = prepared.query(tuple(here), tuple(goal))
+    path = result.path
     target = np.asarray(path[1] if len(path) > 1 else goal, float)
     d = target - here
     n = float(np.hypot(*d))
+    if accel is not None and result.length < math.inf:
+        speed = min(speed, stopping_speed(result.length, accel, dt))
     return d * (speed / n) if n > 1e-9 else np.zeros(2)
+
+
+def stopping_speed(distance: float, accel: float, dt: float) -> float:
+    """The fastest speed (m/s) from which slowing by accel * dt a step (each step moving at
+    its new speed) stops within `distance` metres: a dt (n + 1) n / 2 * dt = distance."""
+    step = accel * dt
+    return math.sqrt(step * step / 4 + 2 * accel * distance) - step / 2
 
 
 def _drive(scenario, step):
@@ -71,7 +84,7 @@ def _drive(scenario, step):
                                               or np.hypot(*(last / dt - velocity)) <= accel * dt):
             xy.append(goal)
             return Trajectory(np.arange(len(xy), dtype=float), np.array(xy)), True, ms
-        nxt = np.asarray(step(k, here, _toward(prepared, here, goal, speed)), float)
+        nxt = np.asarray(step(k, here, _toward(prepared, here, goal, speed, accel, dt)), float)
         if accel is not None:
             velocity = velocity + _clip((nxt - here) / dt - velocity, accel * dt)
             nxt = here + velocity * dt
@@ -136,16 +149,20 @@ def social_force(scenario):
     sim = psf.Simulator(state, obstacles=walls or None)
     # 1.1.2 hands its agents the whole config, not its [scene] part, so they fall back to
     # step 0.4 s and radius 0.35 m whatever a config file says: set them here. Its speed cap
-    # is 1.3 x each agent's initial speed, read once: pin the robot's to its top speed.
+    # (and an agent's desired speed) is 1.3 x the agent's initial speed, applied whenever
+    # the state is set: the people's pinned to the robot's top speed (they are replayed),
+    # the robot's set each step from its preferred velocity.
     sim.peds.step_width, sim.peds.agent_radius = dt, radius
-    sim.peds.initial_speeds = np.full(len(state), speed / 1.3)
+    sim.peds.initial_speeds = np.full(len(state), speed / sim.peds.max_speed_multiplier)
 
     def step(k, here, pref):
         xy, v = _people_at(movers, k, dt)
         s = sim.peds.state.copy()
         s[0, 0:2], s[0, 4:6] = here, here + 10 * pref / max(speed, 1e-9)
         s[1:, 0:2], s[1:, 2:4], s[1:, 4:6] = xy, v, xy + 10 * v
-        sim.peds.state = s
+        # its desired speed is its cap: the preferred speed (lower when braking to the goal)
+        sim.peds.initial_speeds[0] = float(np.hypot(*pref)) / sim.peds.max_speed_multiplier
+        sim.peds.state = s  # (which sets the caps from the initial speeds)
         with warnings.catch_warnings():  # its speed cap divides by a standing person's 0
             warnings.simplefilter("ignore", RuntimeWarning)
             sim.step_once()

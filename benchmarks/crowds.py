@@ -9,7 +9,8 @@ would come within 0.5 m of at least two people. Robot radius 0.3 m, top speed 1.
 radius 0.25 m, dt 0.1 s, 40 s of recording. ORCA (`pyrvo`) and social forces
 (`pysocialforce`) run when installed (`pip install -e '.[crowds]'`, adapters in
 crowd_peers.py); the recorded people are replayed, and do not react to the robot. Planning
-milliseconds are CPU time per step (the machine may be shared).
+milliseconds are CPU time per step (the machine may be shared). A run succeeds when it
+arrives touching no person and no wall (its disc overlapping one by more than WALL_TOL).
 
 `--max-accel none 1.0` runs every pair without and with a limit of 1.0 m/s² (one CSV, a
 `max_accel` column, one table each): the online modes honour it (`online/accel.py`), the
@@ -45,6 +46,8 @@ DATA = Path("/work/shared/data/ucy")
 SCENES = {"zara01": "zara01.map.xml", "zara02": "zara02.map.xml", "students03": None}
 DURATION, MIN_APART, NEAR = 40.0, 6.0, 0.5
 APPEAR = 0.2  # seconds: a collision this soon after a person's first sample is unforeseeable
+WALL_TOL = 1e-6  # metres: a run whose disc overlaps a wall by more has hit it (the exact
+#                  planner's paths touch its grown outline to about 1e-11 m)
 OFFLINE = ("plan-once delay",)  # refuses an acceleration limit (run.simulation)
 
 
@@ -146,12 +149,12 @@ def appeared_into(traj, movers, radius: float, dt: float) -> list[str]:
 
 def table(rows) -> str:
     head = ("| method | runs | success | collided (runs) | caused (runs) | suffered (runs) | "
-            "time to goal median / p90 s | path m | personal space s | planning ms median / p95 |")
-    lines = [head, "|" + "---|" * 10]
+            "walls hit (runs) | time to goal median / p90 s | path m | personal space s | "
+            "planning ms median / p95 |")
+    lines = [head, "|" + "---|" * 11]
     for method in dict.fromkeys(r["method"] for r in rows):
         mine = [r for r in rows if r["method"] == method]
-        ok = [r for r in mine if r["arrived"] and not r["caused_collisions"]
-              and not r["suffered_collisions"]]
+        ok = [r for r in mine if succeeded(r)]
         times = [r["time_to_goal"] for r in mine if r["arrived"]]
         ms = [m for r in mine for m in r["_ms"]]
         pct = lambda xs, q: f"{np.percentile(xs, q):.1f}" if xs else "-"  # noqa: E731
@@ -160,7 +163,7 @@ def table(rows) -> str:
             f"{sum(r['caused_collisions'] + r['suffered_collisions'] > 0 for r in mine)} | "
             f"{sum(r['caused_collisions'] > 0 for r in mine)} | "
             f"{sum(r['suffered_collisions'] > 0 for r in mine)} | "
-            f"{pct(times, 50)} / {pct(times, 90)} | "
+            f"{sum(map(hit_wall, mine))} | {pct(times, 50)} / {pct(times, 90)} | "
             f"{statistics.median(r['path_length'] for r in mine):.1f} | "
             f"{statistics.mean(r['personal_space_time'] for r in mine):.2f} | "
             f"{np.median(ms):.2f} / {np.percentile(ms, 95):.2f} |")
@@ -216,7 +219,13 @@ def main(argv=None) -> int:
 
 
 def succeeded(r) -> bool:
-    return r["arrived"] and not r["caused_collisions"] and not r["suffered_collisions"]
+    """Arrived, touching no person and no wall."""
+    return (r["arrived"] and not r["caused_collisions"] and not r["suffered_collisions"]
+            and not hit_wall(r))
+
+
+def hit_wall(r) -> bool:
+    return r["min_static_clearance"] < -WALL_TOL
 
 
 def against_peers(rows, ours: str = "online-smooth") -> str:
