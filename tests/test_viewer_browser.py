@@ -325,7 +325,7 @@ def test_a_broken_file_shows_the_cli_message(page, tmp_path, shots, capsys):
 def test_a_slow_scene_says_the_budget_ran_out_or_the_server_stopped_it(page, server,
                                                                         tmp_path, shots):
     slow = tmp_path / "slow.json"
-    slow.write_text(json.dumps(slow_scene(80, name="80 polygons, a 1 µs budget")))
+    slow.write_text(json.dumps(slow_scene(800, name="800 polygons, a 1 µs budget")))
     page.fill("#budget", "0.000001")
     page.set_input_files("#file", str(slow))
     idle(page)
