@@ -1,5 +1,6 @@
-"""Independent check of a crowds.py CSV's online-smooth rows: rerun each pair, judge the
-driven motion with the tests' own exact gap (tests/judge.py), compare with the CSV.
+"""Independent check of a crowds.py CSV's online-smooth rows without an acceleration limit:
+rerun each pair, judge the driven motion with the tests' own exact gap (tests/judge.py),
+compare with the CSV.
 
     python benchmarks/crowds_check.py docs/crowds.csv [--pairs 34] [--seed 20240011]
 """
@@ -23,7 +24,8 @@ ap.add_argument("--pairs", type=int, default=34)
 ap.add_argument("--seed", type=int, default=20240011)
 args = ap.parse_args()
 with open(args.csv) as f:
-    rows = {(r["scene"], r["t0"]): r for r in csv.DictReader(f) if r["method"] == "online-smooth"}
+    rows = {(r["scene"], r["t0"]): r for r in csv.DictReader(f)
+            if r["method"] == "online-smooth" and not r.get("max_accel")}  # reruns: no limit
 rng = np.random.default_rng(args.seed)
 bad = n = 0
 for scene in crowds.SCENES:
