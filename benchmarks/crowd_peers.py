@@ -23,6 +23,7 @@ import numpy as np
 
 import bitangent
 from bitangent.motion import Trajectory
+from bitangent.online.accel import stopping_speed
 from bitangent.run.people import movers_of
 
 PEERS: dict = {}
@@ -51,7 +52,8 @@ def _people_at(movers, k: int, dt: float):
 def _toward(prepared, here, goal, speed, accel=None, dt: float = 0.1):
     """The preferred velocity: full speed to the next corner of the exact static path; with
     an acceleration limit, no faster than lets the robot stop at the goal braking at it
-    (else it overshoots the goal and circles it, never allowed to stop there)."""
+    (else it overshoots the goal and circles it, never allowed to stop there): the online
+    robot's own cap (`online.accel.stopping_speed`)."""
     result = prepared.query(tuple(here), tuple(goal))
     path = result.path
     target = np.asarray(path[1] if len(path) > 1 else goal, float)
@@ -60,13 +62,6 @@ def _toward(prepared, here, goal, speed, accel=None, dt: float = 0.1):
     if accel is not None and result.length < math.inf:
         speed = min(speed, stopping_speed(result.length, accel, dt))
     return d * (speed / n) if n > 1e-9 else np.zeros(2)
-
-
-def stopping_speed(distance: float, accel: float, dt: float) -> float:
-    """The fastest speed (m/s) from which slowing by accel * dt a step (each step moving at
-    its new speed) stops within `distance` metres: a dt (n + 1) n / 2 * dt = distance."""
-    step = accel * dt
-    return math.sqrt(step * step / 4 + 2 * accel * distance) - step / 2
 
 
 def _drive(scenario, step):

@@ -12,7 +12,7 @@ import pytest
 
 import bitangent
 from bitangent.errors import MotionError, ScenarioError
-from bitangent.online.accel import AccelLimit, brake_clear, braking_distance
+from bitangent.online.accel import AccelLimit, brake_clear, braking_distance, stopping_speed
 from bitangent.online.gaps import step_allowed
 from bitangent.online.sightings import Predicted
 from bitangent.scenario.crowd import crowd_scenario_dict, read_recording, scene_walls
@@ -180,3 +180,16 @@ def test_with_the_limit_the_motion_up_to_t_ignores_the_recording_after_t():
     upto = lambda k: k[k[:, 0] <= cut + 1e-9]  # noqa: E731
     assert np.array_equal(upto(changed), upto(whole))
     assert not np.array_equal(changed, whole)
+
+
+@pytest.mark.parametrize("distance", [0.0, 0.05, 0.72, 3.0])
+def test_the_stopping_speed_stops_within_the_distance(distance):
+    # slowing by accel * dt a step, each step moving at its new speed: the distance covered
+    # from the stopping speed is the distance given, to within a step's change (exact when
+    # the speed is a whole number of changes; an independent sum)
+    accel, dt = 1.0, 0.1
+    v, covered = stopping_speed(distance, accel, dt), 0.0
+    while v > 1e-12:
+        covered += v * dt
+        v = max(0.0, v - accel * dt)
+    assert abs(covered - distance) <= accel * dt * dt + 1e-12

@@ -22,7 +22,7 @@ if not all(importlib.util.find_spec(m) for m in ("pyrvo", "pysocialforce")):
     # (found, not imported: a plain import of pysocialforce writes file.log here)
     pytest.skip("the crowds extra is not installed", allow_module_level=True)
 sys.path.insert(0, str(BENCHMARKS))
-from crowd_peers import PEERS, UNAVAILABLE, stopping_speed  # noqa: E402
+from crowd_peers import PEERS, UNAVAILABLE  # noqa: E402
 
 FAR = walker(9, 0, 45, (9, 9), (0, 0))  # someone standing far away (a recording needs one)
 WALL = (0.0, -0.8, 0.0, 1.5)  # across the straight line from (-4, 0) to (4, 0)
@@ -59,19 +59,6 @@ def test_a_peer_drives_to_the_goal_within_the_speed_and_acceleration_limits(peer
         changes = np.diff(np.vstack([[0.0, 0.0], velocity]), axis=0)
         assert np.linalg.norm(changes, axis=1).max() <= accel * robot.dt + slack
         assert t[-1] <= least + robot.max_speed / accel + 0.5  # speeding up and braking
-
-
-@pytest.mark.parametrize("distance", [0.0, 0.05, 0.72, 3.0])
-def test_the_stopping_speed_stops_within_the_distance(distance):
-    # slowing by accel * dt a step, each step moving at its new speed: the distance covered
-    # from the stopping speed is the distance given, to within a step's change (exact when
-    # the speed is a whole number of changes; an independent sum)
-    accel, dt = 1.0, 0.1
-    v, covered = stopping_speed(distance, accel, dt), 0.0
-    while v > 1e-12:
-        covered += v * dt
-        v = max(0.0, v - accel * dt)
-    assert abs(covered - distance) <= accel * dt * dt + 1e-12
 
 
 @pytest.mark.parametrize("peer", sorted(PEERS))
