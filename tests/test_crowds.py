@@ -150,6 +150,13 @@ def walker(pid, t0, t1, p0, v, stop_at=None, back_at=None):
     return rows
 
 
+def on_steps(times, dt: float) -> np.ndarray:
+    """Which knot times fall on a whole step (the others: corners turned within a step, and
+    the arrival)."""
+    steps = np.asarray(times, float) / dt
+    return np.isclose(steps, np.round(steps), rtol=0, atol=1e-6)
+
+
 def run_and_judge(doc, predictor="smooth"):
     result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan",
                                 predictor=predictor)
@@ -188,7 +195,7 @@ def test_online_follows_its_plan_round_a_wall_end_and_does_not_cut_into_it():
                        walls=[(0.0, -3.0, 0.0, 0.5)])
     result, _, wall_gap = run_and_judge(doc)
     rows = np.array(result.rows())
-    between = ~np.isclose(rows[:, 0] / 0.1, np.round(rows[:, 0] / 0.1), rtol=0, atol=1e-6)
+    between = ~on_steps(rows[:, 0], doc["robot"]["dt"])
     assert result.status == "arrived" and wall_gap >= -1e-9  # the tests' judge, raw wall
     assert between[:-1].sum() >= 3  # knots at corners, within steps
 

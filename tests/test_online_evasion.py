@@ -10,7 +10,7 @@ import bitangent
 from bitangent.online import PREDICTORS, Sighting, predict_people
 from bitangent.online.gaps import step_allowed
 from bitangent.run import execute_online
-from test_crowds import crossing_doc, run_and_judge, walker
+from test_crowds import crossing_doc, on_steps, run_and_judge, walker
 
 
 def stream(n, spacing=1.0, speed=1.2, y=0.0):
@@ -55,8 +55,8 @@ def test_every_step_of_a_run_keeps_clear_of_the_full_predicted_discs():
     scenario = bitangent.Scenario.from_dict(doc)
     result = execute_online(scenario, record_predictions=True)
     rows = np.array(result.rows())
-    on_step = np.isclose(rows[:, 0] / 0.1, np.round(rows[:, 0] / 0.1), rtol=0, atol=1e-6)
-    knots = {round(t / scenario.robot.dt): xy for t, *xy in rows[on_step]}  # not corners
+    knots = {round(t / scenario.robot.dt): xy
+             for t, *xy in rows[on_steps(rows[:, 0], scenario.robot.dt)]}  # not corners
     steps = 0
     for k, people in enumerate(result.predictions):
         if k + 1 in knots and len(people):

@@ -10,7 +10,7 @@ import bitangent
 from bitangent.online import PREDICTORS
 from bitangent.run import execute_online
 from bitangent.scenario.crowd import crowd_scenario_dict, read_recording
-from test_crowds import OBSMAT, crossing_doc, walker
+from test_crowds import OBSMAT, crossing_doc, on_steps, walker
 
 T0 = 1.0
 
@@ -61,7 +61,7 @@ def test_the_recorded_plan_is_the_one_driven(recorded):
     scenario, result = recorded
     rows, dt = np.array(result.rows()), scenario.robot.dt
     assert result.status == "arrived"
-    on_step = np.isclose(rows[:, 0] / dt, np.round(rows[:, 0] / dt), rtol=0, atol=1e-6)
+    on_step = on_steps(rows[:, 0], dt)
     knots = {round(t / dt): xy for t, *xy in rows[:-1][on_step[:-1]]}  # the last: arriving
     moved = corners = 0
     for k, step in enumerate(result.trace[:-1]):  # the last step may end at the goal

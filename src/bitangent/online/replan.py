@@ -11,9 +11,9 @@ the tangent points of the disc that blocks it (the paper's tangent idea applied 
 moving discs). Each candidate path is tried with every start delay up to the horizon
 (waiting where the robot stands), vectorised. The robot then moves one step of the chosen
 plan (standing still if it starts later; through the plan's corners within the step, each a
-knot at its own time, so it never cuts a corner of a wall's grown outline) and repeats; that step must be allowed against the
-full discs (`gaps.step_allowed`: clear of every predicted disc over the step, or moving away
-from that person).
+knot at its own time, so it never cuts a corner of a wall's grown outline) and repeats;
+that step must be allowed against the full discs (`gaps.step_allowed`: clear of every
+predicted disc over the step, or moving away from that person).
 
 When the best candidate has to wait, or none passes, the wavefront (`wavefront`, a search
 over space and time on a grid around the robot, its discs kept WAVE_BUFFER wider) looks for
