@@ -91,10 +91,39 @@ def test_a_step_clear_by_itself_is_refused_without_room_to_brake():
     prepared = bitangent.get_planner("visibility").prepare(
         bitangent.Scenario.from_dict({"workspace": {"min": [-5, -5], "max": [5, 5]},
                                       "robot": {"start": [0, 0], "goal": [4, 0]}}))
-    limit = AccelLimit(prepared, (4.0, 0.0), 1.2, A, 0.1, 0.3, 3.0)
+    limit = AccelLimit(prepared, (4.0, 0.0), 1.2, A, 0.1, 0.3)
     limit.velocity = fast
     xy, arrived, how = limit.step(here, here + 0.12 * np.array([1, 0]), people, 0.0)
-    assert how == "braked" and not arrived and xy == pytest.approx([0.11, 0.0])
+    # not the plan's step: one that slows (and may turn), within a·dt, with room to brake
+    v = xy / 0.1
+    assert how in ("braked", "evaded") and not arrived
+    assert np.hypot(*(v - fast)) <= A * 0.1 + 1e-9 and v[0] < 1.2
+    assert brake_clear(here, [v], people, 0.0, 0.1, 0.3, A)[0] >= 0
+
+
+def test_a_robot_slow_to_move_starts_out_of_the_way_of_someone_walking_at_it():
+    # standing, no plan (evading): a person walks straight at the robot, predicted exactly.
+    # Standing is always allowed, and one step then braking moves it a centimetre either
+    # way, so only looking further ahead (_evade's rollouts) gets it out of the way in time
+    prepared = bitangent.get_planner("visibility").prepare(bitangent.Scenario.from_dict(
+        {"workspace": {"min": [-5, -5], "max": [9, 5]}, "robot": {"start": [0, 0],
+                                                                  "goal": [8, 0]}}))
+    for start, speed in ((2.0, 1.3), (3.0, 1.3), (4.0, 1.5)):
+        limit = AccelLimit(prepared, (8.0, 0.0), 1.2, A, 0.1, 0.3)
+        here, v, worst = np.zeros(2), np.zeros(2), np.inf
+        for k in range(40):
+            now = 0.1 * k
+            person = np.array([start - speed * now, 0.05])
+            people = Predicted(("p",), np.array([now]), person[None],
+                               np.array([[-speed, 0.0]]), np.array([0.25]), np.zeros(1))
+            xy, _, _ = limit.step(here, here, people, now, evading=True)
+            assert np.hypot(*((xy - here) / 0.1 - v)) <= A * 0.1 + 1e-9  # within the limit
+            # both move linearly over the step: the least distance on it, sampled finely
+            s = np.linspace(0, 1, 101)[:, None]
+            rel = (here - person) + s * ((xy - here) - [-0.1 * speed, 0.0])
+            worst = min(worst, np.linalg.norm(rel, axis=1).min() - 0.55)
+            here, v = xy, (xy - here) / 0.1
+        assert worst >= -1e-6, (start, speed, worst)
 
 
 

@@ -7,9 +7,17 @@ instant, so a move is made only when the robot can brake to a stop after it: the
 the braking that follows (straight on, the speed falling by `max_accel * dt` a step) must
 keep clear of every predicted disc, each taken at its largest on each step (or, on a
 piece, move strictly away from every centre the person may have, so the robot cannot move
-into them there), and of the static obstacles (one straight segment, checked by the exact map). Braking from the last
-move is always there as the fallback, as standing still is without a limit: it is the
-braking checked clear one step earlier, against the predictions of then.
+into them there), and of the static obstacles (one straight segment, checked by the exact
+map). Braking from the last move is always there as the fallback, as standing still is
+without a limit: it is the braking checked clear one step earlier, against the predictions
+of then.
+
+When the plan cannot be followed, or has no way on and only steps aside, the step is chosen
+by looking further than one step of braking (`AccelLimit._evade`): each way of changing
+velocity (towards the plan's, to a stop, towards top speed in one of 16 directions) is held
+for ROLLOUT seconds, and the allowed first step of the way that keeps clearest is taken. A
+robot that is slow to change velocity has to start moving out of someone's way early; one
+step then braking sees no difference between turning and braking (docs/crowds.md).
 
 >>> round(braking_distance(1.2, 1.0, 0.1), 9), round(braking_distance(1.25, 1.0, 0.1), 9)
 (0.78, 0.845)
@@ -25,10 +33,13 @@ import numpy as np
 
 from .gaps import piece_gaps
 from .sightings import Predicted
+from .wavefront import static_test
 
 __all__ = ["AccelLimit", "braking_distance", "stopping_speed", "brake_clear"]
 
-_EVASIONS = 8  # directions tried when even braking is not clear
+ROLLOUT = 1.5  # seconds: how far ahead each way of changing velocity is judged (`_evade`)
+ROLLOUT_CAP = 1.0  # seconds: its discs grow this far at most
+_HEADINGS = 16  # directions at top speed that the robot may turn towards
 
 
 def braking_distance(speed: float, max_accel: float, dt: float) -> float:
@@ -61,22 +72,15 @@ def _braking_knots(here, velocities, max_accel: float, dt: float):
 
 
 def brake_clear(here, velocities, people: Predicted, now: float, dt: float,
-                robot_radius: float, max_accel: float, until: float | None = None,
-                away: bool = False) -> np.ndarray:
+                robot_radius: float, max_accel: float, away: bool = False) -> np.ndarray:
     """For each velocity (M, 2) held for one step from `here` at `now`, then braked to a stop,
     the smallest predicted gap while the robot moves (inf for standing still, or without
-    anyone near): each piece exact, the disc at its largest, the piece's end. With `until`,
-    the gap to that time, standing where it stopped counted too. With `away`, a piece on
-    which the robot moves strictly away from every centre a person may have (as
+    anyone near): each piece exact, the disc at its largest, the piece's end. With `away`, a
+    piece on which the robot moves strictly away from every centre a person may have (as
     `gaps.step_allowed` asks of a step) counts as clear of them: the robot cannot move into
     them there."""
     knots, moving = _braking_knots(here, velocities, max_accel, dt)
     times = now + dt * np.arange(knots.shape[1])
-    if until is not None:
-        moving[:] = True
-        if until > times[-1]:
-            knots, times = np.concatenate([knots, knots[:, -1:]], axis=1), np.append(times, until)
-            moving = np.ones(knots.shape[:2], bool)[:, 1:]
     lo, hi = knots.reshape(-1, 2).min(axis=0), knots.reshape(-1, 2).max(axis=0)
     people = people.near(lo - robot_radius, hi + robot_radius, now, times[-1])
     if not len(people):
@@ -96,53 +100,83 @@ class AccelLimit:
     """The robot's velocity between steps, and the rule for its next move (`step`)."""
 
     def __init__(self, prepared, goal, max_speed: float, max_accel: float, dt: float,
-                 radius: float, horizon: float):
+                 radius: float):
         self.prepared, self.goal = prepared, np.asarray(goal, float)
         self.max_speed, self.max_accel, self.dt, self.radius = max_speed, max_accel, dt, radius
-        self.horizon, self.velocity = horizon, np.zeros(2)
+        self.velocity = np.zeros(2)
+        self._free = static_test(prepared)
 
     @classmethod
-    def of(cls, robot, prepared, horizon: float) -> AccelLimit | None:
-        """The limit of the scenario's robot (`horizon`: seconds of look-ahead when it
-        cannot follow its plan), or None when it has none."""
+    def of(cls, robot, prepared) -> AccelLimit | None:
+        """The limit of the scenario's robot, or None when it has none."""
         if robot.max_accel is None:
             return None
         return cls(prepared, robot.goal, robot.max_speed, robot.max_accel, robot.dt,
-                   robot.radius, horizon)
+                   robot.radius)
 
-    def step(self, here, wanted, people: Predicted, now: float):
+    def step(self, here, wanted, people: Predicted, now: float, evading: bool = False):
         """(where the robot is one step on, whether that is the goal, how it was decided),
-        moving towards `wanted` (where the plan puts it) within the limit, if it can brake."""
+        moving towards `wanted` (where the plan puts it) within the limit, if it can brake.
+        A plan to the goal is followed when it can; `evading` (the plan only steps aside or
+        stands, having found no way on) or a plan that cannot be followed hands the step to
+        `_evade`, which knows the robot cannot change velocity at once."""
         here = np.asarray(here, float)
-        dv = self.max_accel * self.dt
         v0 = self.velocity
         cap = min(self.max_speed, stopping_speed(float(np.hypot(*(self.goal - here))),
                                                  self.max_accel, self.dt))
         wanted = np.asarray(wanted, float)
+        aim = _clip((wanted - here) / self.dt, cap)
         follow = self._towards(wanted - here, v0, cap)
-        if self._allowed(here, follow, people, now):
-            return self._moved(here, follow, "followed")
-        corner = self._first_corner(here, wanted)
-        if corner is not None:  # the plan turns a corner within the step: aim along its leg
-            lead = (corner - here) * (np.hypot(*(wanted - here)) / np.hypot(*(corner - here)))
-            follow = self._towards(lead, v0, cap)
+        if not evading:
             if self._allowed(here, follow, people, now):
                 return self._moved(here, follow, "followed")
-        brake = v0 - _clip(v0, dv)
-        # else brake, or turn, whichever can brake clear and keeps the largest predicted gap
-        # to the horizon, standing where it stops (people walk into a robot that stops in
-        # their way); when none can (someone seen first too close), the least bad
-        angles = np.arange(_EVASIONS) * 2 * math.pi / _EVASIONS
-        options = [brake] + [_clip(v0 + dv * np.array([math.cos(t), math.sin(t)]),
-                                   self.max_speed) for t in angles]
-        clear = brake_clear(here, options, people, now, self.dt, self.radius, self.max_accel,
+            corner = self._first_corner(here, wanted)
+            if corner is not None:  # the plan turns a corner within the step: aim along its leg
+                lead = (corner - here) * (np.hypot(*(wanted - here)) / np.hypot(*(corner - here)))
+                follow = self._towards(lead, v0, cap)
+                if self._allowed(here, follow, people, now):
+                    return self._moved(here, follow, "followed")
+        return self._evade(here, aim, follow, people, now)
+
+    def _evade(self, here, aim, follow, people, now):
+        """The first step of the best way of changing velocity: towards `aim` (the plan's
+        velocity), to a stop, or towards top speed in one of _HEADINGS directions, each
+        held for ROLLOUT seconds within the limit (`_rollouts`). Only a step that can brake
+        clear (`brake_clear`, or moving away) and misses the walls is taken; among those,
+        the one whose way keeps the largest predicted gap (capped discs; clear counts as 0,
+        and a way through a wall as the worst), then the one nearest `follow`. When no step
+        can brake clear (someone seen first too close), the step of the way that keeps
+        clearest, ranked the same (ranking those by braking's own gap instead did worse on
+        the development seeds, docs/crowds.md). So a robot about to be walked into starts
+        moving out of the way, which one step of braking-then-turning cannot see."""
+        angles = np.arange(_HEADINGS) * 2 * math.pi / _HEADINGS
+        aims = np.vstack([aim, np.zeros(2),
+                          self.max_speed * np.column_stack([np.cos(angles), np.sin(angles)])])
+        knots = self._rollouts(here, self.velocity, aims)
+        firsts = (knots[:, 1] - here) / self.dt
+        clear = brake_clear(here, firsts, people, now, self.dt, self.radius, self.max_accel,
                             away=True)
-        lasting = brake_clear(here, options, people, now, self.dt, self.radius,
-                              self.max_accel, until=now + self.horizon)
-        for i in np.argsort(-np.where(clear >= 0, lasting, clear - 1e12), kind="stable"):
-            if self._static_free(here, options[i]):
-                return self._moved(here, options[i], "braked" if i == 0 else "turned")
+        ahead = rollout_gaps(knots, now, self.dt, people.capped(ROLLOUT_CAP), self.radius)
+        walls = self._free(knots.reshape(-1, 2)).reshape(knots.shape[:2]).all(axis=1)
+        score = np.where(walls, np.minimum(ahead, 0.0), -np.inf)
+        nearest = np.linalg.norm(firsts - follow, axis=1)
+        for i in np.lexsort((nearest, -score, clear < 0)):
+            if self._static_free(here, firsts[i]):
+                how = "braked" if clear[i] < 0 else "followed" if nearest[i] < 1e-12 else "evaded"
+                return self._moved(here, firsts[i], how)
+        brake = self.velocity - _clip(self.velocity, self.max_accel * self.dt)
         return self._moved(here, brake, "braked")  # its segment was checked one step ago
+
+    def _rollouts(self, here, v0, aims) -> np.ndarray:
+        """Positions (M, K + 1, 2) at every step of ROLLOUT seconds, the velocity turning
+        from v0 towards each aim (M, 2) by at most max_accel * dt a step."""
+        dv = self.max_accel * self.dt
+        v = np.broadcast_to(np.asarray(v0, float), aims.shape)
+        out = [np.broadcast_to(here, aims.shape)]
+        for _ in range(int(math.ceil(ROLLOUT / self.dt - 1e-9))):
+            v = _clip_rows(v + _clip_rows(aims - v, dv), self.max_speed)
+            out.append(out[-1] + v * self.dt)
+        return np.stack(out, axis=1)
 
     def _towards(self, move, v0, cap: float) -> np.ndarray:
         """The velocity within the limit of v0 nearest to making `move` in a step (at most
@@ -176,6 +210,23 @@ class AccelLimit:
         arrived = float(np.hypot(*(nxt - self.goal))) <= 1e-9 * (1 + float(np.abs(self.goal).max()))
         self.velocity = np.asarray(velocity, float)
         return (self.goal.copy() if arrived else nxt), arrived, how
+
+
+def rollout_gaps(knots, now: float, dt: float, people: Predicted, radius: float) -> np.ndarray:
+    """The smallest predicted gap (each piece exact, its disc at its largest) along each
+    rollout (M, K + 1, 2) with knots every dt from now; inf without anyone near."""
+    lo, hi = knots.reshape(-1, 2).min(axis=0), knots.reshape(-1, 2).max(axis=0)
+    times = now + dt * np.arange(knots.shape[1])
+    people = people.near(lo - radius, hi + radius, now, times[-1])
+    if not len(people):
+        return np.full(len(knots), np.inf)
+    origin = knots[0, 0]
+    return piece_gaps(knots - origin, times, people, radius, origin).min(axis=(0, 2))
+
+
+def _clip_rows(v: np.ndarray, most: float) -> np.ndarray:
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return v * np.where(n > most, most / np.maximum(n, 1e-300), 1.0)
 
 
 def _clip(v: np.ndarray, most: float) -> np.ndarray:

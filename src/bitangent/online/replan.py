@@ -117,7 +117,7 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
         return run
     max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
     sightings = sightings_of(scenario, max_time + dt)
-    limit = AccelLimit.of(robot, prepared, horizon)
+    limit = AccelLimit.of(robot, prepared)
     choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin,
                       use_wavefront=limit is None)
     plan, k = _Plan(np.asarray(first.path, float), 0.0, speed), 0
@@ -127,7 +127,8 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
         plan, how = choose(sightings, now, here, plan)
         if limit is not None:  # the limit makes the move; off the plan, replan from there
             wanted = plan.at(now + dt) if plan else here
-            xy, run.arrived, moved = limit.step(here, wanted, choose.people, now)
+            xy, run.arrived, moved = limit.step(here, wanted, choose.people, now,
+                                                evading=plan is None or not plan.to_goal)
             plan = plan if np.hypot(*(xy - wanted)) <= 1e-9 * (1 + abs(xy).max()) else None
             how = f"{how}, {moved}"
         run.planning_ms.append((time.process_time() - clock) * 1e3)
