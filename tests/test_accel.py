@@ -56,6 +56,29 @@ def test_offline_policies_refuse_a_limit_and_the_cli_exits_2(tmp_path, capsys):
     assert code == 0 and json.loads(out)["status"] == "arrived"
 
 
+def test_simulate_max_accel_sets_the_limit_for_one_run(tmp_path, capsys):
+    # a file without a limit: --max-accel gives it one for this run; the driven trajectory
+    # (the JSON's own rows) changes velocity by at most a·dt a step, and without the flag
+    # it does not keep to that; a bad value, or an offline policy, exits 2 naming it
+    doc = next(crowd_runs())[1]
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(doc))
+
+    def changes(*flags):
+        code, out, err = cli("simulate", path, "--online", "--json", *flags, capsys=capsys)
+        assert code == 0, err
+        run = json.loads(out)
+        assert run["status"] == "arrived" and run["crowd"]["caused_collisions"] == 0
+        _, v = velocities(np.array(run["trajectory"]))
+        return np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
+    assert changes("--max-accel", A).max() <= A * 0.1 + 1e-6
+    assert changes().max() > 10 * A * 0.1
+    code, _, err = cli("simulate", path, "--online", "--max-accel", 0, capsys=capsys)
+    assert code == 2 and "--max-accel" in err and "'0'" in err
+    code, _, err = cli("simulate", path, "--max-accel", A, capsys=capsys)
+    assert code == 2 and "max_accel is 1" in err and "'replan'" in err
+
+
 def test_import_crowd_writes_the_limit_and_refuses_a_bad_one(tmp_path, capsys):
     out = tmp_path / "s.json"
     args = ("import-crowd", OBSMAT, "--start", -6, 12, "--goal", 0.5, 12, "--t0", 2)

@@ -172,7 +172,10 @@ def cmd_simulate(args) -> int:
               args.policy or (PAPER_LITERAL_POLICY if args.paper_literal else "delay"))
     if args.predictor and policy != REPLAN:
         raise BitangentError("--predictor is for the online mode; give --online too")
-    result = simulate(load(args.scenario), args.planner, policy, d_max=args.d_max,
+    scenario = load(args.scenario)
+    if args.max_accel is not None:
+        scenario = scenario.with_robot(max_accel=args.max_accel)
+    result = simulate(scenario, args.planner, policy, d_max=args.d_max,
                       max_delay=args.max_delay, people_margin=args.people_margin,
                       predictor=args.predictor or "smooth", footprints=args.footprints,
                       record_predictions=bool(viz), **options)
@@ -285,6 +288,10 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--people-margin", type=_number(0), metavar="DISTANCE",
                    help="clearance kept from people beyond touching (default: the file's "
                         "robot.people_margin, else 0)")
+    s.add_argument("--max-accel", type=_number(1e-9), metavar="A",
+                   help="the robot's acceleration limit, distance/s² (default: the file's "
+                        "robot.max_accel, else none: instant speed changes); only --online "
+                        "honours it")
     s.add_argument("--footprints", choices=FOOTPRINTS, default="polygon",
                    help="a moving polygon is timed and verified as its polygon (default) or "
                         "as its enclosing disc")
