@@ -115,6 +115,18 @@ def test_an_online_run_is_animated_with_its_predictions(tmp_path):
     assert "plan:" in " ".join(t.get_text() for t in ax.texts)
 
 
+def test_a_panel_of_an_online_run_has_one_legend_and_maps_a_third_wide(recorded):
+    # one legend under each of the six maps squeezed each to about 4 % of the figure's width
+    from bitangent.viz.animation import panel_figure
+
+    fig = panel_figure(recorded[1], n=6, ncols=3)
+    fig.canvas.draw()  # the constrained layout places the axes when drawn
+    maps = [ax for ax in fig.axes if ax.get_visible()]
+    assert len(maps) == 6 and len(fig.legends) == 1
+    assert not any(ax.get_legend() for ax in maps)
+    assert min(ax.get_position().width for ax in maps) > 0.25
+
+
 def test_simulate_online_with_a_gif_records_the_trace_it_draws(tmp_path, capsys):
     import json
 

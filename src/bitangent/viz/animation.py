@@ -31,7 +31,7 @@ from .outputs import animation_path, picture_path
 from .plotting import plot_scenario
 from .predictions import PredictionArtists, legend_handles
 
-__all__ = ["draw_run", "animate", "frames_figure", "frame_times"]
+__all__ = ["draw_run", "animate", "frames_figure", "panel_figure", "frame_times"]
 
 ROBOT_COLOR = "tab:blue"
 HIT_COLOR = "red"
@@ -125,7 +125,8 @@ class _Person:
 class _RunArtists:
     """The background of a run drawn once, and the artists that move, updated by `show(t)`."""
 
-    def __init__(self, result, ax, labels: bool, clock: bool = True, box=None):
+    def __init__(self, result, ax, labels: bool, clock: bool = True, box=None,
+                 legend: bool = True):
         self.result, self.ax = result, ax
         self.traj = result.schedule.trajectory
         self.robot_radius = result.scenario.robot.radius
@@ -151,11 +152,9 @@ class _RunArtists:
                 ax.plot(*cross.T, "x", color=c, ms=7, mew=2, zorder=4)
             self.people.append(_Person(m, ax, c, footprints.get(m.id), labels, self.tol,
                                        SUFFERED_COLOR if m.id in suffered else HIT_COLOR))
-        if online:
-            ax.legend(handles=legend_handles({"caused": HIT_COLOR,
-                                              "suffered": SUFFERED_COLOR}),
-                      loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=3,
-                      fontsize=7, frameon=False)
+        if online and legend:
+            ax.legend(handles=_online_handles(), loc="upper center",
+                      bbox_to_anchor=(0.5, -0.06), ncol=3, fontsize=7, frameon=False)
         if box is not None:
             ax.set_xlim(box[0][0], box[1][0])
             ax.set_ylim(box[0][1], box[1][1])
@@ -271,18 +270,31 @@ def _screen(first_frame: np.ndarray, dpi: int):
 def frames_figure(result, path: str, n: int = 6, ncols: int = 3, width: float = 12.0,
                   dpi: int = 110) -> str:
     """A panel of n instants evenly spaced from 0 to arrival, like the paper's Figs. 13-14."""
-    _need_schedule(result, "draw")
     path = picture_path(path)
+    panel_figure(result, n, ncols, width).savefig(path, dpi=dpi)
+    return path
+
+
+def panel_figure(result, n: int = 6, ncols: int = 3, width: float = 12.0):
+    """The figure `frames_figure` writes; an online run's legend is drawn once, below the
+    maps (one under each squeezed them to a fraction of their width)."""
+    _need_schedule(result, "draw")
     nrows = math.ceil(n / ncols)
     aspect = aspect_of(result.scenario)
     fig = new_figure(figsize=(width, width / ncols * aspect * nrows + 1.0), layout="constrained")
     axes = fig.subplots(nrows, ncols, squeeze=False)
     for ax, t in zip(axes.flat, np.linspace(0.0, result.arrival_time, n)):
-        _RunArtists(result, ax, labels=False, clock=False).show(t / result.dt)
+        _RunArtists(result, ax, labels=False, clock=False, legend=False).show(t / result.dt)
         ax.set_title(f"t = {t:.1f} s", fontsize=10)
         ax.tick_params(labelsize=7)
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
+    if result.trace:
+        fig.legend(handles=_online_handles(), loc="outside lower center", ncol=5, fontsize=8,
+                   frameon=False)
     fig.suptitle(f"{result.scenario.name}\n{_headline(result)}", fontsize=10)
-    fig.savefig(path, dpi=dpi)
-    return path
+    return fig
+
+
+def _online_handles() -> list:
+    return legend_handles({"caused": HIT_COLOR, "suffered": SUFFERED_COLOR})
