@@ -127,6 +127,23 @@ def test_a_panel_of_an_online_run_has_one_legend_and_maps_a_third_wide(recorded)
     assert min(ax.get_position().width for ax in maps) > 0.25
 
 
+def test_predicted_discs_are_drawn_near_the_robot_at_any_scale(recorded):
+    # 8 robot radii (2.4 m for the 0.3 m robot), or a tenth of the workspace's diagonal for a
+    # point robot; the same scene in millimetres draws the same people
+    from bitangent.viz.predictions import near_distance
+
+    scenario = recorded[0]
+    assert near_distance(scenario) == pytest.approx(8 * 0.3)
+    doc = scenario.to_dict()
+    mm = bitangent.Scenario.from_dict({**doc, "workspace": {
+        k: [1000 * v for v in doc["workspace"][k]] for k in ("min", "max")},
+        "robot": {**doc["robot"], "radius": 300.0}})
+    assert near_distance(mm) == pytest.approx(1000 * near_distance(scenario))
+    point = scenario.with_robot(radius=0.0)
+    (x0, y0), (x1, y1) = scenario.workspace.min, scenario.workspace.max
+    assert near_distance(point) == pytest.approx(0.1 * np.hypot(x1 - x0, y1 - y0))
+
+
 def test_simulate_online_with_a_gif_records_the_trace_it_draws(tmp_path, capsys):
     import json
 

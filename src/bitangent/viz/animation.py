@@ -29,7 +29,7 @@ from ..run import predicted_motion
 from .canvas import aspect_of, new_figure
 from .outputs import animation_path, picture_path
 from .plotting import plot_scenario
-from .predictions import PredictionArtists, legend_handles
+from .predictions import PredictionArtists, legend_handles, near_distance
 
 __all__ = ["draw_run", "animate", "frames_figure", "panel_figure", "frame_times"]
 
@@ -153,7 +153,7 @@ class _RunArtists:
             self.people.append(_Person(m, ax, c, footprints.get(m.id), labels, self.tol,
                                        SUFFERED_COLOR if m.id in suffered else HIT_COLOR))
         if online and legend:
-            ax.legend(handles=_online_handles(), loc="upper center",
+            ax.legend(handles=_online_handles(result), loc="upper center",
                       bbox_to_anchor=(0.5, -0.06), ncol=3, fontsize=7, frameon=False)
         if box is not None:
             ax.set_xlim(box[0][0], box[1][0])
@@ -290,11 +290,12 @@ def panel_figure(result, n: int = 6, ncols: int = 3, width: float = 12.0):
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
     if result.trace:
-        fig.legend(handles=_online_handles(), loc="outside lower center", ncol=5, fontsize=8,
-                   frameon=False)
+        fig.legend(handles=_online_handles(result), loc="outside lower center", ncol=5,
+                   fontsize=8, frameon=False)
     fig.suptitle(f"{result.scenario.name}\n{_headline(result)}", fontsize=10)
     return fig
 
 
-def _online_handles() -> list:
-    return legend_handles({"caused": HIT_COLOR, "suffered": SUFFERED_COLOR})
+def _online_handles(result) -> list:
+    return legend_handles({"caused": HIT_COLOR, "suffered": SUFFERED_COLOR},
+                          near_distance(result.scenario))
