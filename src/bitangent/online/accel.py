@@ -156,7 +156,7 @@ class AccelLimit:
         firsts = (knots[:, 1] - here) / self.dt
         clear = brake_clear(here, firsts, people, now, self.dt, self.radius, self.max_accel,
                             away=True)
-        ahead = rollout_gaps(knots, now, self.dt, people.capped(ROLLOUT_CAP), self.radius)
+        ahead = _rollout_gaps(knots, now, self.dt, people.capped(ROLLOUT_CAP), self.radius)
         walls = self._free(knots.reshape(-1, 2)).reshape(knots.shape[:2]).all(axis=1)
         score = np.where(walls, np.minimum(ahead, 0.0), -np.inf)
         nearest = np.linalg.norm(firsts - follow, axis=1)
@@ -212,7 +212,7 @@ class AccelLimit:
         return (self.goal.copy() if arrived else nxt), arrived, how
 
 
-def rollout_gaps(knots, now: float, dt: float, people: Predicted, radius: float) -> np.ndarray:
+def _rollout_gaps(knots, now: float, dt: float, people: Predicted, radius: float) -> np.ndarray:
     """The smallest predicted gap (each piece exact, its disc at its largest) along each
     rollout (M, K + 1, 2) with knots every dt from now; inf without anyone near."""
     lo, hi = knots.reshape(-1, 2).min(axis=0), knots.reshape(-1, 2).max(axis=0)
