@@ -5,11 +5,19 @@ people walk through the robot's way, it gets out of it (the rule before the look
 evasion was walked into on all three). benchmarks/dynamic_quality.py measures all 1,000
 scenes."""
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
 import bitangent
+import bitangent.run
+from bitangent.errors import ConfigError
+from bitangent.study.config import ExperimentConfig
+from bitangent.study.runner import scene_for, seed_rows
 from bitangent.study.scenes import study_scenes
+from bitangent.study.sensing import sensed_every_step
 from judge import exact_gap, static_gap, walks_of_document
 
 NO_SAFE_DELAY = 22  # the first of the 33 such scenes of seed 20210001 (4 static, 6 people)
@@ -46,3 +54,70 @@ def test_with_the_limit_the_robot_gets_out_of_the_way_of_people_walking_through(
     gap, _, _ = exact_gap(rows[:, 0], rows[:, 1:], walks_of_document(doc), s.robot.radius)
     assert gap >= -1e-6, gap
     assert static_gap(rows[:, 1:], doc)[0] >= -1e-6
+
+
+BOUNCED = 11  # seed whose people bounce into the way: the straight prediction misses it
+
+
+def test_the_study_drives_replan_among_the_true_people_seen_every_step():
+    """With `bounce` the offline policies are given people who walk straight and are judged
+    against people who reflect off the border. The online robot sees only the past, so its
+    run is among the true people, sensed at every step: its row's clearance is the tests'
+    own exact gap against the truth, and it keeps clear. Driven among the straight walkers,
+    it was judged against them (a clear row; against the truth it collides); sensing a
+    track only at its knots (the bounces), it collides."""
+    cfg = ExperimentConfig(seeds=BOUNCED + 1, n_static=(4,), n_dynamic=(6,),
+                           planners=("visibility",), policies=("delay", "replan"),
+                           scene={"bounce": True})
+    row = next(r for r in seed_rows(BOUNCED, cfg) if r["policy"] == "replan")
+    study = scene_for(BOUNCED, cfg)
+    scenario, truth = study.scenario(4, 6), study.truth(4, 6)
+    assert all(m.form == "velocity" for m in scenario.moving)  # the prediction: straight
+    result = bitangent.run.execute(scenario, None, "replan", truth=sensed_every_step(truth))
+    assert result.arrival_time == row["T_arr_s"]
+    rows = np.array(result.rows())
+    gap, _, _ = exact_gap(rows[:, 0], rows[:, 1:], walks_of_document(truth.to_dict()),
+                          truth.robot.radius)
+    assert row["dynamic_status"] == "arrived" and not row["collided"]
+    assert gap >= -1e-6 and abs(gap - row["min_dyn_clearance"]) < 1e-6, (gap, row)
+
+
+def test_sensed_every_step_keeps_the_motion_and_its_knots():
+    study = scene_for(BOUNCED, ExperimentConfig(seeds=BOUNCED + 1, scene={"bounce": True}))
+    truth = study.truth(4, 6)
+    dense, dt = sensed_every_step(truth), truth.robot.dt
+    rng = np.random.default_rng(5)
+    for m, d in zip(truth.moving, dense.moving):
+        t, td = np.asarray(m.times), np.asarray(d.times)
+        assert set(t) <= set(td) and np.diff(td).max() <= dt * (1 + 1e-9)
+        probe = rng.uniform(t[0], t[-1], 200)
+        for i in (0, 1):
+            want = np.interp(probe, t, np.asarray(m.positions)[:, i])
+            assert np.allclose(np.interp(probe, td, np.asarray(d.positions)[:, i]), want,
+                               rtol=0, atol=1e-9 * (1 + np.abs(want).max()))
+
+
+def test_the_study_gives_replan_the_configured_acceleration_limit(tmp_path):
+    """`replan_max_accel` in an experiment config: the replan rows are the limited robot's
+    run (its arrival time, not the unlimited one's); refused without a replan policy, and
+    when not a positive number, naming the key."""
+    cfg = ExperimentConfig(seeds=NO_SAFE_DELAY + 1, n_static=(4,), n_dynamic=(6,),
+                           planners=("visibility",), policies=("replan",),
+                           replan_max_accel=33.3)
+    row = seed_rows(NO_SAFE_DELAY, cfg)[0]
+    scene = scene_for(NO_SAFE_DELAY, cfg).scenario(4, 6)
+    limited = bitangent.simulate(scene.with_robot(max_accel=33.3), policy="replan")
+    free = bitangent.simulate(scene, policy="replan")
+    assert row["T_arr_s"] == limited.arrival_time != free.arrival_time
+    assert row["dynamic_status"] == "arrived" and not row["collided"]
+    with pytest.raises(ConfigError, match="replan_max_accel.*no 'replan'"):
+        ExperimentConfig(replan_max_accel=1.0)
+    with pytest.raises(ConfigError, match="replan_max_accel: must be a finite positive"):
+        ExperimentConfig(policies=("replan",), replan_max_accel=0)
+    config = tmp_path / "c.yaml"
+    config.write_text("policies: [replan]\nreplan_max_accel: fast\n")
+    out = subprocess.run([sys.executable, "-m", "bitangent", "experiment", "--config",
+                          str(config), "--out", str(tmp_path / "o")],
+                         capture_output=True, text=True)
+    assert out.returncode == 2 and "replan_max_accel: expected a number" in out.stderr
+    assert "Traceback" not in out.stderr

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from numbers import Real
 
 import numpy as np
@@ -227,14 +227,17 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     Policy `replan` ignores `plan` and drives online, people predicted by `predictor`.
     `truth` is the same scene with people as they really move (noisy observations, bounces):
     the policy times the path against `scenario`'s people, the run is verified against
-    `truth`'s, and the result's movers are the true ones. `footprints`: a polygon mover
+    `truth`'s, and the result's movers are the true ones. `replan` sees only the past, so
+    it is driven among `truth`'s people (its robot and walls still `scenario`'s): it senses
+    where they really were, not the straight walk the offline policies are given. `footprints`: a polygon mover
     is timed and verified as its polygon, or as its enclosing disc ("disc"); the online
     policy predicts discs whatever it is, and is verified on the polygons.
     """
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     check_footprints(footprints)
     if policy == REPLAN:
-        return execute_online(scenario, predictor, people_margin=people_margin)
+        world = scenario if truth is None else replace(scenario, moving=truth.moving)
+        return execute_online(world, predictor, people_margin=people_margin)
     movers = movers_of(scenario, footprints)
     if not plan.path:
         return SimulationResult(plan.status.value, plan.planner, policy, plan, None, movers,

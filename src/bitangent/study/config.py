@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass, field, fields
 
 from ..errors import BitangentError, ConfigError, ScenarioError
 from ..planners import PLANNERS, get_planner
-from ..run import PAPER_LITERAL_POLICY, POLICIES, literal_options
+from ..run import PAPER_LITERAL_POLICY, POLICIES, REPLAN, literal_options
 from ..scenario.checks import size
 from ..scenario.documents import DocumentError, parse_yaml
 from .scenes import SceneConfig, count
@@ -48,6 +48,9 @@ class ExperimentConfig:
     bootstrap: int = 10_000
     d_max: int = 2000
     people_margin: float = 0.0  # clearance demanded from people beyond touching
+    # the replan policy's acceleration limit (scene units/s², robot.max_accel); None: none.
+    # The offline policies change speed at once and refuse a limit
+    replan_max_accel: float | None = None
     figures: bool = True
     scene: dict = field(default_factory=dict)  # SceneConfig overrides
     # {planner: {option: value}} for every plan of the study; the exact planner's `model`
@@ -75,6 +78,15 @@ class ExperimentConfig:
             size(self.people_margin, "people_margin", allow_zero=True)
         except ScenarioError as e:
             raise ConfigError(str(e)) from None
+        if self.replan_max_accel is not None:
+            try:
+                size(self.replan_max_accel, "replan_max_accel", allow_zero=False)
+            except ScenarioError as e:
+                raise ConfigError(str(e)) from None
+            if REPLAN not in self.policies:
+                raise ConfigError(f"replan_max_accel is {self.replan_max_accel!r}, but "
+                                  f"policies {list(self.policies)} have no 'replan': only "
+                                  f"the online policy honours an acceleration limit")
         if not isinstance(self.figures, bool):
             raise ConfigError(f"figures: expected true or false, got {self.figures!r}")
         if not isinstance(self.scene, dict):

@@ -24,9 +24,10 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from ..errors import ConfigError, require
 from ..planners import PLANNERS, get_planner
-from ..run import SimulationResult, execute, static_clearance
+from ..run import REPLAN, SimulationResult, execute, static_clearance
 from . import scenes
 from .config import ABLATIONS, TREE_PLANNERS, ExperimentConfig
+from .sensing import sensed_every_step
 
 __all__ = ["run_experiment", "seed_rows", "scene_for", "row_of", "check_executor", "COLUMNS",
            "CPU_COLUMNS", "EXECUTORS", "sort_key"]
@@ -122,13 +123,23 @@ def _runs_of_plan(scenario, plan, static, cfg: ExperimentConfig, variant: str, t
     by_delay, delay_ms = None, 0.0
     for policy, row_variant in _timings(cfg, variant):
         t0 = time.process_time()
-        run = execute(scenario, plan, policy, d_max=cfg.d_max, people_margin=cfg.people_margin,
+        own, seen = (_replanned(scenario, truth, cfg) if policy == REPLAN
+                     else (scenario, truth))
+        run = execute(own, plan, policy, d_max=cfg.d_max, people_margin=cfg.people_margin,
                       by_delay=by_delay if policy == "wait" else None, static=static,
-                      truth=truth)
+                      truth=seen)
         cpu_ms = 1e3 * (time.process_time() - t0) + (delay_ms if policy == "wait" else 0.0)
         if policy == "delay":
             by_delay, delay_ms = run.schedule, cpu_ms
         yield row_variant, policy, run, cpu_ms
+
+
+def _replanned(scenario, truth, cfg: ExperimentConfig):
+    """(scenario, truth) for the online policy: its robot with the config's acceleration
+    limit, and the truth sensed at every step (`sensing.sensed_every_step`)."""
+    if cfg.replan_max_accel is not None:
+        scenario = scenario.with_robot(max_accel=cfg.replan_max_accel)
+    return scenario, truth if truth is None else sensed_every_step(truth)
 
 
 def _plans(scenario, cfg: ExperimentConfig, checked: dict) -> dict:

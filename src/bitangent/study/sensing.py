@@ -4,7 +4,10 @@ The robot predicts a person from two observed positions, one step apart, as a st
 at their difference. With `obs_noise_px` each observation carries Gaussian noise of that
 standard deviation (px, per axis), so the prediction is wrong from the start; with `bounce`
 the true walk reflects off the workspace border, so a straight prediction is wrong after the
-first bounce. Timing is planned on the prediction and verified against the truth.
+first bounce. Timing is planned on the prediction and verified against the truth. The
+online robot (policy `replan`) senses a track at its samples, as it senses a recording, so
+its truth is resampled at every robot step (`sensed_every_step`): it sees a bouncing person
+as often as a straight walker.
 
 >>> times, points = bounced_walk((5.0, 5.0), (1.0, 0.0), 1.0, (10.0, 10.0), 20.0)
 >>> times.tolist(), points.tolist()
@@ -13,9 +16,11 @@ first bounce. Timing is planned on the prediction and verified against the truth
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
-__all__ = ["observed_walk", "bounced_walk"]
+__all__ = ["observed_walk", "bounced_walk", "sensed_every_step"]
 
 
 def observed_walk(rng: np.random.Generator, p0, velocity, noise_px: float):
@@ -53,3 +58,22 @@ def _time_to_wall(x: float, v: float, low: float, high: float) -> float:
     if v < 0 and x > low:
         return max((low - x) / v, 1e-12) if x <= high else (low - x) / v
     return np.inf
+
+
+def sensed_every_step(scenario):
+    """The scenario with each track (not extrapolated) sampled at every robot step between
+    its first and last sample too, its knots kept: the same motion, sensed as often as the
+    online robot senses a straight walker (it sees a track only at its samples)."""
+    dt, moving = scenario.robot.dt, []
+    for m in scenario.moving:
+        if not m.extrapolate:
+            times = np.asarray(m.times, float)
+            steps = np.arange(np.ceil(times[0] / dt - 1e-9), np.floor(times[-1] / dt + 1e-9) + 1)
+            grid = steps * dt
+            apart = np.abs(grid[:, None] - times[None]).min(axis=1) > 1e-9 * dt
+            dense = np.union1d(times, grid[apart])
+            xy = np.asarray(m.positions, float)
+            points = np.column_stack([np.interp(dense, times, xy[:, i]) for i in (0, 1)])
+            m = replace(m, times=tuple(map(float, dense)), positions=tuple(map(tuple, points)))
+        moving.append(m)
+    return replace(scenario, moving=tuple(moving))
