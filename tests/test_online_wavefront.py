@@ -11,8 +11,10 @@ import pytest
 
 import bitangent
 from bitangent.online.sightings import Predicted
+from bitangent.online import replan
 from bitangent.online.wavefront import wavefront
-from test_crowds import crossing_doc, judge_online, walker
+from test_accel import velocities
+from test_crowds import SURPRISES, crossing_doc, judge_online, walker
 
 DT, SPEED, RADIUS = 0.1, 1.2, 0.3
 
@@ -116,16 +118,27 @@ def test_before_a_stream_of_people_crossing_its_way_the_robot_waits_near_it_not_
     assert (waiting[:, 1] >= 1.2).all() and (waiting[:, 1] <= 3.0 - 0.55).all()
 
 
-def test_under_an_acceleration_limit_the_wavefront_is_off():
-    # its king's moves change velocity at once; with a limit the robot follows the candidate
-    # plans only (the same stream as above)
-    doc = stream_doc()
+def test_under_an_acceleration_limit_the_wavefront_leads_on_within_the_limit(monkeypatch):
+    # a person ahead turns back towards the robot (test_accel's case): the limited robot
+    # takes the wavefront's way on, as aims for the limit's look-ahead, keeping the limit
+    # and clear by the tests' own exact gap, and arrives sooner than with the wavefront
+    # finding nothing (as before 2026-12-24, when it was off under a limit)
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(SURPRISES["turns back"]) + "\n")
     doc["robot"]["max_accel"] = 1.0
-    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    scenario = bitangent.Scenario.from_dict(doc)
+    result = bitangent.simulate(scenario, policy="replan")
     assert result.status == "arrived"
-    assert not any(k.startswith("wavefront") for k in result.plan.info["decisions"])
+    assert sum(n for k, n in result.plan.info["decisions"].items()
+               if k.startswith("wavefront")) >= 5
     gap, wall_gap = judge_online(result, doc)
     assert gap >= 0 and wall_gap >= -1e-9
+    durations, v = velocities(np.array(result.rows()))
+    change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
+    assert (change <= 1.0 * 0.1 + 1e-6).all()
+    monkeypatch.setattr(replan._Chooser, "_way", lambda self, *args: None)
+    without = bitangent.simulate(scenario, policy="replan")
+    assert not any(k.startswith("wavefront") for k in without.plan.info["decisions"])
+    assert result.arrival_time < without.arrival_time - 1.0
 
 
 def test_far_from_the_origin_the_stream_is_driven_as_at_it():

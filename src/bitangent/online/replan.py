@@ -18,7 +18,9 @@ predicted disc over the step, or moving away from that person).
 When the best candidate has to wait, or none passes, the wavefront (`wavefront`, a search
 over space and time on a grid around the robot, its discs kept WAVE_BUFFER wider) looks for
 a way on that arrives SWITCH seconds sooner: walking up to a crossing stream, following
-behind. It is off under an acceleration limit (its moves change velocity at once). When no
+behind. Under an acceleration limit its moves, which change velocity at once, are aims for
+the limit's look-ahead (`AccelLimit.step`), and its discs are kept WAVE_BUFFER_LIMITED wider:
+a robot that cannot stop at once keeps farther from people. When no
 candidate passes and the wavefront finds nothing, the evasion scores standing and one-step
 moves over the next EVADE seconds and takes the best allowed one (`_Chooser._evade`): a
 robot about to be walked into steps aside. So the robot never moves into a full predicted
@@ -53,6 +55,7 @@ _SIDESTEPS = 16  # directions of the one-step evasion
 _REMEMBERED = 64  # static paths kept between steps
 WAVE = 2.0  # seconds of look-ahead of the space-time grid search (`wavefront`)
 WAVE_BUFFER = 0.6  # metres kept from its discs beyond touching
+WAVE_BUFFER_LIMITED = 1.0  # metres, under an acceleration limit (docs/crowds.md: 0.6, 1.4)
 WAVE_CAP = 0.5  # seconds: its discs grow this far at most (it goes near people: kept wider)
 SWITCH = 0.5  # seconds: a new plan replaces a still clear one only when it arrives this sooner
 
@@ -119,7 +122,7 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
     sightings = sightings_of(scenario, max_time + dt)
     limit = AccelLimit.of(robot, prepared)
     choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin,
-                      use_wavefront=limit is None)
+                      wave_buffer=WAVE_BUFFER if limit is None else WAVE_BUFFER_LIMITED)
     plan, k = _Plan(np.asarray(first.path, float), 0.0, speed), 0
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
@@ -161,13 +164,13 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
 
 class _Chooser:
     def __init__(self, prepared, goal, speed, radius, dt, horizon, predictor, margin,
-                 use_wavefront: bool = True):
+                 wave_buffer: float = WAVE_BUFFER):
         self.prepared, self.goal, self.speed, self.radius = prepared, goal, speed, radius
         self.dt, self.horizon, self.predictor, self.margin = dt, horizon, predictor, margin
         self.delays = np.arange(0, int(round(horizon / dt)) + 1)
         self.people = None  # the last call's predictions
         self._paths = {}
-        self._open = static_test(prepared) if use_wavefront else None
+        self.wave_buffer, self._open = wave_buffer, static_test(prepared)
 
     def __call__(self, sightings, now, here, plan):
         """(the plan to follow from now, or None to stand still; how it was chosen)."""
@@ -192,7 +195,7 @@ class _Chooser:
                 new = _Plan(path, now + safe[0] * self.dt, self.speed)
                 if self._step_ok(new, people, now, here):
                     best, how = (safe[0] * self.dt + drive, new), kind
-        if self._open and (best is None or best[1].leave > now + 1e-9):  # a way on?
+        if best is None or best[1].leave > now + 1e-9:  # a way on?
             way = self._way(far, people, now, here, best[0] if best else math.inf)
             if way is not None:
                 return way, "wavefront"
@@ -213,7 +216,7 @@ class _Chooser:
         def cost_to_go(points):
             return (np.linalg.norm(points[:, None] - corners[None], axis=-1) + rest).min(axis=1)
         way = wavefront(here, people.capped(WAVE_CAP), now, self.dt, self.speed, self.radius,
-                        WAVE, self._open, cost_to_go, WAVE_BUFFER)
+                        WAVE, self._open, cost_to_go, self.wave_buffer)
         if way is None or np.allclose(way.cells[1], here, atol=1e-12, rtol=0):
             return None
         end = self._static(way.cells[-1], self.goal)
