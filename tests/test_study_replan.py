@@ -121,3 +121,21 @@ def test_the_study_gives_replan_the_configured_acceleration_limit(tmp_path):
                          capture_output=True, text=True)
     assert out.returncode == 2 and "replan_max_accel: expected a number" in out.stderr
     assert "Traceback" not in out.stderr
+
+
+def test_replan_runs_once_a_cell_in_the_exact_planners_rows():
+    """The online policy plans its own paths with the exact planner, whatever was planned:
+    one replan row per seed and cell, the exact planner's default one (with PST's and VCT's
+    it was the same run three times, compared as PST against VCT); refused, naming the
+    planner, when the exact planner is not among the planners."""
+    cfg = ExperimentConfig(seeds=2, n_static=(2,), n_dynamic=(2,),
+                           planners=("pst", "vct", "visibility"), policies=("delay", "replan"),
+                           ablations=("model=hull",))
+    rows = [r for i in range(2) for r in seed_rows(i, cfg)]
+    online = [(r["seed"], r["planner"], r["variant"]) for r in rows if r["policy"] == "replan"]
+    assert online == [(0, "visibility", "default"), (1, "visibility", "default")]
+    assert {(r["planner"], r["variant"]) for r in rows if r["policy"] == "delay"} >= {
+        ("pst", "default"), ("vct", "default"), ("visibility", "default"),
+        ("pst", "model=hull")}
+    with pytest.raises(ConfigError, match="replan.*'visibility'.*\\['pst', 'vct'\\]"):
+        ExperimentConfig(planners=("pst", "vct"), policies=("delay", "replan"))

@@ -18,7 +18,7 @@ from ..scenario.checks import size
 from ..scenario.documents import DocumentError, parse_yaml
 from .scenes import SceneConfig, count
 
-__all__ = ["ExperimentConfig", "ABLATIONS", "TREE_PLANNERS", "DESIGNS"]
+__all__ = ["ExperimentConfig", "ABLATIONS", "TREE_PLANNERS", "ONLINE_PLANNER", "DESIGNS"]
 
 
 # Ablations of §7.3: name -> planner options (static) or the paper policy's dyn_check.
@@ -33,6 +33,7 @@ ABLATIONS = {
     "dyn_check=paper_fixed": None,  # the 'paper' policy with fixes D2-D5, default paths
 }
 TREE_PLANNERS = ("pst", "vct")  # the planners the static ablations apply to
+ONLINE_PLANNER = "visibility"  # the replan policy's own planner: its rows are this planner's
 DESIGNS = ("nested", "independent")
 
 
@@ -78,6 +79,10 @@ class ExperimentConfig:
             size(self.people_margin, "people_margin", allow_zero=True)
         except ScenarioError as e:
             raise ConfigError(str(e)) from None
+        if REPLAN in self.policies and ONLINE_PLANNER not in self.planners:
+            raise ConfigError(f"policy 'replan' plans its own paths with the exact planner "
+                              f"({ONLINE_PLANNER!r}), which planners {list(self.planners)} "
+                              f"lack: add it")
         if self.replan_max_accel is not None:
             try:
                 size(self.replan_max_accel, "replan_max_accel", allow_zero=False)

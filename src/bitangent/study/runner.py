@@ -26,7 +26,7 @@ from ..errors import ConfigError, require
 from ..planners import PLANNERS, get_planner
 from ..run import REPLAN, SimulationResult, execute, static_clearance
 from . import scenes
-from .config import ABLATIONS, TREE_PLANNERS, ExperimentConfig
+from .config import ABLATIONS, ONLINE_PLANNER, TREE_PLANNERS, ExperimentConfig
 from .sensing import sensed_every_step
 
 __all__ = ["run_experiment", "seed_rows", "scene_for", "row_of", "check_executor", "COLUMNS",
@@ -63,9 +63,12 @@ def _static_runs(cfg: ExperimentConfig):
     return runs
 
 
-def _timings(cfg: ExperimentConfig, variant: str):
-    """(policy, row variant) pairs to time a path planned under `variant`."""
-    pairs = [(policy, variant) for policy in cfg.policies]
+def _timings(cfg: ExperimentConfig, variant: str, planner: str):
+    """(policy, row variant) pairs to time a path planned by `planner` under `variant`. The
+    online policy plans its own paths with the exact planner, whatever the plan: it runs
+    once, in the exact planner's default rows."""
+    pairs = [(policy, variant) for policy in cfg.policies
+             if policy != REPLAN or (planner, variant) == (ONLINE_PLANNER, "default")]
     if variant == "default" and "dyn_check=paper_fixed" in cfg.ablations:
         pairs.append(("paper_fixed", "dyn_check=paper_fixed"))
     return pairs
@@ -121,7 +124,7 @@ def _runs_of_plan(scenario, plan, static, cfg: ExperimentConfig, variant: str, t
     the delay policy's schedule, and its CPU time includes the delay policy's. `truth`: the
     people as they really move, when the robot's prediction is not exact."""
     by_delay, delay_ms = None, 0.0
-    for policy, row_variant in _timings(cfg, variant):
+    for policy, row_variant in _timings(cfg, variant, plan.planner):
         t0 = time.process_time()
         own, seen = (_replanned(scenario, truth, cfg) if policy == REPLAN
                      else (scenario, truth))
