@@ -267,3 +267,27 @@ def test_altering_the_recording_does_change_the_run_after_the_change():
     altered = rows.copy()
     altered[altered[:, 0] > 2.0, 2:4] += 3.0
     assert not np.array_equal(driven(altered), driven(rows))
+
+
+def test_an_online_run_says_when_a_track_is_seen_seldom(tmp_path, capsys):
+    # a track written by hand with waypoints 4 s apart: the online robot sees a track only
+    # at its samples, as a recording's, so the run says so (summary, JSON notes), naming the
+    # person; a recording's 0.4 s samples and the offline policies get no such note
+    sparse = {"workspace": {"min": [-5, -4], "max": [5, 4]},
+              "robot": {"start": [-4, 0], "goal": [4, 0], "radius": 0.3, "max_speed": 1.2,
+                        "dt": 0.1},
+              "moving": [{"id": "ped-7", "radius": 0.25,
+                          "track": [[0, 0, -3], [4, 0, 3], [8, 0, -3]]}]}
+    path = tmp_path / "sparse.json"
+    path.write_text(json.dumps(sparse))
+    code, out, _ = cli("simulate", path, "--online", capsys=capsys)
+    assert code == 0 and "note: the online robot sees a track only at its samples" in out
+    assert "'ped-7' (4 s)" in out
+    result = bitangent.simulate(bitangent.Scenario.from_dict(sparse), policy="replan")
+    assert any("'ped-7' (4 s)" in n for n in result.info["notes"])
+    offline = bitangent.simulate(bitangent.Scenario.from_dict(sparse), "visibility", "delay")
+    assert not any("only at its samples" in n for n in offline.info["notes"])
+    dense = crossing_doc("t,id,x,y\n" + "\n".join(walker(1, 0, 8, (0.0, -3.0), (0.0, 1.5))))
+    assert dense["moving"]
+    result = bitangent.simulate(bitangent.Scenario.from_dict(dense), policy="replan")
+    assert not any("only at its samples" in n for n in result.info["notes"])

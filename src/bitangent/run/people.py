@@ -20,6 +20,7 @@ __all__ = ["movers_of", "discs_for_footprints", "disc_note", "predicted_motion",
 
 FOOTPRINTS = ("polygon", "disc")  # how a polygon footprint is planned and verified
 _SHOWN = 6  # a note names this many movers, then counts the rest
+SPARSE = 1.0  # seconds between a track's samples beyond which an online run says it sees little
 
 
 def check_footprints(footprints: str) -> None:
@@ -68,6 +69,23 @@ def disc_note(scenario: Scenario, movers=None) -> str | None:
             f"and verified as {'its' if one else 'their'} enclosing disc{'' if one else 's'} "
             f"(footprints=disc), which may report a collision or a wait the polygon itself "
             f"would not need")
+
+
+def sparse_note(scenario: Scenario, most: float = SPARSE) -> str | None:
+    """One sentence naming the tracks whose samples are more than `most` seconds apart, for
+    an online run, or None: the online robot sees a track only at its samples, as it sees a
+    recording's, so between them it knows only what it predicted."""
+    gaps = [(m.id, float(np.diff(m.times).max())) for m in scenario.moving
+            if not m.extrapolate and len(m.times) > 1]
+    sparse = [(i, g) for i, g in gaps if g > most]
+    if not sparse:
+        return None
+    named = ", ".join(f"{i!r} ({g:.3g} s)" for i, g in sparse[:_SHOWN])
+    more = f" and {len(sparse) - _SHOWN} more" if len(sparse) > _SHOWN else ""
+    return (f"the online robot sees a track only at its samples, as a recording's, and "
+            f"these tracks have samples more than {most:g} s apart (the largest gap): "
+            f"{named}{more}. Between samples it knows only what it predicted; give a track's "
+            f"samples at the rate a sensor would see them")
 
 
 def predicted_motion(mover: Mover, t_end: float) -> np.ndarray | None:

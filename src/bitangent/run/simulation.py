@@ -33,7 +33,7 @@ from ..planners import PlanResult, get_planner
 from ..scenario import Scenario
 from .crowd_metrics import crowd_metrics
 from .online import REPLAN, drive_online
-from .people import check_footprints, disc_note, discs_for_footprints, movers_of
+from .people import check_footprints, disc_note, discs_for_footprints, movers_of, sparse_note
 from .verify import StaticClearance, static_clearance
 
 __all__ = ["SimulationResult", "simulate", "execute", "execute_online", "delay_cap",
@@ -162,10 +162,13 @@ class SimulationResult:
         """What to know beside the numbers: `movers_as_discs`, the polygon movers checked as
         their enclosing discs, and `notes`, sentences saying so and why planning failed or
         a budget ran out (the planner's own fields are in `plan.info`)."""
-        notes = [n for n in (self.plan.info.get("reason"), disc_note(self.scenario, self.movers))
-                 if n]
         return {"movers_as_discs": discs_for_footprints(self.scenario, self.movers),
-                "notes": notes}
+                "notes": self._notes()}
+
+    def _notes(self) -> list[str]:
+        online = sparse_note(self.scenario) if self.policy == REPLAN else None
+        return [n for n in (self.plan.info.get("reason"), disc_note(self.scenario, self.movers),
+                            online) if n]
 
     def rows(self) -> list[list[float]]:
         """[[t_seconds, x, y], ...] at every step and every turn between steps, to arrival."""
@@ -192,12 +195,12 @@ class SimulationResult:
 
     def summary(self) -> str:
         """One line for the run; then a line for a budget that ran out and for each note."""
-        reason, note = self.plan.info.get("reason"), disc_note(self.scenario, self.movers)
+        reason = self.plan.info.get("reason")
         if self.schedule is None:
             line = f"{self._head}: {reason}" if reason else self._head
         else:
             line = self._run_line() + (f"\nwarning: {reason}" if reason else "")
-        return line + (f"\nnote: {note}" if note else "")
+        return line + "".join(f"\nnote: {n}" for n in self._notes() if n != reason)
 
     @property
     def _head(self) -> str:
