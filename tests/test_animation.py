@@ -72,3 +72,16 @@ def test_a_polygon_mover_is_drawn_inside_the_disc_it_is_checked_as():
                   and p.get_fill() and np.isclose(p.get_xy()[:, 0].min(), 8)]
     assert len(footprints) == 1
     assert np.allclose(footprints[0], [[8, -3], [9.6, -3], [9.6, -2.2], [8, -2.2]])
+
+
+def test_the_pictures_headline_names_each_clearance_as_the_json_does(run):
+    # it said "min clearance" for the least gap to anything, where the CLI's summary says
+    # "min clearance" for the people's: a run near a wall showed two different numbers
+    from bitangent.viz.animation import panel_figure
+
+    fig = panel_figure(run, n=2, ncols=2)
+    head = fig.get_suptitle()
+    js = run.to_json()
+    assert f"{js['min_people_clearance']:.2f} to people" in head
+    assert f"{js['min_static_clearance']:.2f} to obstacles" in head
+    assert js["min_people_clearance"] != pytest.approx(js["min_static_clearance"], abs=5e-3)

@@ -195,10 +195,14 @@ class _RunArtists:
 
 
 def _headline(result) -> str:
-    gap = "none" if result.min_clearance is None else f"{result.min_clearance:.2f}"
+    """The run in one line; its clearances named by what they are to (the CLI's summary
+    gives the people's, the JSON both)."""
+    static = result.static_clearance.gap if result.static_clearance else None
+    gaps = [f"{g:.2f} to {what}" for g, what in ((result.people_clearance, "people"),
+                                                  (static, "obstacles")) if g is not None]
     return (f"{result.planner} + {result.policy}: {result.status}, delay "
             f"{result.delay_time:.3g} s, arrival {result.arrival_time:.2f} s, "
-            f"min clearance {gap}{', COLLIDED' if result.collided else ''}")
+            f"clearance {', '.join(gaps) or 'none'}{', COLLIDED' if result.collided else ''}")
 
 
 def draw_run(result, t: float, ax=None, labels: bool = True, around: float | None = None):
