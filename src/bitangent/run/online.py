@@ -15,9 +15,10 @@ from ..scenario import Scenario
 from .people import movers_of
 from .verify import static_clearance
 
-__all__ = ["drive_online", "REPLAN"]
+__all__ = ["drive_online", "REPLAN", "ONLINE_PLANNER"]
 
 REPLAN = "replan"
+ONLINE_PLANNER = "visibility"  # the planner the online policy replans with, whatever was planned
 
 
 def drive_online(scenario: Scenario, predictor: str = "smooth", *,
@@ -29,7 +30,7 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
     if predictor not in PREDICTORS:
         raise MotionError(f"unknown predictor {predictor!r}; choose one of "
                           f"{', '.join(PREDICTORS)}")
-    prepared = get_planner("visibility").prepare(scenario)
+    prepared = get_planner(ONLINE_PLANNER).prepare(scenario)
     options = {} if horizon is None else {"horizon": horizon}
     run = run_online(scenario, prepared, predictor, people_margin=people_margin,
                      record_predictions=record_predictions, **options)
@@ -40,7 +41,7 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
     dt, robot = scenario.robot.dt, scenario.robot
     traj = Trajectory(np.asarray(run.times) / dt, np.asarray(run.xy))
     driven = _polyline(np.asarray(run.xy))
-    plan = PlanResult(Status.SOLVED, "visibility", tuple(map(tuple, driven.tolist())),
+    plan = PlanResult(Status.SOLVED, ONLINE_PLANNER, tuple(map(tuple, driven.tolist())),
                       info={"predictor": predictor, "decisions": run.decisions})
     free_steps = float(arc_lengths(driven)[-1]) / robot.speed
     schedule = verified("arrived" if run.arrived else "not_arrived", REPLAN,

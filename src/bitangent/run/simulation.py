@@ -32,7 +32,7 @@ from ..motion import Mover, ScheduleResult, check_timing, reverified, time_path
 from ..planners import PlanResult, get_planner
 from ..scenario import Scenario
 from .crowd_metrics import crowd_metrics
-from .online import REPLAN, drive_online
+from .online import ONLINE_PLANNER, REPLAN, drive_online
 from .people import check_footprints, disc_note, discs_for_footprints, movers_of, sparse_note
 from .verify import StaticClearance, static_clearance
 
@@ -232,9 +232,10 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     the policy times the path against `scenario`'s people, the run is verified against
     `truth`'s, and the result's movers are the true ones. `replan` sees only the past, so
     it is driven among `truth`'s people (its robot and walls still `scenario`'s): it senses
-    where they really were, not the straight walk the offline policies are given. `footprints`: a polygon mover
-    is timed and verified as its polygon, or as its enclosing disc ("disc"); the online
-    policy predicts discs whatever it is, and is verified on the polygons.
+    where they really were, not the straight walk the offline policies are given.
+    `footprints`: a polygon mover is timed and verified as its polygon, or as its enclosing
+    disc ("disc"); the online policy predicts discs whatever it is, and is verified on the
+    polygons.
     """
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     check_footprints(footprints)
@@ -265,7 +266,7 @@ def execute_online(scenario: Scenario, predictor: str = "smooth", *,
     robot predicted and chose at each step (`online.StepRecord`), for a replay."""
     fields = drive_online(scenario, predictor, people_margin=people_margin, horizon=horizon,
                           record_predictions=record_predictions)
-    return SimulationResult(planner="visibility", policy=REPLAN, scenario=scenario, **fields)
+    return SimulationResult(planner=ONLINE_PLANNER, policy=REPLAN, scenario=scenario, **fields)
 
 
 def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,

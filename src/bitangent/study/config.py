@@ -11,14 +11,13 @@ from __future__ import annotations
 import itertools
 from dataclasses import asdict, dataclass, field, fields
 
-from ..errors import BitangentError, ConfigError, ScenarioError
+from ..errors import BitangentError, ConfigError
 from ..planners import PLANNERS, get_planner
-from ..run import PAPER_LITERAL_POLICY, POLICIES, REPLAN, literal_options
-from ..scenario.checks import size
+from ..run import ONLINE_PLANNER, PAPER_LITERAL_POLICY, POLICIES, REPLAN, literal_options
 from ..scenario.documents import DocumentError, parse_yaml
-from .scenes import SceneConfig, count
+from .scenes import SceneConfig, config_size, count
 
-__all__ = ["ExperimentConfig", "ABLATIONS", "TREE_PLANNERS", "ONLINE_PLANNER", "DESIGNS"]
+__all__ = ["ExperimentConfig", "ABLATIONS", "TREE_PLANNERS", "DESIGNS"]
 
 
 # Ablations of §7.3: name -> planner options (static) or the paper policy's dyn_check.
@@ -33,7 +32,6 @@ ABLATIONS = {
     "dyn_check=paper_fixed": None,  # the 'paper' policy with fixes D2-D5, default paths
 }
 TREE_PLANNERS = ("pst", "vct")  # the planners the static ablations apply to
-ONLINE_PLANNER = "visibility"  # the replan policy's own planner: its rows are this planner's
 DESIGNS = ("nested", "independent")
 
 
@@ -75,19 +73,13 @@ class ExperimentConfig:
                 count(n, f"{name}[{i}]", 0)
         for name, low in (("seeds", 1), ("base_seed", 0), ("bootstrap", 1), ("d_max", 0)):
             count(getattr(self, name), name, low)
-        try:
-            size(self.people_margin, "people_margin", allow_zero=True)
-        except ScenarioError as e:
-            raise ConfigError(str(e)) from None
+        config_size(self.people_margin, "people_margin", allow_zero=True)
         if REPLAN in self.policies and ONLINE_PLANNER not in self.planners:
             raise ConfigError(f"policy 'replan' plans its own paths with the exact planner "
                               f"({ONLINE_PLANNER!r}), which planners {list(self.planners)} "
                               f"lack: add it")
         if self.replan_max_accel is not None:
-            try:
-                size(self.replan_max_accel, "replan_max_accel", allow_zero=False)
-            except ScenarioError as e:
-                raise ConfigError(str(e)) from None
+            config_size(self.replan_max_accel, "replan_max_accel", allow_zero=False)
             if REPLAN not in self.policies:
                 raise ConfigError(f"replan_max_accel is {self.replan_max_accel!r}, but "
                                   f"policies {list(self.policies)} have no 'replan': only "

@@ -24,9 +24,9 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from ..errors import ConfigError, require
 from ..planners import PLANNERS, get_planner
-from ..run import REPLAN, SimulationResult, execute, static_clearance
+from ..run import ONLINE_PLANNER, REPLAN, SimulationResult, execute, static_clearance
 from . import scenes
-from .config import ABLATIONS, ONLINE_PLANNER, TREE_PLANNERS, ExperimentConfig
+from .config import ABLATIONS, TREE_PLANNERS, ExperimentConfig
 from .sensing import sensed_every_step
 
 __all__ = ["run_experiment", "seed_rows", "scene_for", "row_of", "check_executor", "COLUMNS",

@@ -91,10 +91,7 @@ class SceneConfig:
                 raise ConfigError(f"scene.{key}: expected true or false, "
                                   f"got {getattr(self, key)!r}")
         if self.turn_rate is not None:
-            try:
-                size(self.turn_rate, "scene.turn_rate", allow_zero=False)
-            except ScenarioError as e:
-                raise ConfigError(str(e)) from None
+            config_size(self.turn_rate, "scene.turn_rate", allow_zero=False)
 
     @property
     def exact_sensing(self) -> bool:
@@ -110,6 +107,14 @@ _SPANS = {"radius": (0, math.inf), "radius_jitter": (0, math.inf), "along": (0, 
           "cross": (-math.inf, math.inf), "speed_factor": (0, math.inf),
           "cross_frac": (0, 1), "cross_time_factor": (0, math.inf)}
 _COUNTS = {"d_max": 0, "max_static": 0, "max_people": 0}
+
+
+def config_size(value, key: str, allow_zero: bool) -> float:
+    """A finite size (`scenario.checks.size`), or a ConfigError naming `key`."""
+    try:
+        return size(value, key, allow_zero)
+    except ScenarioError as e:
+        raise ConfigError(str(e)) from None
 
 
 def count(value, key: str, low: int) -> int:
