@@ -13,7 +13,7 @@ without a limit: it is the braking checked clear one step earlier, against the p
 of then.
 
 When the plan cannot be followed, or is only a one-step move (the wavefront's or a sidestep)
-or standing, the step is chosen
+or standing, or has yet to leave, the step is chosen
 by looking further than one step of braking (`AccelLimit._evade`): each way of changing
 velocity (towards the plan's, to a stop, towards top speed in one of 16 directions) is held
 for ROLLOUT seconds, and the allowed first step of the way that keeps clearest is taken. A
@@ -119,8 +119,9 @@ class AccelLimit:
         """(where the robot is one step on, whether that is the goal, how it was decided),
         moving towards `wanted` (where the plan puts it) within the limit, if it can brake.
         A plan to the goal is followed when it can; `evading` (the plan is only a one-step
-        move, the wavefront's or a sidestep, or stands) or a plan that cannot be followed
-        hands the step to `_evade`, which knows the robot cannot change velocity at once."""
+        move, the wavefront's or a sidestep, or stands, or waits to leave) or a plan that
+        cannot be followed hands the step to `_evade`, which knows the robot cannot change
+        velocity at once."""
         here = np.asarray(here, float)
         v0 = self.velocity
         cap = min(self.max_speed, stopping_speed(float(np.hypot(*(self.goal - here))),

@@ -20,7 +20,9 @@ over space and time on a grid around the robot, its discs kept WAVE_BUFFER wider
 a way on that arrives SWITCH seconds sooner: walking up to a crossing stream, following
 behind. Under an acceleration limit its moves, which change velocity at once, are aims for
 the limit's look-ahead (`AccelLimit.step`), and its discs are kept WAVE_BUFFER_LIMITED wider:
-a robot that cannot stop at once keeps farther from people. When no
+a robot that cannot stop at once keeps farther from people. The look-ahead also makes the
+step while a plan waits to leave: standing where someone may walk is what gets a robot
+slow to move aside walked into (docs/crowds.md). When no
 candidate passes and the wavefront finds nothing, the evasion scores standing and one-step
 moves over the next EVADE seconds and takes the best allowed one (`_Chooser._evade`): a
 robot about to be walked into steps aside. So the robot never moves into a full predicted
@@ -131,7 +133,7 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
         if limit is not None:  # the limit makes the move; off the plan, replan from there
             wanted = plan.at(now + dt) if plan else here
             xy, run.arrived, moved = limit.step(here, wanted, choose.people, now,
-                                                evading=plan is None or not plan.to_goal)
+                                                evading=_look_ahead_decides(plan, now))
             plan = plan if np.hypot(*(xy - wanted)) <= 1e-9 * (1 + abs(xy).max()) else None
             how = f"{how}, {moved}"
         run.planning_ms.append((time.process_time() - clock) * 1e3)
@@ -160,6 +162,14 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
         run.xy.append(plan.at(now + dt) if plan else here)
         k += 1
     return run
+
+
+def _look_ahead_decides(plan, now: float) -> bool:
+    """Under a limit, whether the limit's look-ahead makes the step (`AccelLimit._evade`)
+    rather than following the plan: standing (no plan), a one-step move (the wavefront's or
+    a sidestep), or a plan that has yet to leave. A robot slow to move aside that stands
+    where someone may walk is walked into; the look-ahead moves it early (docs/crowds.md)."""
+    return plan is None or not plan.to_goal or plan.leave > now + 1e-9
 
 
 class _Chooser:
