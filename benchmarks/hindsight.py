@@ -1,6 +1,7 @@
-"""With hindsight: what a robot that knew the recording ahead could do on the crowd benchmark's
-pairs, and where no robot could run clean at all. Not a method (no robot knows the future):
-a bound to set the online robot's figures against.
+"""With hindsight: the crowd benchmark's pairs searched knowing the recording ahead.
+
+What a robot that knew the future could do, and where no robot could run clean at all. Not
+a method (no robot knows the future): a bound to set the online robot's figures against.
 
     python benchmarks/hindsight.py --pairs 100 --max-accel none 1.0 --out docs/hindsight.csv \
         --against docs/crowds.csv
@@ -369,6 +370,9 @@ def main(argv=None) -> int:
                     help="summarise this script's CSV instead of running (its --max-accel "
                          "values)")
     a = ap.parse_args(argv)
+    for path in (a.against, a.done):
+        if path is not None and not path.is_file():
+            ap.error(f"no such file: {path}")
     theirs = _read(a.against) if a.against else []
     if a.done:
         rows = _read(a.done)
