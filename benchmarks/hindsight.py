@@ -73,8 +73,7 @@ class Grid:
 
     def __init__(self, scenario, cell: float, erode: float = 0.0):
         r, self.cell = scenario.robot, cell
-        self.prepared = get_planner("visibility").prepare(scenario)
-        free = static_test(self.prepared)
+        free = static_test(get_planner("visibility").prepare(scenario))
         (x0, y0), (x1, y1) = scenario.workspace.min, scenario.workspace.max
         start = np.asarray(r.start, float)  # a cell's centre: the way starts exactly there
         self.origin = start - cell * np.floor((start - [x0, y0]) / cell)
@@ -92,7 +91,7 @@ class Grid:
         goal_cell = tuple(self.cell_of(self.goal[None])[0])
         self.goal_cell_free = bool(self.free[goal_cell])
         self.free[goal_cell] = True
-        self.togo = _distance_field(self.free, self.cell_of(self.goal[None])[0], cell)
+        self.togo = _distance_field(self.free, goal_cell, cell)
 
     def cell_of(self, xy) -> np.ndarray:
         return np.rint((np.asarray(xy, float) - self.origin) / self.cell).astype(int)
@@ -107,10 +106,7 @@ def _distance_field(free: np.ndarray, goal, cell: float) -> np.ndarray:
     idx = np.arange(n).reshape(free.shape)
     rows, cols, w = [], [], []
     for di, dj in ((0, 1), (1, 0), (1, 1), (1, -1)):
-        a = idx[max(0, -di):free.shape[0] - max(0, di), max(0, -dj):free.shape[1] - max(0, dj)]
-        b = idx[max(0, di):, max(0, dj):][:a.shape[0], :a.shape[1]] if dj >= 0 else \
-            idx[di:, :free.shape[1] + dj][:a.shape[0], :a.shape[1]]
-        a_, b_ = a.ravel(), b.ravel()
+        a_, b_ = _shifted(idx, -di, -dj).ravel(), _shifted(idx, di, dj).ravel()
         both = free.ravel()[a_] & free.ravel()[b_]
         rows.append(a_[both])
         cols.append(b_[both])
@@ -119,6 +115,14 @@ def _distance_field(free: np.ndarray, goal, cell: float) -> np.ndarray:
                        shape=(n, n)).tocsr()
     dist = dijkstra(graph, directed=False, indices=int(idx[tuple(goal)]))
     return dist.reshape(free.shape)
+
+
+def _shifted(a: np.ndarray, di: int, dj: int) -> np.ndarray:
+    """`a` without its first di rows and dj columns (its last ones when negative), so that
+    `_shifted(a, -di, -dj)` and `_shifted(a, di, dj)` hold each cell and its neighbour
+    (di, dj) on, element for element."""
+    n0, n1 = a.shape
+    return a[max(0, di):n0 + min(0, di), max(0, dj):n1 + min(0, dj)]
 
 
 class Crowd:
@@ -135,9 +139,10 @@ class Crowd:
         reach = scenario.robot.radius + max((m.radius for m in self.movers), default=0) + grow
         k = int(math.ceil(max(reach, 0.0) / cell))
         di, dj = np.mgrid[-k:k + 1, -k:k + 1]
+        self.radii = {m.id: scenario.robot.radius + m.radius + grow for m in self.movers}
         self.stencils = {}
         for m in self.movers:
-            keep = np.hypot(di, dj) * cell <= scenario.robot.radius + m.radius + grow
+            keep = np.hypot(di, dj) * cell <= self.radii[m.id]
             self.stencils[m.id] = (di[keep], dj[keep])
 
     def blocked(self, step: float) -> np.ndarray:
@@ -153,6 +158,16 @@ class Crowd:
             ok = (i >= 0) & (j >= 0) & (i < out.shape[0]) & (j < out.shape[1])
             out[i[ok], j[ok]] = True
         return out
+
+    def covers(self, step: float, ij) -> bool:
+        """Whether cell `ij` is covered at time `step`: `blocked(step)[ij]`, for one cell."""
+        t = np.array([step])
+        for m in self.movers:
+            if m.present(t)[0]:
+                offset = np.asarray(ij) - self.grid.cell_of(m.track(t))[0]
+                if np.hypot(*offset) * self.grid.cell <= self.radii[m.id]:
+                    return True
+        return False
 
 
 def unlimited(scenario):
@@ -182,7 +197,12 @@ def unlimited(scenario):
             if last > 0:
                 knots, xy = np.append(knots, knots[-1] + last), np.vstack([xy, grid.goal])
             return Trajectory(knots, xy), True
-    return Trajectory(np.array([0.0, 1.0]), np.array([r.start, r.start], float)), False
+    return _stood(r), False
+
+
+def _stood(robot) -> Trajectory:
+    """The way of a search that found none: the robot stands at its start."""
+    return Trajectory(np.array([0.0, 1.0]), np.array([robot.start, robot.start], float))
 
 
 def relaxed(scenario) -> bool:
@@ -306,7 +326,7 @@ def _beam(scenario, grid, crowd, key_size: float, key_speed: float):
         keep = keep[np.isfinite(togo[keep])]
         history[-1] = (nxy[keep], parent[keep])
         xy, v = nxy[keep], nv[keep]
-    return Trajectory(np.array([0.0, 1.0]), np.array([r.start, r.start], float)), False
+    return _stood(r), False
 
 
 def _approach_clear(xy, grid, crowd, step: int, dt: float) -> bool:
@@ -316,7 +336,7 @@ def _approach_clear(xy, grid, crowd, step: int, dt: float) -> bool:
     halves = max(1, int(math.ceil(2 * length / (ARRIVE_SPEED * dt))))
     for h in range(1, halves + 1):
         c = grid.cell_of(xy + (grid.goal - xy) * min(1.0, h * ARRIVE_SPEED * dt / 2 / length))
-        if crowd.blocked(step + h / 2)[tuple(c)]:
+        if crowd.covers(step + h / 2, c):
             return False
     return True
 
@@ -345,9 +365,8 @@ def trapped(scenario):
     t = np.arange(0.0, TRAP_WINDOW + 1e-9, 0.01)  # seconds
     n = np.ceil(t / r.dt - 1e-9)  # the step each instant falls in
     reach = _reach(r, int(n.max()))[n.astype(int)]
-    start = np.asarray(r.start, float)
+    start, steps = np.asarray(r.start, float), t / r.dt
     for m in movers_of(scenario):
-        steps = t / r.dt
         here = m.present(steps)
         if not here.any():
             continue
@@ -375,11 +394,7 @@ def main(argv=None) -> int:
             ap.error(f"no such file: {path}")
     theirs = _read(a.against) if a.against else []
     if a.done:
-        rows = _read(a.done)
-        for key in dict.fromkeys(r["max_accel"] for r in rows):
-            print(f"\nmax_accel {key or 'none'}:")
-            print(summary([r for r in rows if r["max_accel"] == key],
-                          [r for r in theirs if r["max_accel"] == key]))
+        _print_summaries(_read(a.done), theirs)
         return 0
     rng = np.random.default_rng(a.seed)
     rows = []
@@ -406,12 +421,16 @@ def main(argv=None) -> int:
         w.writeheader()
         w.writerows(rows)
     print(f"wrote {a.out} (seed {a.seed})")
-    for accel in a.max_accel:
-        key = "" if accel is None else accel
-        mine = [r for r in rows if r["max_accel"] == key]
-        print(f"\nmax_accel {accel or 'none'}:")
-        print(summary(mine, [r for r in theirs if r["max_accel"] == key]))
+    _print_summaries(rows, theirs)
     return 0
+
+
+def _print_summaries(rows, theirs) -> None:
+    """`summary` for each acceleration limit among the rows ('' for none)."""
+    for key in dict.fromkeys(r["max_accel"] for r in rows):
+        print(f"\nmax_accel {key or 'none'}:")
+        print(summary([r for r in rows if r["max_accel"] == key],
+                      [r for r in theirs if r["max_accel"] == key]))
 
 
 def summary(mine, theirs) -> str:
