@@ -29,6 +29,12 @@ PEN = [{"id": "w", "polygon": rect(0, 0, 1, 10)}, {"id": "s", "polygon": rect(1.
        {"id": "decoy", "polygon": rect(-4, -4, -3, -3)}]
 RING = [{"id": "ring", "polygon": rect(8, -3, 14, 3), "holes": [rect(9, -2, 13, 2)]},
         {"id": "post", "polygon": rect(3, -1, 4, 1)}]
+# the ring again, and a small ring whose hole a bar fills but for a sliver thinner than the
+# tolerance (hypothesis found it in test_scale_invariance, at every scale): that piece had no
+# ring left, and explaining the no-path answer raised IndexError on it
+SLIVER = [{"id": "ring", "polygon": rect(2, 0, 8, 4), "holes": [rect(3, 1, 7, 3)]},
+          {"id": "small ring", "polygon": rect(12, -1, 16, 3), "holes": [rect(13, 0, 15, 2)]},
+          {"id": "bar", "polygon": [(13, -3), (18, -3), (18, -2), (14, -2), (14, 2), (13, 2)]}]
 GATE = [{"id": "gate", "polygon": rect(4, -3, 5, 3)},  # errata E4: drop cannot pass
         {"id": "upper", "polygon": rect(2, 1, 2.5, 5)},
         {"id": "lower", "polygon": rect(2, -5, 2.5, -1)}]
@@ -135,6 +141,11 @@ CASES = [
          {"cause": "disconnected", "enclosed": "goal", "walls": ["ring"], "border": False,
           "gaps": [], "area": 16.0},
          ("walled in by 'ring'",), ("post",)),
+    Case("goal in a ring's hole, a sliver elsewhere",
+         make_scenario(SLIVER, (17.6, 8.4), (6, 2), lo=(-3, -10), hi=(23, 10), radius=0.5),
+         "visibility", {}, "no_path", 1,
+         {"cause": "disconnected", "enclosed": "goal", "walls": ["ring"], "area": 3.0},
+         ("walled in by 'ring'",), ("small ring", "bar")),
     Case("start cut off by a wall", make_scenario(WALL, (0, 0), (10, 0), lo=(-2, -8),
                                                   hi=(18, 10), radius=0.3),
          "visibility", {}, "no_path", 1, {"cause": "disconnected", "enclosed": "start"},

@@ -133,7 +133,9 @@ def free_space(scenario: Scenario, clearance: float, model: str = "hull_cut") ->
         return FreeSpace([[outer] + _hole_rings(shapes, eps)], bounds, eps, shapes=shapes)
     region = _opened_box(bounds, eps).difference(_opened_union(shapes, clearance, eps))
     parts = [c for c in getattr(region, "geoms", [region]) if not c.is_empty]
-    return FreeSpace([rings_of(c, eps) for c in parts], bounds, eps, region, shapes=shapes)
+    # a piece thinner than the tolerance has no ring left (`rings_of`): it is not free space
+    components = [rings for rings in (rings_of(c, eps) for c in parts) if rings]
+    return FreeSpace(components, bounds, eps, region, shapes=shapes)
 
 
 def _opened_box(bounds, eps: float):
@@ -167,9 +169,13 @@ def _drop_repeats(ring: np.ndarray, eps: float) -> np.ndarray:
 
 
 def rings_of(polygon, eps: float = 0.0) -> list[np.ndarray]:
-    """A polygon's rings as (n, 2) arrays, oriented so that the polygon lies on their left."""
+    """A polygon's rings as (n, 2) arrays, oriented so that the polygon lies on their left:
+    the exterior first, or none at all when the exterior has fewer than 3 vertices more than
+    `eps` apart (the polygon is below the tolerance)."""
     p = orient(polygon, sign=1.0)  # exterior CCW, interiors CW
     rings = [np.asarray(p.exterior.coords)[:-1]]
     rings += [np.asarray(r.coords)[:-1] for r in p.interiors]
-    rings = [_drop_repeats(r, eps) for r in rings if len(r)]
+    rings = [_drop_repeats(r, eps) if len(r) else r for r in rings]
+    if len(rings[0]) < 3:
+        return []
     return [r for r in rings if len(r) >= 3]
