@@ -3,7 +3,7 @@ online policy (the recorded motion, differentiated here, never changes velocity 
 a·dt a step, and still causes no collision), refused by the offline ones; and the braking
 rule itself: a move is allowed only with room to brake to a stop clear of predicted people.
 
-Data: the zara01 excerpt of tests/data (UCY, Lerner, Chrysanthou, Lischinski 2007)."""
+Data: the zara01 excerpts of tests/data (UCY, Lerner, Chrysanthou, Lischinski 2007)."""
 
 import json
 
@@ -12,12 +12,12 @@ import pytest
 
 import bitangent
 from bitangent.errors import MotionError, ScenarioError
-from bitangent.online import replan
+from bitangent.online import accel, replan
 from bitangent.online.accel import AccelLimit, brake_clear, braking_distance, stopping_speed
 from bitangent.online.gaps import step_allowed
 from bitangent.online.sightings import Predicted
 from bitangent.scenario.crowd import crowd_scenario_dict, read_recording, scene_walls
-from test_crowds import OBSMAT, SURPRISES, WALLS, cli, crossing_doc, judge_online
+from test_crowds import DATA, OBSMAT, SURPRISES, WALLS, cli, crossing_doc, judge_online
 
 A = 1.0  # m/s², the limit every benchmark is also run with
 
@@ -265,5 +265,28 @@ def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(m
     assert (change <= A * 0.1 + 1e-6).all()
     monkeypatch.setattr(replan, "_look_ahead_decides",
                         lambda plan, now: plan is None or not plan.to_goal)
+    before = bitangent.simulate(scenario, policy="replan")
+    assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0
+
+
+def test_a_limited_robot_does_not_wait_where_someone_will_walk_in_two_seconds(monkeypatch):
+    # tests/data/zara01_dodge.obsmat.txt (9 people, 15 s of zara01 from frame 3171), from
+    # (-1.669, 16.119) to (-2.351, 7.464) at t0 128.824 with 1.0 m/s². The look-ahead breaks
+    # ties between ways clear for 1.5 s by where each would leave the robot standing (its
+    # dodge: the same turn for 1 s, then braking, judged over 3 s), so the run is clear by
+    # the tests' own exact gap and within the limit. Without the dodge it stands in
+    # someone's way and is walked into
+    rec = read_recording(DATA / "zara01_dodge.obsmat.txt")
+    doc = crowd_scenario_dict(rec, (-1.669, 16.119), (-2.351, 7.464), 128.824,
+                              walls=scene_walls(WALLS), max_accel=A)
+    scenario = bitangent.Scenario.from_dict(doc)
+    result = bitangent.simulate(scenario, policy="replan")
+    assert result.status == "arrived"
+    gap, wall_gap = judge_online(result, doc)
+    assert gap >= 0 and wall_gap >= -1e-9
+    durations, v = velocities(np.array(result.rows()))
+    change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
+    assert (change <= A * 0.1 + 1e-6).all()
+    monkeypatch.setattr(accel, "DODGE", 0.0)
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0

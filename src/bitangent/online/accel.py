@@ -16,9 +16,12 @@ When the plan cannot be followed, or is only a one-step move (the wavefront's or
 or standing, or has yet to leave, the step is chosen
 by looking further than one step of braking (`AccelLimit._evade`): each way of changing
 velocity (towards the plan's, to a stop, towards top speed in one of 16 directions) is held
-for ROLLOUT seconds, and the allowed first step of the way that keeps clearest is taken. A
-robot that is slow to change velocity has to start moving out of someone's way early; one
-step then braking sees no difference between turning and braking (docs/crowds.md).
+for ROLLOUT seconds, and the allowed first step of the way that keeps clearest is taken; among
+ways equally clear, the one whose dodge (the same turn for DODGE_MOVE seconds, then braking
+to stand) keeps clearest over DODGE seconds, so that the robot does not wait where someone
+walks in two or three seconds. A robot that is slow to change velocity has to start moving
+out of someone's way early; one step then braking sees no difference between turning and
+braking (docs/crowds.md).
 
 >>> round(braking_distance(1.2, 1.0, 0.1), 9), round(braking_distance(1.25, 1.0, 0.1), 9)
 (0.78, 0.845)
@@ -41,6 +44,9 @@ __all__ = ["AccelLimit", "braking_distance", "stopping_speed", "brake_clear"]
 ROLLOUT = 1.5  # seconds: how far ahead each way of changing velocity is judged (`_evade`)
 ROLLOUT_CAP = 1.0  # seconds: its discs grow this far at most
 _HEADINGS = 16  # directions at top speed that the robot may turn towards
+DODGE = 3.0  # seconds: how far ahead each way's dodge (turn, brake, stand) is judged; 0: off
+DODGE_MOVE = 1.0  # seconds: a dodge turns towards its aim this long, then brakes
+DODGE_CAP = 0.25  # seconds: its discs grow this far at most (the mean prediction, nearly)
 
 
 def braking_distance(speed: float, max_accel: float, dt: float) -> float:
@@ -146,8 +152,10 @@ class AccelLimit:
         held for ROLLOUT seconds within the limit (`_rollouts`). Only a step that can brake
         clear (`brake_clear`, or moving away) and misses the walls is taken; among those,
         the one whose way keeps the largest predicted gap (capped discs; clear counts as 0,
-        and a way through a wall as the worst), then the one nearest `follow`. When no step
-        can brake clear (someone seen first too close), the step of the way that keeps
+        and a way through a wall as the worst), then the one whose dodge does (`_rollouts`
+        turning for DODGE_MOVE seconds, then braking, judged over DODGE seconds against
+        discs capped at DODGE_CAP, ranked the same), then the one nearest `follow`. When no
+        step can brake clear (someone seen first too close), the step of the way that keeps
         clearest, ranked the same (ranking those by braking's own gap instead did worse on
         the development seeds, docs/crowds.md). So a robot about to be walked into starts
         moving out of the way, which one step of braking-then-turning cannot see."""
@@ -162,21 +170,30 @@ class AccelLimit:
         walls = self._free(knots.reshape(-1, 2)).reshape(knots.shape[:2]).all(axis=1)
         score = np.where(walls, np.minimum(ahead, 0.0), -np.inf)
         nearest = np.linalg.norm(firsts - follow, axis=1)
-        for i in np.lexsort((nearest, -score, clear < 0)):
+        dodge = np.zeros(len(aims))
+        if DODGE > 0:  # where each way would leave the robot standing in a second or so
+            dodges = self._rollouts(here, self.velocity, aims, DODGE, DODGE_MOVE)
+            later = _rollout_gaps(dodges, now, self.dt, people.capped(DODGE_CAP), self.radius)
+            inside = self._free(dodges.reshape(-1, 2)).reshape(dodges.shape[:2]).all(axis=1)
+            dodge = np.where(inside, np.minimum(later, 0.0), -np.inf)
+        for i in np.lexsort((nearest, -dodge, -score, clear < 0)):
             if self._static_free(here, firsts[i]):
                 how = "braked" if clear[i] < 0 else "followed" if nearest[i] < 1e-12 else "evaded"
                 return self._moved(here, firsts[i], how)
         brake = self.velocity - _clip(self.velocity, self.max_accel * self.dt)
         return self._moved(here, brake, "braked")  # its segment was checked one step ago
 
-    def _rollouts(self, here, v0, aims) -> np.ndarray:
-        """Positions (M, K + 1, 2) at every step of ROLLOUT seconds, the velocity turning
-        from v0 towards each aim (M, 2) by at most max_accel * dt a step."""
+    def _rollouts(self, here, v0, aims, seconds: float = ROLLOUT,
+                  turning: float = math.inf) -> np.ndarray:
+        """Positions (M, K + 1, 2) at every step of `seconds`, the velocity turning from v0
+        towards each aim (M, 2) by at most max_accel * dt a step for `turning` seconds, then
+        towards a stop."""
         dv = self.max_accel * self.dt
         v = np.broadcast_to(np.asarray(v0, float), aims.shape)
         out = [np.broadcast_to(here, aims.shape)]
-        for _ in range(int(math.ceil(ROLLOUT / self.dt - 1e-9))):
-            v = _clip_rows(v + _clip_rows(aims - v, dv), self.max_speed)
+        for k in range(int(math.ceil(seconds / self.dt - 1e-9))):
+            target = aims if k * self.dt < turning - 1e-9 else np.zeros_like(aims)
+            v = _clip_rows(v + _clip_rows(target - v, dv), self.max_speed)
             out.append(out[-1] + v * self.dt)
         return np.stack(out, axis=1)
 
