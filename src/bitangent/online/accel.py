@@ -107,19 +107,20 @@ class AccelLimit:
     """The robot's velocity between steps, and the rule for its next move (`step`)."""
 
     def __init__(self, prepared, goal, max_speed: float, max_accel: float, dt: float,
-                 radius: float):
+                 radius: float, free=None):
         self.prepared, self.goal = prepared, np.asarray(goal, float)
         self.max_speed, self.max_accel, self.dt, self.radius = max_speed, max_accel, dt, radius
         self.velocity = np.zeros(2)
-        self._free = static_test(prepared)
+        self._free = static_test(prepared) if free is None else free
 
     @classmethod
-    def of(cls, robot, prepared) -> AccelLimit | None:
-        """The limit of the scenario's robot, or None when it has none."""
+    def of(cls, robot, prepared, free=None) -> AccelLimit | None:
+        """The limit of the scenario's robot, or None when it has none; `free` is the map's
+        `static_test`, when the caller has one already."""
         if robot.max_accel is None:
             return None
         return cls(prepared, robot.goal, robot.max_speed, robot.max_accel, robot.dt,
-                   robot.radius)
+                   robot.radius, free)
 
     def step(self, here, wanted, people: Predicted, now: float, evading: bool = False):
         """(where the robot is one step on, whether that is the goal, how it was decided),

@@ -122,9 +122,10 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
         return run
     max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
     sightings = sightings_of(scenario, max_time + dt)
-    limit = AccelLimit.of(robot, prepared)
+    free = static_test(prepared)  # the map's point test, built once for the chooser and limit
+    limit = AccelLimit.of(robot, prepared, free)
     choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin,
-                      wave_buffer=WAVE_BUFFER if limit is None else WAVE_BUFFER_LIMITED)
+                      free, wave_buffer=WAVE_BUFFER if limit is None else WAVE_BUFFER_LIMITED)
     plan, k = _Plan(np.asarray(first.path, float), 0.0, speed), 0
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
@@ -173,14 +174,14 @@ def _look_ahead_decides(plan, now: float) -> bool:
 
 
 class _Chooser:
-    def __init__(self, prepared, goal, speed, radius, dt, horizon, predictor, margin,
+    def __init__(self, prepared, goal, speed, radius, dt, horizon, predictor, margin, free,
                  wave_buffer: float = WAVE_BUFFER):
         self.prepared, self.goal, self.speed, self.radius = prepared, goal, speed, radius
         self.dt, self.horizon, self.predictor, self.margin = dt, horizon, predictor, margin
         self.delays = np.arange(0, int(round(horizon / dt)) + 1)
         self.people = None  # the last call's predictions
         self._paths = {}
-        self.wave_buffer, self._open = wave_buffer, static_test(prepared)
+        self.wave_buffer, self._open = wave_buffer, free
 
     def __call__(self, sightings, now, here, plan):
         """(the plan to follow from now, or None to stand still; how it was chosen)."""
