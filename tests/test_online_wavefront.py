@@ -122,7 +122,8 @@ def test_under_an_acceleration_limit_the_wavefront_leads_on_within_the_limit(mon
     # a person ahead turns back towards the robot (test_accel's case): the limited robot
     # takes the wavefront's way on, as aims for the limit's look-ahead, keeping the limit
     # and clear by the tests' own exact gap, and arrives sooner than with the wavefront
-    # finding nothing (as before 2026-12-24, when it was off under a limit)
+    # finding nothing (as before 2026-12-24, when it was off under a limit): 9.2 s against
+    # 10.2 s (8.8 s before the look-ahead's dodge, accel.DODGE)
     doc = crossing_doc("t,id,x,y\n" + "\n".join(SURPRISES["turns back"]) + "\n")
     doc["robot"]["max_accel"] = 1.0
     scenario = bitangent.Scenario.from_dict(doc)
@@ -138,7 +139,7 @@ def test_under_an_acceleration_limit_the_wavefront_leads_on_within_the_limit(mon
     monkeypatch.setattr(replan._Chooser, "_way", lambda self, *args: None)
     without = bitangent.simulate(scenario, policy="replan")
     assert not any(k.startswith("wavefront") for k in without.plan.info["decisions"])
-    assert result.arrival_time < without.arrival_time - 1.0
+    assert result.arrival_time < without.arrival_time - 0.5
 
 
 def test_far_from_the_origin_the_stream_is_driven_as_at_it():
