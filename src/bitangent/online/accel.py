@@ -167,22 +167,25 @@ class AccelLimit:
         firsts = (knots[:, 1] - here) / self.dt
         clear = brake_clear(here, firsts, people, now, self.dt, self.radius, self.max_accel,
                             away=True)
-        ahead = _rollout_gaps(knots, now, self.dt, people.capped(ROLLOUT_CAP), self.radius)
-        walls = self._free(knots.reshape(-1, 2)).reshape(knots.shape[:2]).all(axis=1)
-        score = np.where(walls, np.minimum(ahead, 0.0), -np.inf)
-        nearest = np.linalg.norm(firsts - follow, axis=1)
+        score = self._score(knots, people.capped(ROLLOUT_CAP), now)
         dodge = np.zeros(len(aims))
         if DODGE > 0:  # where each way would leave the robot standing in a second or so
             dodges = self._rollouts(here, self.velocity, aims, DODGE, DODGE_MOVE)
-            later = _rollout_gaps(dodges, now, self.dt, people.capped(DODGE_CAP), self.radius)
-            inside = self._free(dodges.reshape(-1, 2)).reshape(dodges.shape[:2]).all(axis=1)
-            dodge = np.where(inside, np.minimum(later, 0.0), -np.inf)
+            dodge = self._score(dodges, people.capped(DODGE_CAP), now)
+        nearest = np.linalg.norm(firsts - follow, axis=1)
         for i in np.lexsort((nearest, -dodge, -score, clear < 0)):
             if self._static_free(here, firsts[i]):
                 how = "braked" if clear[i] < 0 else "followed" if nearest[i] < 1e-12 else "evaded"
                 return self._moved(here, firsts[i], how)
         brake = self.velocity - _clip(self.velocity, self.max_accel * self.dt)
         return self._moved(here, brake, "braked")  # its segment was checked one step ago
+
+    def _score(self, knots, people: Predicted, now: float) -> np.ndarray:
+        """Each way's rank (M,) from its knots (M, K + 1, 2): its smallest predicted gap,
+        clear counting as 0, a way through a wall the worst."""
+        gaps = _rollout_gaps(knots, now, self.dt, people, self.radius)
+        inside = self._free(knots.reshape(-1, 2)).reshape(knots.shape[:2]).all(axis=1)
+        return np.where(inside, np.minimum(gaps, 0.0), -np.inf)
 
     def _rollouts(self, here, v0, aims, seconds: float = ROLLOUT,
                   turning: float = math.inf) -> np.ndarray:
