@@ -248,13 +248,10 @@ def test_the_stopping_speed_stops_within_the_distance(distance):
     assert abs(covered - distance) <= accel * dt * dt + 1e-12
 
 
-def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(monkeypatch):
-    # the tests' zara01 excerpt, from (-1.33, 13.45) to (-4.66, 5.75) with 1.0 m/s²: the plan
-    # waits while people pass; the limit's look-ahead makes those steps (since 2026-12-24),
-    # and the run is clear by the tests' own exact gap, within the limit. Following the
-    # waiting plan instead (standing where it stood) it is walked into, as before
-    doc = crowd_scenario_dict(read_recording(OBSMAT), (-1.33, 13.45), (-4.66, 5.75), 0.04,
-                              walls=scene_walls(WALLS), max_accel=A)
+def arrives_clear_within_the_limit(doc):
+    """Run the document's limited robot online and check it arrives, clear of people and
+    walls by the tests' own exact gap, never changing velocity by more than a·dt a step;
+    the scenario, for a rerun."""
     scenario = bitangent.Scenario.from_dict(doc)
     result = bitangent.simulate(scenario, policy="replan")
     assert result.status == "arrived"
@@ -263,6 +260,17 @@ def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(m
     durations, v = velocities(np.array(result.rows()))
     change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
     assert (change <= A * 0.1 + 1e-6).all()
+    return scenario
+
+
+def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(monkeypatch):
+    # the tests' zara01 excerpt, from (-1.33, 13.45) to (-4.66, 5.75) with 1.0 m/s²: the plan
+    # waits while people pass; the limit's look-ahead makes those steps (since 2026-12-24),
+    # and the run is clear by the tests' own exact gap, within the limit. Following the
+    # waiting plan instead (standing where it stood) it is walked into, as before
+    doc = crowd_scenario_dict(read_recording(OBSMAT), (-1.33, 13.45), (-4.66, 5.75), 0.04,
+                              walls=scene_walls(WALLS), max_accel=A)
+    scenario = arrives_clear_within_the_limit(doc)
     monkeypatch.setattr(replan, "_look_ahead_decides",
                         lambda plan, now: plan is None or not plan.to_goal)
     before = bitangent.simulate(scenario, policy="replan")
@@ -279,14 +287,7 @@ def test_a_limited_robot_does_not_wait_where_someone_will_walk_in_two_seconds(mo
     rec = read_recording(DATA / "zara01_dodge.obsmat.txt")
     doc = crowd_scenario_dict(rec, (-1.669, 16.119), (-2.351, 7.464), 128.824,
                               walls=scene_walls(WALLS), max_accel=A)
-    scenario = bitangent.Scenario.from_dict(doc)
-    result = bitangent.simulate(scenario, policy="replan")
-    assert result.status == "arrived"
-    gap, wall_gap = judge_online(result, doc)
-    assert gap >= 0 and wall_gap >= -1e-9
-    durations, v = velocities(np.array(result.rows()))
-    change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
-    assert (change <= A * 0.1 + 1e-6).all()
+    scenario = arrives_clear_within_the_limit(doc)
     monkeypatch.setattr(accel, "DODGE", 0.0)
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0
