@@ -186,21 +186,29 @@ def crowd_runs():
         yield case, crossing_doc("t,id,x,y\n" + "\n".join(rows) + "\n", walls=walls)
 
 
-@pytest.mark.parametrize("name, doc", list(crowd_runs()), ids=lambda v: str(v)[:12])
-def test_the_recorded_motion_keeps_the_limit_and_causes_no_collision(name, doc):
-    doc["robot"]["max_accel"] = A
-    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+def arrives_within_the_limit(doc, least_gap: float = -1e-6, least_wall_gap: float = -1e-6):
+    """Run the document's limited robot online and check that it arrives within the limit
+    (from rest, each piece one step at most, its velocity within a·dt of the last and
+    within top speed), causing no collision and keeping the tests' own exact gaps to people
+    and walls above the floors given; (the scenario, for a rerun, and the result)."""
+    scenario = bitangent.Scenario.from_dict(doc)
+    result = bitangent.simulate(scenario, policy="replan")
     assert result.status == "arrived"
     durations, v = velocities(np.array(result.rows()))
-    # from rest, each piece's velocity within a·dt of the last (every piece is one step,
-    # the last possibly shorter)
     assert (durations <= 0.1 + 1e-9).all()
     change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
     assert (change <= A * 0.1 + 1e-6).all(), change.max()
     assert np.linalg.norm(v, axis=1).max() <= 1.2 + 1e-6
     gap, wall_gap = judge_online(result, doc)
     assert result.crowd["caused_collisions"] == 0
-    assert gap >= -1e-6 and wall_gap >= -1e-6
+    assert gap >= least_gap and wall_gap >= least_wall_gap
+    return scenario, result
+
+
+@pytest.mark.parametrize("name, doc", list(crowd_runs()), ids=lambda v: str(v)[:12])
+def test_the_recorded_motion_keeps_the_limit_and_causes_no_collision(name, doc):
+    doc["robot"]["max_accel"] = A
+    arrives_within_the_limit(doc)
 
 
 def test_without_the_limit_the_same_run_changes_speed_at_once():
@@ -248,21 +256,6 @@ def test_the_stopping_speed_stops_within_the_distance(distance):
     assert abs(covered - distance) <= accel * dt * dt + 1e-12
 
 
-def arrives_clear_within_the_limit(doc):
-    """Run the document's limited robot online and check it arrives, clear of people and
-    walls by the tests' own exact gap, never changing velocity by more than a·dt a step;
-    the scenario, for a rerun."""
-    scenario = bitangent.Scenario.from_dict(doc)
-    result = bitangent.simulate(scenario, policy="replan")
-    assert result.status == "arrived"
-    gap, wall_gap = judge_online(result, doc)
-    assert gap >= 0 and wall_gap >= -1e-9
-    durations, v = velocities(np.array(result.rows()))
-    change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
-    assert (change <= A * 0.1 + 1e-6).all()
-    return scenario
-
-
 def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(monkeypatch):
     # the tests' zara01 excerpt, from (-1.33, 13.45) to (-4.66, 5.75) with 1.0 m/s²: the plan
     # waits while people pass; the limit's look-ahead makes those steps (since 2026-12-24),
@@ -270,7 +263,7 @@ def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(m
     # waiting plan instead (standing where it stood) it is walked into, as before
     doc = crowd_scenario_dict(read_recording(OBSMAT), (-1.33, 13.45), (-4.66, 5.75), 0.04,
                               walls=scene_walls(WALLS), max_accel=A)
-    scenario = arrives_clear_within_the_limit(doc)
+    scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
     monkeypatch.setattr(replan, "_look_ahead_decides",
                         lambda plan, now: plan is None or not plan.to_goal)
     before = bitangent.simulate(scenario, policy="replan")
@@ -287,7 +280,7 @@ def test_a_limited_robot_does_not_wait_where_someone_will_walk_in_two_seconds(mo
     rec = read_recording(DATA / "zara01_dodge.obsmat.txt")
     doc = crowd_scenario_dict(rec, (-1.669, 16.119), (-2.351, 7.464), 128.824,
                               walls=scene_walls(WALLS), max_accel=A)
-    scenario = arrives_clear_within_the_limit(doc)
+    scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
     monkeypatch.setattr(accel, "DODGE", 0.0)
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0

@@ -13,7 +13,7 @@ import bitangent
 from bitangent.online.sightings import Predicted
 from bitangent.online import replan
 from bitangent.online.wavefront import wavefront
-from test_accel import velocities
+from test_accel import arrives_within_the_limit
 from test_crowds import SURPRISES, crossing_doc, judge_online, walker
 
 DT, SPEED, RADIUS = 0.1, 1.2, 0.3
@@ -126,16 +126,9 @@ def test_under_an_acceleration_limit_the_wavefront_leads_on_within_the_limit(mon
     # 10.2 s (8.8 s before the look-ahead's dodge, accel.DODGE)
     doc = crossing_doc("t,id,x,y\n" + "\n".join(SURPRISES["turns back"]) + "\n")
     doc["robot"]["max_accel"] = 1.0
-    scenario = bitangent.Scenario.from_dict(doc)
-    result = bitangent.simulate(scenario, policy="replan")
-    assert result.status == "arrived"
+    scenario, result = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
     assert sum(n for k, n in result.plan.info["decisions"].items()
                if k.startswith("wavefront")) >= 5
-    gap, wall_gap = judge_online(result, doc)
-    assert gap >= 0 and wall_gap >= -1e-9
-    durations, v = velocities(np.array(result.rows()))
-    change = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], v]), axis=0), axis=1)
-    assert (change <= 1.0 * 0.1 + 1e-6).all()
     monkeypatch.setattr(replan._Chooser, "_way", lambda self, *args: None)
     without = bitangent.simulate(scenario, policy="replan")
     assert not any(k.startswith("wavefront") for k in without.plan.info["decisions"])
