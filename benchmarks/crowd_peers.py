@@ -23,7 +23,7 @@ import numpy as np
 
 import bitangent
 from bitangent.motion import Trajectory
-from bitangent.online.accel import stopping_speed
+from bitangent.online.accel import clip_length, stopping_speed
 from bitangent.run.people import movers_of
 
 PEERS: dict = {}
@@ -81,17 +81,12 @@ def _drive(scenario, step):
             return Trajectory(np.arange(len(xy), dtype=float), np.array(xy)), True, ms
         nxt = np.asarray(step(k, here, _toward(prepared, here, goal, speed, accel, dt)), float)
         if accel is not None:
-            velocity = velocity + _clip((nxt - here) / dt - velocity, accel * dt)
+            velocity = velocity + clip_length((nxt - here) / dt - velocity, accel * dt)
             nxt = here + velocity * dt
         here = nxt
         ms.append((time.process_time() - clock) * 1e3)
         xy.append(here)
     return Trajectory(np.arange(len(xy), dtype=float), np.array(xy)), False, ms
-
-
-def _clip(v, most: float):
-    n = float(np.hypot(*v))
-    return v * (most / n) if n > most else v
 
 
 def orca(scenario):

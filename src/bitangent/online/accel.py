@@ -39,7 +39,8 @@ from .gaps import piece_gaps
 from .sightings import Predicted
 from .wavefront import static_test
 
-__all__ = ["AccelLimit", "braking_distance", "stopping_speed", "brake_clear"]
+__all__ = ["AccelLimit", "braking_distance", "stopping_speed", "brake_clear",
+           "clip_length"]
 
 ROLLOUT = 1.5  # seconds: how far ahead each way of changing velocity is judged (`_evade`)
 ROLLOUT_CAP = 1.0  # seconds: its discs grow this far at most
@@ -134,7 +135,7 @@ class AccelLimit:
         cap = min(self.max_speed, stopping_speed(float(np.hypot(*(self.goal - here))),
                                                  self.max_accel, self.dt))
         wanted = np.asarray(wanted, float)
-        aim = _clip((wanted - here) / self.dt, cap)
+        aim = clip_length((wanted - here) / self.dt, cap)
         follow = self._towards(wanted - here, v0, cap)
         if not evading:
             if self._allowed(here, follow, people, now):
@@ -177,7 +178,7 @@ class AccelLimit:
             if self._static_free(here, firsts[i]):
                 how = "braked" if clear[i] < 0 else "followed" if nearest[i] < 1e-12 else "evaded"
                 return self._moved(here, firsts[i], how)
-        brake = self.velocity - _clip(self.velocity, self.max_accel * self.dt)
+        brake = self.velocity - clip_length(self.velocity, self.max_accel * self.dt)
         return self._moved(here, brake, "braked")  # its segment was checked one step ago
 
     def _score(self, knots, people: Predicted, now: float) -> np.ndarray:
@@ -204,8 +205,8 @@ class AccelLimit:
     def _towards(self, move, v0, cap: float) -> np.ndarray:
         """The velocity within the limit of v0 nearest to making `move` in a step (at most
         `cap` fast)."""
-        change = _clip(_clip(move / self.dt, cap) - v0, self.max_accel * self.dt)
-        return _clip(v0 + change, self.max_speed)
+        change = clip_length(clip_length(move / self.dt, cap) - v0, self.max_accel * self.dt)
+        return clip_length(v0 + change, self.max_speed)
 
     def _first_corner(self, here, wanted):
         """The first corner of the exact static path from here to `wanted`, if it has one."""
@@ -248,11 +249,22 @@ def _rollout_gaps(knots, now: float, dt: float, people: Predicted, radius: float
 
 
 def _clip_rows(v: np.ndarray, most: float) -> np.ndarray:
+    """`clip_length` for the rollouts, by np.linalg.norm rather than np.hypot: they differ
+    in the last bit, and merging the two moved the limited benchmark's figures (39 of its
+    600 online runs, one success more)."""
     n = np.linalg.norm(v, axis=-1, keepdims=True)
     return v * np.where(n > most, most / np.maximum(n, 1e-300), 1.0)
 
 
-def _clip(v: np.ndarray, most: float) -> np.ndarray:
-    """`v` shortened to length `most` if longer."""
-    n = float(np.hypot(*v))
-    return v * (most / n) if n > most else v
+def clip_length(v, most: float) -> np.ndarray:
+    """`v`, a vector (2,) or rows of them (..., 2), each shortened to length `most` if
+    longer: a velocity within top speed, or a change of it within max_accel * dt.
+
+    >>> clip_length(np.array([3.0, 4.0]), 1.0).round(9).tolist()
+    [0.6, 0.8]
+    >>> clip_length([[0.3, 0.4], [0.0, 0.0]], 1.0).tolist()
+    [[0.3, 0.4], [0.0, 0.0]]
+    """
+    v = np.asarray(v, float)
+    n = np.hypot(v[..., 0], v[..., 1])[..., None]
+    return v * np.where(n > most, most / np.maximum(n, 1e-300), 1.0)
