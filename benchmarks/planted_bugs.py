@@ -38,7 +38,7 @@ P = [
     ("opt_gap +0.1", "src/bitangent/study/runner.py",
      "plan.length / optimum - 1 if", "plan.length / optimum - 1 + 0.1 if",
      ["tests/test_experiments.py"]),
-    ("plan exits 0", "src/bitangent/cli/main.py",
+    ("plan exits 0", "src/bitangent/cli/commands.py",
      '        print(f"export: {args.export}")\n    return _exit_code(result)',
      '        print(f"export: {args.export}")\n    return EXIT_OK',
      ["tests/test_reported_outcomes.py"]),

@@ -210,7 +210,7 @@ def test_an_internal_error_with_json_is_one_object(monkeypatch, capsys):
     def broken(*args, **kwargs):
         raise RuntimeError("boom")
 
-    monkeypatch.setattr(sys.modules["bitangent.cli.main"], "load", broken)
+    monkeypatch.setattr(sys.modules["bitangent.cli.commands"], "load", broken)
     assert main(["plan", CRATE, "--json"]) == 3
     out = capsys.readouterr()
     assert json.loads(out.out)["status"] == "error" and "boom" in out.err
