@@ -82,18 +82,18 @@ def test_a_clear_plan_is_kept_unless_a_new_one_arrives_switch_seconds_sooner(ext
     # the robot follows a plan that still keeps clear; a new plan replaces it only when it
     # arrives more than SWITCH (0.5 s) sooner (the first version kept any clear plan, so a
     # long detour once chosen was driven to its end)
-    from bitangent.online.replan import SWITCH, _Chooser, _Plan
+    from bitangent.online.chooser import SWITCH, Chooser, Plan
     from bitangent.online.wavefront import static_test
     doc = {"workspace": {"min": [-10, -10], "max": [10, 10]},
            "robot": {"start": [0, 0], "goal": [8, 0]}}
     scenario = bitangent.Scenario.from_dict(doc)
     prepared = bitangent.get_planner("visibility").prepare(scenario)
-    choose = _Chooser(prepared, np.array([8.0, 0.0]), 1.2, 0.3, 0.1, 3.0,
+    choose = Chooser(prepared, np.array([8.0, 0.0]), 1.2, 0.3, 0.1, 3.0,
                       PREDICTORS["smooth"], 0.0, static_test(prepared))
     # a detour whose extra length is `extra` seconds at 1.2 m/s
     half = np.hypot(4.0, 0.0)
     side = np.sqrt(((2 * half + 1.2 * extra) / 2) ** 2 - half ** 2)
-    detour = _Plan(np.array([[0, 0], [4, side], [8, 0]], float), 0.0, 1.2)
+    detour = Plan(np.array([[0, 0], [4, side], [8, 0]], float), 0.0, 1.2)
     assert (SWITCH > extra) == kept
     plan, how = choose([], 0.0, np.zeros(2), detour)
     assert (how == "kept") == kept

@@ -11,7 +11,7 @@ import pytest
 
 import bitangent
 from bitangent.online.sightings import Predicted
-from bitangent.online import replan
+from bitangent.online import chooser
 from bitangent.online.wavefront import wavefront
 from test_accel import arrives_within_the_limit
 from test_crowds import SURPRISES, crossing_doc, judge_online, walker
@@ -129,7 +129,7 @@ def test_under_an_acceleration_limit_the_wavefront_leads_on_within_the_limit(mon
     scenario, result = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
     assert sum(n for k, n in result.plan.info["decisions"].items()
                if k.startswith("wavefront")) >= 5
-    monkeypatch.setattr(replan._Chooser, "_way", lambda self, *args: None)
+    monkeypatch.setattr(chooser.Chooser, "_way", lambda self, *args: None)
     without = bitangent.simulate(scenario, policy="replan")
     assert not any(k.startswith("wavefront") for k in without.plan.info["decisions"])
     assert result.arrival_time < without.arrival_time - 0.5

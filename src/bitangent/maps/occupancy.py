@@ -9,7 +9,7 @@ bottom-left cell, yaw turning the map counter-clockwise about that corner.
 >>> grid[0, 0] = 0                          # the top-left cell is occupied (black)
 >>> m = from_occupancy(grid, resolution=0.5, origin=(10, 20, 0), simplify=0)
 >>> m.workspace
-Workspace(min=(10.0, 20.0), max=(13.0, 22.0))
+Workspace(min=(10.0, 20.0), max=(13.0, 22.0), metres_per_unit=1.0)
 >>> Polygon(m.obstacles[0].polygon).bounds   # the top-left half-metre square
 (10.0, 21.5, 10.5, 22.0)
 """

@@ -108,20 +108,22 @@ class AccelLimit:
     """The robot's velocity between steps, and the rule for its next move (`step`)."""
 
     def __init__(self, prepared, goal, max_speed: float, max_accel: float, dt: float,
-                 radius: float, free=None):
-        self.prepared, self.goal = prepared, np.asarray(goal, float)
+                 radius: float, free=None, tol: float = 1e-9):
+        """`tol`: the scene's tolerance (`Scenario.tolerance`), within which it is at the goal."""
+        self.prepared, self.goal, self.tol = prepared, np.asarray(goal, float), tol
         self.max_speed, self.max_accel, self.dt, self.radius = max_speed, max_accel, dt, radius
         self.velocity = np.zeros(2)
         self._free = static_test(prepared) if free is None else free
 
     @classmethod
-    def of(cls, robot, prepared, free=None) -> AccelLimit | None:
+    def of(cls, scenario, prepared, free=None) -> AccelLimit | None:
         """The limit of the scenario's robot, or None when it has none; `free` is the map's
         `static_test`, when the caller has one already."""
+        robot = scenario.robot
         if robot.max_accel is None:
             return None
         return cls(prepared, robot.goal, robot.max_speed, robot.max_accel, robot.dt,
-                   robot.radius, free)
+                   robot.radius, free, scenario.tolerance)
 
     def step(self, here, wanted, people: Predicted, now: float, evading: bool = False):
         """(where the robot is one step on, whether that is the goal, how it was decided),
@@ -176,7 +178,8 @@ class AccelLimit:
         nearest = np.linalg.norm(firsts - follow, axis=1)
         for i in np.lexsort((nearest, -dodge, -score, clear < 0)):
             if self._static_free(here, firsts[i]):
-                how = "braked" if clear[i] < 0 else "followed" if nearest[i] < 1e-12 else "evaded"
+                same = nearest[i] <= 1e-9 * self.max_speed
+                how = "braked" if clear[i] < 0 else "followed" if same else "evaded"
                 return self._moved(here, firsts[i], how)
         brake = self.velocity - clip_length(self.velocity, self.max_accel * self.dt)
         return self._moved(here, brake, "braked")  # its segment was checked one step ago
@@ -227,11 +230,11 @@ class AccelLimit:
         end = here + velocity / speed * braking_distance(speed, self.max_accel, self.dt)
         path = self.prepared.query(tuple(here), tuple(end))
         straight = float(np.hypot(*(end - here)))
-        return bool(path.path) and path.length <= straight * (1 + 1e-9) + 1e-12
+        return bool(path.path) and path.length <= straight * (1 + 1e-9) + self.tol
 
     def _moved(self, here, velocity, how: str):
         nxt = here + velocity * self.dt
-        arrived = float(np.hypot(*(nxt - self.goal))) <= 1e-9 * (1 + float(np.abs(self.goal).max()))
+        arrived = float(np.hypot(*(nxt - self.goal))) <= self.tol
         self.velocity = np.asarray(velocity, float)
         return (self.goal.copy() if arrived else nxt), arrived, how
 

@@ -24,7 +24,7 @@ a robot that cannot stop at once keeps farther from people. The look-ahead also 
 step while a plan waits to leave: standing where someone may walk is what gets a robot
 slow to move aside walked into (docs/crowds.md). When no
 candidate passes and the wavefront finds nothing, the evasion scores standing and one-step
-moves over the next EVADE seconds and takes the best allowed one (`_Chooser._evade`): a
+moves over the next EVADE seconds and takes the best allowed one (`Chooser._evade`): a
 robot about to be walked into steps aside. So the robot never moves into a full predicted
 disc. Limits, stated: safety is as good as the predicted discs (95 % coverage each, fitted
 on UCY), people beyond the horizon are ignored, and with instant stops the robot commits to
@@ -39,27 +39,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..motion.movers import arc_lengths
 from .accel import AccelLimit
-from .gaps import delay_gaps, sidestep_gaps, step_allowed
+from .chooser import FAR_CAP, HORIZON, Chooser, Plan
 from .predict import PREDICTORS
-from .sightings import predict_people, sightings_of
+from .sightings import sightings_of
 from .trace import StepRecord
-from .wavefront import static_test, wavefront
+from .wavefront import static_test
 
 __all__ = ["OnlineRun", "run_online", "HORIZON"]
-
-HORIZON = 3.0  # seconds of look-ahead
-FAR_CAP = 0.5  # seconds: plans keep clear of discs grown at most this far (see `capped`)
-EVADE = 1.5  # seconds of look-ahead of the one-step evasion
-EVADE_CAP = 1.0  # seconds: its discs grow this far at most (docs/crowds.md: 0.5 s and 1 s)
-_SIDESTEPS = 16  # directions of the one-step evasion
-_REMEMBERED = 64  # static paths kept between steps
-WAVE = 2.0  # seconds of look-ahead of the space-time grid search (`wavefront`)
-WAVE_BUFFER = 0.6  # metres kept from its discs beyond touching
-WAVE_BUFFER_LIMITED = 1.0  # metres, under an acceleration limit (docs/crowds.md: 0.6, 1.4)
-WAVE_CAP = 0.5  # seconds: its discs grow this far at most (it goes near people: kept wider)
-SWITCH = 0.5  # seconds: a new plan replaces a still clear one only when it arrives this sooner
 
 
 @dataclass
@@ -73,36 +60,6 @@ class OnlineRun:
     planning_ms: list = field(default_factory=list)
     decisions: dict = field(default_factory=dict)
     trace: list | None = None
-
-
-@dataclass
-class _Plan:
-    path: np.ndarray  # from where the robot stood when it was made
-    leave: float  # seconds: when the robot leaves path[0] at `speed`
-    speed: float  # m/s
-    to_goal: bool = True  # a sidestep ends short of the goal, and is never kept
-
-    def at(self, t: float) -> np.ndarray:
-        cum = arc_lengths(self.path)
-        s = np.clip((t - self.leave) * self.speed, 0.0, cum[-1])
-        return np.array([np.interp(s, cum, self.path[:, i]) for i in (0, 1)])
-
-    def rest(self, t: float) -> np.ndarray:
-        """The path still ahead at time t."""
-        cum = arc_lengths(self.path)
-        s = max(0.0, (t - self.leave) * self.speed)
-        return np.vstack([self.at(t), self.path[1:][cum[1:] > s]])
-
-    def corners(self, t0: float, t1: float):
-        """(time, vertex) of each corner of the path passed strictly between t0 and t1."""
-        cum = arc_lengths(self.path)
-        s0, s1 = (t0 - self.leave) * self.speed, (t1 - self.leave) * self.speed
-        tiny = 1e-9 * (1 + cum[-1])
-        inner = np.flatnonzero((cum[1:-1] > s0 + tiny) & (cum[1:-1] < s1 - tiny)) + 1
-        return [(self.leave + cum[i] / self.speed, self.path[i].copy()) for i in inner]
-
-    def arrival(self) -> float:
-        return self.leave + arc_lengths(self.path)[-1] / self.speed if self.to_goal else math.inf
 
 
 def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float = HORIZON,
@@ -123,10 +80,11 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
     max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
     sightings = sightings_of(scenario, max_time + dt)
     free = static_test(prepared)  # the map's point test, built once for the chooser and limit
-    limit = AccelLimit.of(robot, prepared, free)
-    choose = _Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin,
-                      free, wave_buffer=WAVE_BUFFER if limit is None else WAVE_BUFFER_LIMITED)
-    plan, k = _Plan(np.asarray(first.path, float), 0.0, speed), 0
+    limit = AccelLimit.of(scenario, prepared, free)
+    choose = Chooser(prepared, goal, speed, radius, dt, horizon, PREDICTORS[predictor], margin,
+                     free, limited=limit is not None, metre=scenario.workspace.metre,
+                     tol=scenario.tolerance)
+    plan, k = Plan(np.asarray(first.path, float), 0.0, speed), 0
     while k * dt < max_time:
         now, here = k * dt, run.xy[-1]
         clock = time.process_time()  # CPU time: the machine may be shared
@@ -135,7 +93,7 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
             wanted = plan.at(now + dt) if plan else here
             xy, run.arrived, moved = limit.step(here, wanted, choose.people, now,
                                                 evading=_look_ahead_decides(plan, now))
-            plan = plan if np.hypot(*(xy - wanted)) <= 1e-9 * (1 + abs(xy).max()) else None
+            plan = plan if np.hypot(*(xy - wanted)) <= scenario.tolerance else None
             how = f"{how}, {moved}"
         run.planning_ms.append((time.process_time() - clock) * 1e3)
         if run.trace is not None:  # references only: nothing the robot decides on changes
@@ -171,166 +129,3 @@ def _look_ahead_decides(plan, now: float) -> bool:
     a sidestep), or a plan that has yet to leave. A robot slow to move aside that stands
     where someone may walk is walked into; the look-ahead moves it early (docs/crowds.md)."""
     return plan is None or not plan.to_goal or plan.leave > now + 1e-9
-
-
-class _Chooser:
-    def __init__(self, prepared, goal, speed, radius, dt, horizon, predictor, margin, free,
-                 wave_buffer: float = WAVE_BUFFER):
-        self.prepared, self.goal, self.speed, self.radius = prepared, goal, speed, radius
-        self.dt, self.horizon, self.predictor, self.margin = dt, horizon, predictor, margin
-        self.delays = np.arange(0, int(round(horizon / dt)) + 1)
-        self.people = None  # the last call's predictions
-        self._paths = {}
-        self.wave_buffer, self._open = wave_buffer, free
-
-    def __call__(self, sightings, now, here, plan):
-        """(the plan to follow from now, or None to stand still; how it was chosen)."""
-        people = self.people = predict_people(sightings, now, self.predictor, self.margin)
-        far = people.capped(FAR_CAP)
-        best, how = None, "stand"
-        if plan is not None and plan.to_goal:
-            path = plan.rest(now)
-            wait = max(0, math.ceil((plan.leave - now) / self.dt - 1e-9))
-            kept = _Plan(path, now + wait * self.dt, plan.speed)
-            if self._gaps(path, far, now, np.array([wait]), plan.speed)[0] >= 0 and \
-                    self._step_ok(kept, people, now, here):
-                # kept unless a new plan arrives SWITCH seconds sooner (no dithering)
-                best, how = (kept.arrival() - now - SWITCH, kept), "kept"
-        for kind, path in self._candidates(people, now, here):
-            drive = arc_lengths(path)[-1] / self.speed
-            if best is not None and drive >= best[0]:
-                continue  # cannot beat the best even without waiting
-            gaps = self._gaps(path, far, now, self.delays, self.speed)
-            safe = np.flatnonzero(gaps >= 0)
-            if len(safe) and (best is None or safe[0] * self.dt + drive < best[0]):
-                new = _Plan(path, now + safe[0] * self.dt, self.speed)
-                if self._step_ok(new, people, now, here):
-                    best, how = (safe[0] * self.dt + drive, new), kind
-        if best is None or best[1].leave > now + 1e-9:  # a way on?
-            way = self._way(far, people, now, here, best[0] if best else math.inf)
-            if way is not None:
-                return way, "wavefront"
-        if best is not None:
-            return best[1], how
-        return self._evade(people, far, now, here)
-
-    def _way(self, far, people, now, here, to_beat: float):
-        """The first move of the wavefront's way on (`wavefront`) when it arrives SWITCH
-        seconds sooner than `to_beat` (seconds from now), by the exact static distance from
-        where it ends, and its first step is allowed; else None."""
-        direct = self._static(here, self.goal)
-        if direct is None:
-            return None
-        corners, cum = direct[1:], arc_lengths(direct)
-        rest = cum[-1] - cum[1:]
-
-        def cost_to_go(points):
-            return (np.linalg.norm(points[:, None] - corners[None], axis=-1) + rest).min(axis=1)
-        way = wavefront(here, people.capped(WAVE_CAP), now, self.dt, self.speed, self.radius,
-                        WAVE, self._open, cost_to_go, self.wave_buffer)
-        if way is None or np.allclose(way.cells[1], here, atol=1e-12, rtol=0):
-            return None
-        end = self._static(way.cells[-1], self.goal)
-        if end is None or WAVE + arc_lengths(end)[-1] / self.speed >= to_beat - SWITCH:
-            return None
-        path = self._static(here, way.cells[1])
-        length = arc_lengths(path)[-1] if path is not None else math.inf
-        if length > self.speed * self.dt * 1.0001:
-            return None  # a corner in the way
-        plan = _Plan(path, now, length / self.dt, to_goal=False)
-        return plan if self._step_ok(plan, people, now, here) else None
-
-    def _step_ok(self, plan, people, now, here) -> bool:
-        """Whether the plan's next step keeps clear of the full predicted discs, or moves
-        away (`step_allowed`): the one step the robot commits to."""
-        target = plan.at(now + self.dt)
-        return bool(step_allowed(here, target[None], people, now, self.dt, self.radius)[0])
-
-    def _gaps(self, path, people, now, delays, speed):
-        return delay_gaps(path, speed, self.radius, people, now, delays, self.dt, self.horizon)
-
-    def _static(self, a, b):
-        """The exact shortest path from a to b among the static obstacles, or None; the last
-        few are remembered (a robot standing still asks the same again)."""
-        key = (*map(float, a), *map(float, b))
-        if key not in self._paths:
-            if len(self._paths) > _REMEMBERED:
-                self._paths.clear()
-            result = self.prepared.query(tuple(a), tuple(b))
-            self._paths[key] = np.asarray(result.path, float) if result.path else None
-        return self._paths[key]
-
-    def _candidates(self, people, now, here):
-        """The shortest static path from here, then detours past the disc that blocks it."""
-        direct = self._static(here, self.goal)
-        if direct is None:
-            return
-        yield "replanned", direct
-        if not len(people):
-            return
-        for waypoint in _tangent_waypoints(direct, people, now, here, self.speed, self.radius):
-            first, rest = self._static(here, waypoint), self._static(waypoint, self.goal)
-            if first is not None and rest is not None:
-                yield "detour", np.vstack([first, rest[1:]])
-
-    def _evade(self, people, far, now, here):
-        """Stand still, or take the allowed one-step move (`step_allowed`: clear of every
-        predicted disc, or moving away from it) that keeps the largest predicted gap over
-        the next EVADE seconds (capped discs), standing after the step or going on, whichever
-        is larger; moves that keep every gap non-negative are ranked by progress towards the
-        next corner of the static path. So a robot about to be walked into steps aside, and
-        one blocked far ahead creeps on while the near future is clear."""
-        step = self.speed * self.dt
-        angles = np.arange(_SIDESTEPS) * 2 * math.pi / _SIDESTEPS
-        ring = np.column_stack([np.cos(angles), np.sin(angles)])
-        targets = np.vstack([here, here + step * ring])
-        reach = self.speed * EVADE + self.radius
-        far = people.capped(EVADE_CAP).near(here - reach, here + reach, now, now + EVADE)
-        gaps = sidestep_gaps(here, targets, far, now, self.dt, self.radius, EVADE)
-        going = sidestep_gaps(here, targets, far, now, self.dt, self.radius, EVADE, True)
-        allowed = step_allowed(here, targets[1:], people.near(here - reach, here + reach, now,
-                                                                 now + self.dt),
-                               now, self.dt, self.radius)
-        direct = self._static(here, self.goal)
-        corner = direct[1] if direct is not None else self.goal
-        progress = np.linalg.norm(corner - here) - np.linalg.norm(corner - targets, axis=1)
-        score = np.minimum(gaps, 0.0)
-        better = np.flatnonzero(going > gaps)
-        for i in better[better > 0]:  # going on counts only where no wall is in the way
-            if self._free(here, here + self.speed * EVADE * ring[i - 1]):
-                score[i] = min(going[i], 0.0)
-        for i in np.lexsort((-progress, -score)):
-            if i == 0:
-                break
-            path = self._static(here, targets[i]) if allowed[i - 1] else None
-            if path is not None and arc_lengths(path)[-1] <= step * 1.01:  # no wall in the way
-                return _Plan(path, now, self.speed, to_goal=False), "sidestep"
-        return None, "stand"
-
-    def _free(self, a, b) -> bool:
-        """Whether the segment a-b is clear of the static obstacles (not remembered: these
-        segments rarely repeat)."""
-        path = self.prepared.query(tuple(a), tuple(b)).path
-        return bool(path) and arc_lengths(np.asarray(path))[-1] <= np.linalg.norm(b - a) * 1.01
-
-def _tangent_waypoints(path, people, now, here, speed, radius, spread: float = 1.2):
-    """Two points beside the predicted disc nearest to the robot's path at the moment the
-    robot would pass it: the tangent points from here, pushed out by `spread`."""
-    cum = arc_lengths(path)
-    ts = now + np.linspace(0, min(cum[-1] / speed, HORIZON), 16)
-    s = (ts - now) * speed
-    robot = np.stack([np.interp(s, cum, path[:, i]) for i in (0, 1)], axis=-1)
-    centres = people.centres(ts[None])  # (N, T, 2)
-    gaps = np.linalg.norm(centres - robot[None], axis=-1) - radius - people.radii(ts[None])
-    n, j = np.unravel_index(int(np.argmin(gaps)), gaps.shape)
-    c, r = centres[n, j], radius + people.radii(ts[None, j:j + 1])[n, 0]
-    away = here - c
-    d = float(np.hypot(*away))
-    if d <= r:  # inside the disc already: step out sideways
-        unit = away / d if d > 0 else np.array([1.0, 0.0])
-        return [c + spread * r * np.array([-unit[1], unit[0]]),
-                c + spread * r * np.array([unit[1], -unit[0]])]
-    base = math.atan2(*away[::-1])
-    half = math.acos(r / d)
-    return [c + spread * r * np.array([math.cos(base + s * half), math.sin(base + s * half)])
-            for s in (1, -1)]

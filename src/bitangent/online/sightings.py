@@ -121,17 +121,18 @@ def _linear(m, times: np.ndarray) -> np.ndarray:
 
 
 def predict_people(sightings, now: float, predictor: Predictor = PREDICTORS["smooth"],
-                   margin: float = 0.0) -> Predicted:
-    """Everyone seen by `now` and not forgotten, predicted from their samples so far."""
+                   margin: float = 0.0, metre: float = 1.0) -> Predicted:
+    """Everyone seen by `now` and not forgotten, predicted from their samples so far; the
+    model's speeds (metres per second) are scaled by `metre`, one metre in the scene's units."""
     ids, rows = [], []
     for s in _in_view(sightings, now):
         n = s.seen_by(now)
         if n == 0 or now - s.times[n - 1] > FORGET:
             continue
         if n == 1:
-            v, growth = np.zeros(2), UNKNOWN_SPEED
+            v, growth = np.zeros(2), UNKNOWN_SPEED * metre
         else:
-            v, growth = s.velocity(predictor, n), predictor.sigma
+            v, growth = s.velocity(predictor, n), predictor.sigma * metre
         ids.append(s.id)
         rows.append((s.times[n - 1], *s.xy[n - 1], *v, s.radius + margin, growth))
     a = np.array(rows, float).reshape(-1, 7)

@@ -93,6 +93,7 @@ def _backwards(reached, grid, end: int) -> np.ndarray:
     side = reached.shape[1]
     i, j = divmod(end, side)
     goal = grid[i, j]
+    tie = 1e-9 * float(np.hypot(*(grid[1, 1] - grid[0, 0])))  # of a cell's size: any scale
     path = [(i, j)]
     for k in range(reached.shape[0] - 2, -1, -1):
         best = None
@@ -101,7 +102,7 @@ def _backwards(reached, grid, end: int) -> np.ndarray:
                 a, b = i + di, j + dj
                 if 0 <= a < side and 0 <= b < side and reached[k, a, b]:
                     d = float(np.hypot(*(grid[a, b] - goal)))
-                    if best is None or d < best[0] - 1e-12:
+                    if best is None or d < best[0] - tie:
                         best = (d, a, b)
         _, i, j = best  # reached[k] holds a neighbour: it is how (i, j) was reached
         path.append((i, j))

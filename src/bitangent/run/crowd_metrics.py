@@ -121,8 +121,10 @@ def _edge_of(inside, s: float, end: float) -> float:
     return s
 
 
-def personal_space_steps(traj: Trajectory, movers, radius: float, dt: float) -> float:
-    """Steps with a person within PERSONAL of the robot's disc (grid of SAMPLE seconds)."""
+def personal_space_steps(traj: Trajectory, movers, radius: float, dt: float,
+                         metre: float = 1.0) -> float:
+    """Steps with a person within PERSONAL metres (`metre`: one metre in the scene's units)
+    of the robot's disc (grid of SAMPLE seconds)."""
     if not movers or traj.arrival <= 0:
         return 0.0
     h = SAMPLE / dt
@@ -134,13 +136,15 @@ def personal_space_steps(traj: Trajectory, movers, radius: float, dt: float) -> 
             gap = np.linalg.norm(m.track(t) - xy, axis=1) - radius - m.radius
         else:
             gap = signed_distance_at(xy - m.track(t), m.shape) - radius
-        near |= m.present(t) & (gap < PERSONAL)
+        near |= m.present(t) & (gap < PERSONAL * metre)
     return float(near.sum() * h)
 
 
 def crowd_metrics(traj: Trajectory, movers: tuple[Mover, ...], radius: float, dt: float,
-                  arrived: bool, static_gap: float, planning_ms=()) -> dict:
-    """The fields of a run among people; times in seconds (`traj` is in steps of dt)."""
+                  arrived: bool, static_gap: float, planning_ms=(),
+                  metre: float = 1.0) -> dict:
+    """The fields of a run among people; times in seconds (`traj` is in steps of dt),
+    `metre` one metre in the scene's units (`Workspace.metre`)."""
     caused, suffered = collisions(traj, movers, radius)
     ms = np.asarray(planning_ms, float)
     length = float(np.linalg.norm(np.diff(traj.positions, axis=0), axis=1).sum())
@@ -150,7 +154,7 @@ def crowd_metrics(traj: Trajectory, movers: tuple[Mover, ...], radius: float, dt
         "min_static_clearance": static_gap,
         "caused_collisions": len(caused), "suffered_collisions": len(suffered),
         "caused_by": caused, "suffered_from": suffered,
-        "personal_space_time": personal_space_steps(traj, movers, radius, dt) * dt,
+        "personal_space_time": personal_space_steps(traj, movers, radius, dt, metre) * dt,
         "planning_ms_median": float(np.median(ms)) if len(ms) else None,
         "planning_ms_p95": float(np.percentile(ms, 95)) if len(ms) else None,
     }

@@ -19,6 +19,7 @@ __all__ = ["drive_online", "REPLAN", "ONLINE_PLANNER"]
 
 REPLAN = "replan"
 ONLINE_PLANNER = "visibility"  # the planner the online policy replans with, whatever was planned
+PLAUSIBLE_SPEEDS = (0.01, 10.0)  # m/s: a robot among people outside these is in other units
 
 
 def drive_online(scenario: Scenario, predictor: str = "smooth", *,
@@ -41,14 +42,27 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
     dt, robot = scenario.robot.dt, scenario.robot
     traj = Trajectory(np.asarray(run.times) / dt, np.asarray(run.xy))
     driven = _polyline(np.asarray(run.xy))
+    info = {"predictor": predictor, "decisions": run.decisions}
+    unit = _unit_warning(scenario)
     plan = PlanResult(Status.SOLVED, ONLINE_PLANNER, tuple(map(tuple, driven.tolist())),
-                      info={"predictor": predictor, "decisions": run.decisions})
+                      info={**info, "warnings": [unit]} if unit else info)
     free_steps = float(arc_lengths(driven)[-1]) / robot.speed
     schedule = verified("arrived" if run.arrived else "not_arrived", REPLAN,
                         traj.arrival - free_steps, traj, movers, robot.radius)
     return {"status": schedule.status, "plan": plan, "schedule": schedule, "movers": movers,
             "static": static_clearance(scenario, driven), "planning_ms": tuple(run.planning_ms),
             "trace": tuple(run.trace or ())}
+
+
+def _unit_warning(scenario: Scenario) -> str | None:
+    """A warning when the units are left as metres but the robot's top speed says otherwise
+    (the online mode's model of people is in metres: `workspace.metres_per_unit`)."""
+    speed, (lo, hi) = scenario.robot.max_speed, PLAUSIBLE_SPEEDS
+    if scenario.workspace.metres_per_unit != 1.0 or lo <= speed <= hi:
+        return None
+    return (f"the robot's top speed is {speed:.6g} units/s, read as metres per second; the "
+            f"online mode models people in metres (walking at about 1.3 m/s), so if the "
+            f"units are not metres give workspace.metres_per_unit (0.001 for millimetres)")
 
 
 def _polyline(xy: np.ndarray) -> np.ndarray:

@@ -74,7 +74,7 @@ class SimulationResult:
             return None
         return crowd_metrics(self.schedule.trajectory, self.movers, self.scenario.robot.radius,
                              self.dt, self.status == "arrived", self.static.gap,
-                             self.planning_ms)
+                             self.planning_ms, self.scenario.workspace.metre)
 
     @property
     def predictions(self) -> tuple:

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field, replace
 
 from ..errors import ScenarioError
 from ..geometry import REL_EPS, extent_tolerance
-from .checks import holes_inside, point, ring, sequence, show, size
+from .checks import MAX_MAGNITUDE, holes_inside, point, ring, sequence, show, size
 from .geojson import geojson_document, shapely_collection
 from .moving import MovingObstacle
 from .schema import structure_errors
@@ -39,11 +39,22 @@ Box = tuple[float, float, float, float]  # (xmin, ymin, xmax, ymax)
 
 @dataclass(frozen=True)
 class Workspace:
+    """The box the robot works in. `metres_per_unit` says how long one unit of its
+    coordinates is (1, the default: metres; 0.001: millimetres). Only what is physical in
+    metres reads it: the online mode's model of people (how fast a person seen once may walk,
+    how fast a prediction's doubt grows), the distances it keeps from people, and the
+    personal-space distance of the crowd metrics. Planning and every tolerance are relative
+    to the scene's extent and need no unit."""
     min: Point
     max: Point
+    metres_per_unit: float = 1.0
 
     def __post_init__(self):
         lo, hi = point(self.min, "workspace.min"), point(self.max, "workspace.max")
+        unit = size(self.metres_per_unit, "workspace.metres_per_unit", allow_zero=False)
+        if unit < 1 / MAX_MAGNITUDE:
+            raise ScenarioError(f"must be at least {1 / MAX_MAGNITUDE:g}, got {show(unit)}",
+                                "workspace.metres_per_unit")
         if not (hi[0] > lo[0] and hi[1] > lo[1]):
             raise ScenarioError(f"max {list(hi)} must exceed min {list(lo)} in x and y",
                                 "workspace")
@@ -54,15 +65,27 @@ class Workspace:
                                 f"diagonal, would swallow the short side", "workspace")
         object.__setattr__(self, "min", lo)
         object.__setattr__(self, "max", hi)
+        object.__setattr__(self, "metres_per_unit", unit)
 
     @property
     def diagonal(self) -> float:
         return math.dist(self.min, self.max)
 
     @property
+    def metre(self) -> float:
+        """One metre in the workspace's units."""
+        return 1.0 / self.metres_per_unit
+
+    @property
     def tolerance(self) -> float:
         """The scene tolerance (spec §0): REL_EPS times the diagonal, whatever the origin."""
         return extent_tolerance((self.min, self.max))
+
+    def to_dict(self) -> dict:
+        d = {"min": list(self.min), "max": list(self.max)}
+        if self.metres_per_unit != 1.0:  # metres, the default, is left unsaid
+            d["metres_per_unit"] = self.metres_per_unit
+        return d
 
     def shrunk(self, by: float) -> Box:
         """The box a disc of radius `by` keeps its centre in (may be empty: min > max)."""
@@ -252,7 +275,7 @@ class Scenario:
 
     def to_dict(self) -> dict:
         return {"name": self.name,
-                "workspace": {"min": list(self.workspace.min), "max": list(self.workspace.max)},
+                "workspace": self.workspace.to_dict(),
                 "robot": self.robot.to_dict(),
                 "obstacles": [o.to_dict() for o in self.obstacles],
                 "moving": [m.to_dict() for m in self.moving]}
@@ -318,7 +341,8 @@ def _from_document(data) -> Scenario:
     moving = [_located(lambda m=m, oid=oid: MovingObstacle.from_dict(m, oid, robot.dt),
                        f"moving[{i}] (id {oid!r})", f"moving obstacle {oid!r}")
               for i, (m, oid) in enumerate(_with_ids(data, "moving", "moving"))]
-    workspace = Workspace(data["workspace"]["min"], data["workspace"]["max"])
+    ws = data["workspace"]
+    workspace = Workspace(ws["min"], ws["max"], ws.get("metres_per_unit", 1.0))
     return Scenario(workspace, robot, tuple(obstacles), tuple(moving),
                     name=str(data.get("name", "scenario")))
 

@@ -44,7 +44,7 @@ SCENARIO_SCHEMA = {
         "comment": _NOTE,
         "workspace": {
             "type": "object",
-            "properties": {"min": _ANY, "max": _ANY, "comment": _NOTE},
+            "properties": {"min": _ANY, "max": _ANY, "metres_per_unit": _ANY, "comment": _NOTE},
             "required": ["min", "max"],
             "additionalProperties": False,
         },

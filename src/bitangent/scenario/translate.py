@@ -32,7 +32,7 @@ def translated(scenario: Scenario, by: Point) -> Scenario:
     start, goal = shifted((robot.start, robot.goal), by)
     return replace(
         scenario,
-        workspace=Workspace(lo, hi),
+        workspace=Workspace(lo, hi, ws.metres_per_unit),
         robot=replace(robot, start=start, goal=goal),
         obstacles=tuple(Obstacle(o.id, shifted(o.polygon, by),
                                  tuple(shifted(h, by) for h in o.holes))
