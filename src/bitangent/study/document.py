@@ -12,9 +12,10 @@ from __future__ import annotations
 import os
 import sys
 
-from .document_extra import (load_rrtstar, load_run, rrtstar_section, sweep_section,
-                             timing_sentences)
+from .document_extra import (ci_text, load_rrtstar, load_run, rrtstar_section, summary_of,
+                             sweep_section, timing_sentences)
 
+from .document_claims import claims_section
 from .document_shapes import SHAPE_RUNS, people_shapes
 
 __all__ = ["load_runs", "render_document", "write_document", "RUNS"]
@@ -32,26 +33,10 @@ RUNS = {
     "sweep": "the large sweep: a grid of robot radius and people speed, up to 16 obstacles",
     **SHAPE_RUNS,
 }
-CLAIM_WORDS = {"length_grows_with_static": "path length grows with the static obstacles",
-               "length_grows_with_people": "path length grows with the moving obstacles",
-               "time_grows_with_static": "time of arrival grows with the static obstacles",
-               "time_grows_with_people": "time of arrival grows with the moving obstacles"}
-
-
 def load_runs(folder) -> dict:
     """{run name: {"summary", "config", "commit", "timing"}} for each run folder present."""
     runs = {name: load_run(os.path.join(folder, name)) for name in RUNS}
     return {name: run for name, run in runs.items() if run is not None}
-
-
-def _summary(runs, name: str, key: str, empty):
-    """One section of a committed run's summary, or `empty` if the run or the section is
-    not there."""
-    return runs.get(name, {}).get("summary", {}).get(key, empty)
-
-
-def _ci(x, digits=2) -> str:
-    return f"[{x[0]:.{digits}f}, {x[1]:.{digits}f}]"
 
 
 def _pct(x) -> str:
@@ -83,7 +68,7 @@ def _length_rows(name, run) -> list[str]:
             out.append(f"| `{name}` | {model} | {p['n_static']} | 0 | – | – | – |")
             continue
         out.append(f"| `{name}` | {model} | {p['n_static']} | {p['n']} | {p['mean_diff']:+.2f} "
-                   f"{_ci(p['ci95'])} | {p['wilcoxon_p']:.2g} | {_pct(p['pst_better'])} / "
+                   f"{ci_text(p['ci95'])} | {p['wilcoxon_p']:.2g} | {_pct(p['pst_better'])} / "
                    f"{_pct(p['equal'])} / {_pct(p['pst_worse'])} |")
     return out
 
@@ -105,7 +90,7 @@ def _summary_lines(runs, folder) -> list[str]:
         p = _length_at_most_static(runs[name]) if name in runs else None
         if p and p["n"]:
             out.append(f"- PST model `{model}`, {p['n_static']} static obstacles: VCT is longer "
-                       f"than PST by {p['mean_diff']:.2f} px on average {_ci(p['ci95'])}, PST "
+                       f"than PST by {p['mean_diff']:.2f} px on average {ci_text(p['ci95'])}, PST "
                        f"shorter in {_pct(p['pst_better'])} of {p['n']} scenes and longer in "
                        f"{_pct(p['pst_worse'])} (p = {p['wilcoxon_p']:.2g}).")
     if "literal" in runs:
@@ -170,77 +155,13 @@ def _times(runs) -> list[str]:
            "| run | static | people | n | VCT − PST [95 % CI] | p | from length / from delay |",
            "|" + "---|" * 7]
     for name in ("default-200", "hull"):
-        for p in _summary(runs, name, "paired_vct_minus_pst", []):
+        for p in summary_of(runs, name, "paired_vct_minus_pst", []):
             if (p["metric"], p["subset"], p["variant"], p["policy"]) == (
                     "T_arr_steps", "all", "default", "delay") and p["n"]:
                 out.append(f"| `{name}` | {p['n_static']} | {p['n_dynamic']} | {p['n']} | "
-                           f"{p['mean_diff']:+.2f} {_ci(p['ci95'])} | {p['wilcoxon_p']:.2g} | "
+                           f"{p['mean_diff']:+.2f} {ci_text(p['ci95'])} | {p['wilcoxon_p']:.2g} | "
                            f"{p['length_part']:.2f} / {p['delay_part']:.2f} |")
     return out + [""]
-
-
-def _claims(runs) -> list[str]:
-    out = ["## 2. The paper's claims, per design", "",
-           "A claim is tested between the smallest and the largest count of the grid, the "
-           "other count held at each of its levels, for PST and VCT (time: the delay policy). "
-           "Nested: paired by seed (bootstrap CI of the mean difference, Wilcoxon p). "
-           "Independent: unpaired (scipy's two-sample percentile bootstrap, Mann-Whitney p). "
-           "`P(one scene)` is the chance that one scene per count, as the paper ran, shows "
-           "growth. Verdicts: *grows* (CI above 0 and p < 0.05), *no change* (every paired "
-           "difference is 0, by construction), *no evidence*.", ""]
-    for claim, words in CLAIM_WORDS.items():
-        out += [f"### {words.capitalize()}", "",
-                "| design | planner | compared | held at | n | mean diff [95 % CI] | p | "
-                "P(one scene) | verdict |", "|" + "---|" * 9]
-        entries = []
-        for name in ("nested", "independent"):
-            for c in _summary(runs, name, "claims", []):
-                if c["claim"] != claim:
-                    continue
-                entries.append(c)
-                stat = ("–" if not c["n"] else
-                        f"{c['mean_diff']:+.2f} {_ci(c['ci95'])} | {c['p']:.2g} | "
-                        f"{c['p_one_scene']:.2f}")
-                out.append(f"| {c['design']} | {c['planner']} | {c['fewer']} → {c['more']} | "
-                           f"{c['fixed']} = {c['level']} | {c['n']} | {stat} | {c['verdict']} |")
-        out += ["", _claim_sentence(claim, entries), ""]
-    return out
-
-
-def _claim_sentence(claim, entries) -> str:
-    """The verdict on one claim, design by design, counted from its table's entries."""
-    parts, holds, rank_more = [], {}, False
-    for design in ("nested", "independent"):
-        mine = [c for c in entries if c["design"] == design and c["n"]]
-        if not mine:
-            continue
-        n = len(mine)
-        grows = sum(c["verdict"] == "grows" for c in mine)
-        rank = sum(c["p"] < 0.05 for c in mine)
-        above = sum(c["ci95"][0] > 0 for c in mine)
-        zero = sum(c["verdict"] == "no change" for c in mine)
-        holds[design] = grows == n
-        rank_more = rank_more or (design == "independent" and rank > above)
-        parts.append(f"{design}: grows in {grows} of {n} comparisons" +
-                     (f", every difference 0 in {zero}" if zero else
-                      f" (p < 0.05 in {rank}, mean's CI above 0 in {above})"))
-    said = "; ".join(parts)
-    if claim == "length_grows_with_people":
-        return (f"**Does not hold** ({said}). On the nested design that is by construction, "
-                "not a finding against the paper: the planners ignore people and the static "
-                "scene is the same for every people count. On independent scenes the "
-                "differences are scene-to-scene variation around 0; with one scene per "
-                "configuration, as in the paper, growth shows by chance about as often as "
-                "not (`P(one scene)`).")
-    if holds and all(holds.values()):
-        return f"**Holds** on every design run ({said})."
-    if holds.get("nested"):
-        why = (" (the rank test sees a shift more often than the mean's CI clears 0: a few "
-               "long delays widen the mean's interval)" if rank_more else "")
-        return (f"**Holds on the nested design** ({said}). Pairing removes the scene-to-scene "
-                "variance; on independent scenes the same effect is mostly within it at this "
-                f"number of scenes{why}.")
-    return f"**Not supported** ({said})."
 
 
 def _cpu(runs) -> list[str]:
@@ -251,10 +172,10 @@ def _cpu(runs) -> list[str]:
            "| run | static | planner | n | mean ms (PST) | other − PST [95 % CI] | p | "
            "median ratio | slower in |", "|" + "---|" * 9]
     for name in ("nested", "independent"):
-        for c in _summary(runs, name, "cpu_paired", []):
+        for c in summary_of(runs, name, "cpu_paired", []):
             out.append(f"| `{name}` | {c['n_static']} | {c['planner']} | {c['n']} | "
                        f"{c['mean_ms']:.2f} ({c['baseline_mean_ms']:.2f}) | "
-                       f"{c['mean_diff_ms']:+.2f} {_ci(c['ci95'])} | {c['wilcoxon_p']:.2g} | "
+                       f"{c['mean_diff_ms']:+.2f} {ci_text(c['ci95'])} | {c['wilcoxon_p']:.2g} | "
                        f"{c['median_ratio']:.2f} | {_pct(c['share_slower'])} |")
     return out + [""]
 
@@ -265,11 +186,11 @@ def _collisions(runs) -> list[str]:
            "on the true motion. Collision rate over every cell, Wilson 95 % interval.", "",
            "| run | planner | policy | collided | rate [95 % CI] |", "|" + "---|" * 5]
     for name in ("nested", "noise1", "noise3", "bounce"):
-        for c in _summary(runs, name, "collisions_by_policy", []):
+        for c in summary_of(runs, name, "collisions_by_policy", []):
             if c["planner"] == "visibility":
                 continue
             out.append(f"| `{name}` | {c['planner']} | {c['policy']} | {c['k']} / {c['n']} | "
-                       f"{_pct(c['rate'])} {_ci([100 * w for w in c['wilson95']], 1)} |")
+                       f"{_pct(c['rate'])} {ci_text([100 * w for w in c['wilson95']], 1)} |")
     return out + ["", *_collision_sentences(runs), ""]
 
 
@@ -281,7 +202,7 @@ def _collision_sentences(runs) -> list[str]:
            "safe (those are run with the best delay found and their collision reported). "
            "Arrived runs of `delay` and `wait` that collided:"]
     for name in ("nested", "noise1", "noise3", "bounce"):
-        inv = _summary(runs, name, "invariants", {})
+        inv = summary_of(runs, name, "invariants", {})
         if "no_collision_when_arrived" in inv:
             c = inv["no_collision_when_arrived"]
             out.append(f"- `{name}`: {c['violations']} of {c['checked']}.")
@@ -326,7 +247,7 @@ def render_document(folder) -> str:
             "on a LocalCluster of 2 workers); an interrupted run resumes from its `--out` "
             "folder without recomputing the rows it wrote; the progress bar (stderr) shows on "
             "a terminal, `--quiet` turns it off.", ""]
-    body = (_summary_lines(runs, folder) + _headline(runs) + _times(runs) + _claims(runs)
+    body = (_summary_lines(runs, folder) + _headline(runs) + _times(runs) + claims_section(runs)
             + _cpu(runs) + _collisions(runs) + _invariants(runs) + sweep_section(runs)
             + rrtstar_section(load_rrtstar(folder)) + people_shapes(runs))
     tail = ["## Not run here", "",

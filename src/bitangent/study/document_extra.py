@@ -33,8 +33,15 @@ def load_rrtstar(folder) -> dict | None:
     return load_run(os.path.join(folder, "rrtstar"))
 
 
-def _ci(x) -> str:
-    return f"[{x[0]:.2f}, {x[1]:.2f}]"
+def ci_text(x, digits: int = 2) -> str:
+    """A confidence interval as "[lo, hi]"."""
+    return f"[{x[0]:.{digits}f}, {x[1]:.{digits}f}]"
+
+
+def summary_of(runs, name: str, key: str, empty):
+    """One section of a committed run's summary, or `empty` if the run or the section is
+    not there."""
+    return runs.get(name, {}).get("summary", {}).get(key, empty)
 
 
 def load_sweep_timing(folder) -> dict | None:
@@ -92,7 +99,7 @@ def sweep_section(runs) -> list[str]:
     for g in grid:
         d, ok, arrived = g["vct_minus_pst"], g["static_success"], g["arrived_delay"]
         values = " | ".join(_value(g["point"][k]) for k in keys)
-        diff = (f"{d['mean_diff']:+.2f} {_ci(d['ci95'])} | {d['wilcoxon_p']:.2g}" if d["n"]
+        diff = (f"{d['mean_diff']:+.2f} {ci_text(d['ci95'])} | {d['wilcoxon_p']:.2g}" if d["n"]
                 else "– | –")
         out.append(f"| {values} | {g['n_static']} | {g['scenes']} | "
                    f"{100 * ok['pst']:.1f} / {100 * ok['vct']:.1f} / "
@@ -135,7 +142,7 @@ def rrtstar_section(run) -> list[str]:
     for p in s["planners"]:
         if p["planner"] == "rrtstar_minus_pst" and p["n"]:
             out.append(f"- {p['n_static']} static: RRT* − PST {p['mean_diff']:+.2f} px "
-                       f"{_ci(p['ci95'])}, p = {p['wilcoxon_p']:.2g}, PST shorter in "
+                       f"{ci_text(p['ci95'])}, p = {p['wilcoxon_p']:.2g}, PST shorter in "
                        f"{100 * p['pst_better']:.1f} % of {p['n']} scenes.")
     inv = s["invariants"]["rrtstar_not_shorter_than_optimum"]
     out += [f"- {inv['name']}: {inv['violations']} violations in {inv['checked']} paths.", "",
