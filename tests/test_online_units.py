@@ -41,16 +41,19 @@ def zara01(max_accel=None) -> dict:
 
 
 def online(doc: dict):
-    return bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    return online_of(bitangent.Scenario.from_dict(doc))
 
 
-@pytest.mark.parametrize("k", [1000.0, 1 / 1024])
+def online_of(scenario):
+    return bitangent.simulate(scenario, policy="replan")
+
+
+@pytest.mark.parametrize("k", [1000.0, 1e-3])
 @pytest.mark.parametrize("max_accel", [None, 1.0])
 def test_a_crowd_in_millimetres_or_kilometres_runs_as_it_does_in_metres(k, max_accel):
-    """The same knots to 1e-9 of the extent. Nearly kilometres: 1/1024 scales every number
-    exactly, whereas at 1e-3 the limited robot's look-ahead meets five ways that tie exactly
-    at 2.7 s (equally clear, equally near its plan), and rounding noise picks another of
-    them; the runs then differ, equally good."""
+    """The same knots to 1e-9 of the extent. (At 1e-3 the limited robot's look-ahead meets
+    five ways that tie exactly at 2.7 s; its ranking takes ties within 1e-6 of a step as
+    ties, so rounding noise does not pick another of them.)"""
     metres, other = online(zara01(max_accel)), online(scaled(zara01(max_accel), k))
     assert metres.status == other.status == "arrived"
     here = np.asarray(metres.schedule.trajectory.positions)
@@ -61,6 +64,20 @@ def test_a_crowd_in_millimetres_or_kilometres_runs_as_it_does_in_metres(k, max_a
     assert b["personal_space_time"] == pytest.approx(a["personal_space_time"], abs=1e-9)
     assert b["min_people_clearance"] / k == pytest.approx(a["min_people_clearance"], rel=1e-6)
     assert b["caused_collisions"] == a["caused_collisions"] == 0
+
+
+@pytest.mark.parametrize("max_accel", [None, 1.0])
+def test_a_crowd_in_survey_coordinates_runs_as_it_does_at_the_origin(max_accel):
+    """The same crowd moved to UTM-like coordinates: the same knots, moved, to 1e-9 of the
+    extent (the look-ahead's rollouts run from the robot, not from the map's origin)."""
+    from bitangent.scenario import translated
+    here = bitangent.Scenario.from_dict(zara01(max_accel))
+    by = (500000.0, 4200000.0)
+    a, b = online_of(here), online_of(translated(here, by))
+    assert a.status == b.status == "arrived"
+    moved = np.asarray(b.schedule.trajectory.positions) - np.asarray(by)
+    assert moved.shape == np.asarray(a.schedule.trajectory.positions).shape
+    assert np.abs(moved - a.schedule.trajectory.positions).max() <= 1e-9 * here.workspace.diagonal
 
 
 def test_without_its_unit_a_map_in_millimetres_is_a_crowd_of_slow_certain_people():

@@ -47,6 +47,7 @@ ROLLOUT_CAP = 1.0  # seconds: its discs grow this far at most
 _HEADINGS = 16  # directions at top speed that the robot may turn towards
 DODGE = 3.0  # seconds: how far ahead each way's dodge (turn, brake, stand) is judged; 0: off
 DODGE_MOVE = 1.0  # seconds: a dodge turns towards its aim this long, then brakes
+_TIE = 1e-6  # ways whose keys differ by less, of a step's length or of top speed, tie
 DODGE_CAP = 0.25  # seconds: its discs grow this far at most (the mean prediction, nearly)
 
 
@@ -67,16 +68,17 @@ def stopping_speed(distance: float, max_accel: float, dt: float) -> float:
     return max(math.sqrt(2 * max_accel * reach) - max_accel * dt / 2, slow)
 
 
-def _braking_knots(here, velocities, max_accel: float, dt: float):
-    """Positions at every step of each move then braking (M, K + 1, 2), and which steps
-    move (M, K): the robot stands from the first step with speed 0."""
+def _braking_knots(velocities, max_accel: float, dt: float):
+    """Positions from where the robot stands at every step of each move then braking
+    (M, K + 1, 2), and which steps move (M, K): the robot stands from the first step with
+    speed 0."""
     v = np.asarray(velocities, float).reshape(-1, 2)
     speed = np.linalg.norm(v, axis=1)
     steps = int(math.floor(speed.max(initial=0.0) / (max_accel * dt) + 1e-12)) + 1
     speeds = np.maximum(speed[:, None] - max_accel * dt * np.arange(steps), 0.0)  # (M, K)
     unit = v / np.where(speed > 0, speed, 1.0)[:, None]
     cum = np.concatenate([np.zeros((len(v), 1)), np.cumsum(speeds * dt, axis=1)], axis=1)
-    return np.asarray(here, float) + cum[..., None] * unit[:, None], speeds > 0
+    return cum[..., None] * unit[:, None], speeds > 0
 
 
 def brake_clear(here, velocities, people: Predicted, now: float, dt: float,
@@ -87,18 +89,19 @@ def brake_clear(here, velocities, people: Predicted, now: float, dt: float,
     piece on which the robot moves strictly away from every centre a person may have (as
     `gaps.step_allowed` asks of a step) counts as clear of them: the robot cannot move into
     them there."""
-    knots, moving = _braking_knots(here, velocities, max_accel, dt)
+    here = np.asarray(here, float)
+    knots, moving = _braking_knots(velocities, max_accel, dt)
     times = now + dt * np.arange(knots.shape[1])
-    lo, hi = knots.reshape(-1, 2).min(axis=0), knots.reshape(-1, 2).max(axis=0)
+    lo, hi = here + knots.reshape(-1, 2).min(axis=0), here + knots.reshape(-1, 2).max(axis=0)
     people = people.near(lo - robot_radius, hi + robot_radius, now, times[-1])
     if not len(people):
         return np.full(len(knots), np.inf)
-    gaps = piece_gaps(knots, times, people, robot_radius)  # (N, M, K)
+    gaps = piece_gaps(knots, times, people, robot_radius, here)  # (N, M, K)
     if away:  # the heading is fixed while braking; rel . unit - doubt is linear on a piece
         v = np.asarray(velocities, float).reshape(-1, 2)
         unit = v / np.maximum(np.linalg.norm(v, axis=1), 1e-300)[:, None]
         doubt = np.maximum(times[None] - people.last_t[:, None], 0.0) * people.growth[:, None]
-        rel = knots[None] - people.centres(times[None])[:, None]  # (N, M, K + 1, 2)
+        rel = knots[None] - (people.centres(times[None]) - here)[:, None]  # (N, M, K + 1, 2)
         ahead = np.einsum("nmkd,md->nmk", rel, unit) > doubt[:, None, :]
         gaps = np.where(ahead[..., :-1] & ahead[..., 1:], np.inf, gaps)
     return np.where(moving[None], gaps, np.inf).min(axis=(0, 2))
@@ -166,17 +169,21 @@ class AccelLimit:
         angles = np.arange(_HEADINGS) * 2 * math.pi / _HEADINGS
         aims = np.vstack([aim, np.zeros(2),
                           self.max_speed * np.column_stack([np.cos(angles), np.sin(angles)])])
-        knots = self._rollouts(here, self.velocity, aims)
-        firsts = (knots[:, 1] - here) / self.dt
+        ways = self._rollouts(self.velocity, aims)
+        firsts = ways[:, 1] / self.dt
         clear = brake_clear(here, firsts, people, now, self.dt, self.radius, self.max_accel,
                             away=True)
-        score = self._score(knots, people.capped(ROLLOUT_CAP), now)
+        gap = self._gaps(ways, here, people.capped(ROLLOUT_CAP), now)
+        score = np.minimum(gap, 0.0)
         dodge = np.zeros(len(aims))
         if DODGE > 0:  # where each way would leave the robot standing in a second or so
-            dodges = self._rollouts(here, self.velocity, aims, DODGE, DODGE_MOVE)
-            dodge = self._score(dodges, people.capped(DODGE_CAP), now)
+            dodges = self._rollouts(self.velocity, aims, DODGE, DODGE_MOVE)
+            dodge = np.minimum(self._gaps(dodges, here, people.capped(DODGE_CAP), now), 0.0)
         nearest = np.linalg.norm(firsts - follow, axis=1)
-        for i in np.lexsort((nearest, -dodge, -score, clear < 0)):
+        metres, speed = _TIE * self.max_speed * self.dt, _TIE * self.max_speed
+        keys = (-np.round(gap / metres), np.round(nearest / speed), -np.round(dodge / metres),
+                -np.round(score / metres), clear < 0)
+        for i in np.lexsort(keys):  # equal within _TIE at any scale, then the widest way
             if self._static_free(here, firsts[i]):
                 same = nearest[i] <= 1e-9 * self.max_speed
                 how = "braked" if clear[i] < 0 else "followed" if same else "evaded"
@@ -184,21 +191,22 @@ class AccelLimit:
         brake = self.velocity - clip_length(self.velocity, self.max_accel * self.dt)
         return self._moved(here, brake, "braked")  # its segment was checked one step ago
 
-    def _score(self, knots, people: Predicted, now: float) -> np.ndarray:
-        """Each way's rank (M,) from its knots (M, K + 1, 2): its smallest predicted gap,
-        clear counting as 0, a way through a wall the worst."""
-        gaps = _rollout_gaps(knots, now, self.dt, people, self.radius)
-        inside = self._free(knots.reshape(-1, 2)).reshape(knots.shape[:2]).all(axis=1)
-        return np.where(inside, np.minimum(gaps, 0.0), -np.inf)
+    def _gaps(self, ways, here, people: Predicted, now: float) -> np.ndarray:
+        """Each way's smallest predicted gap (M,) from its knots (M, K + 1, 2, from `here`),
+        a way through a wall the worst (-inf); ranked, a clear way counts as 0."""
+        gaps = _rollout_gaps(ways, here, now, self.dt, people, self.radius)
+        inside = self._free(here + ways.reshape(-1, 2)).reshape(ways.shape[:2]).all(axis=1)
+        return np.where(inside, gaps, -np.inf)
 
-    def _rollouts(self, here, v0, aims, seconds: float = ROLLOUT,
+    def _rollouts(self, v0, aims, seconds: float = ROLLOUT,
                   turning: float = math.inf) -> np.ndarray:
-        """Positions (M, K + 1, 2) at every step of `seconds`, the velocity turning from v0
-        towards each aim (M, 2) by at most max_accel * dt a step for `turning` seconds, then
-        towards a stop."""
+        """Positions from where the robot stands (M, K + 1, 2) at every step of `seconds`,
+        the velocity turning from v0 towards each aim (M, 2) by at most max_accel * dt a
+        step for `turning` seconds, then towards a stop. From the robot, not the map's
+        origin: far from 0 the steps keep their digits."""
         dv = self.max_accel * self.dt
         v = np.broadcast_to(np.asarray(v0, float), aims.shape)
-        out = [np.broadcast_to(here, aims.shape)]
+        out = [np.zeros(aims.shape)]
         for k in range(int(math.ceil(seconds / self.dt - 1e-9))):
             target = aims if k * self.dt < turning - 1e-9 else np.zeros_like(aims)
             v = _clip_rows(v + _clip_rows(target - v, dv), self.max_speed)
@@ -239,16 +247,17 @@ class AccelLimit:
         return (self.goal.copy() if arrived else nxt), arrived, how
 
 
-def _rollout_gaps(knots, now: float, dt: float, people: Predicted, radius: float) -> np.ndarray:
+def _rollout_gaps(ways, here, now: float, dt: float, people: Predicted,
+                  radius: float) -> np.ndarray:
     """The smallest predicted gap (each piece exact, its disc at its largest) along each
-    rollout (M, K + 1, 2) with knots every dt from now; inf without anyone near."""
-    lo, hi = knots.reshape(-1, 2).min(axis=0), knots.reshape(-1, 2).max(axis=0)
-    times = now + dt * np.arange(knots.shape[1])
+    rollout (M, K + 1, 2, from `here`) with knots every dt from now; inf without anyone
+    near."""
+    lo, hi = here + ways.reshape(-1, 2).min(axis=0), here + ways.reshape(-1, 2).max(axis=0)
+    times = now + dt * np.arange(ways.shape[1])
     people = people.near(lo - radius, hi + radius, now, times[-1])
     if not len(people):
-        return np.full(len(knots), np.inf)
-    origin = knots[0, 0]
-    return piece_gaps(knots - origin, times, people, radius, origin).min(axis=(0, 2))
+        return np.full(len(ways), np.inf)
+    return piece_gaps(ways, times, people, radius, here).min(axis=(0, 2))
 
 
 def _clip_rows(v: np.ndarray, most: float) -> np.ndarray:

@@ -39,9 +39,10 @@ SWITCH = 0.5  # seconds: a new plan replaces a still clear one only when it arri
 
 @dataclass
 class Plan:
+    """What the robot follows until it replans: a way to the goal, or a one-step move."""
     path: np.ndarray  # from where the robot stood when it was made
     leave: float  # seconds: when the robot leaves path[0] at `speed`
-    speed: float  # m/s
+    speed: float  # distance per second
     to_goal: bool = True  # a sidestep ends short of the goal, and is never kept
 
     def at(self, t: float) -> np.ndarray:
