@@ -47,8 +47,8 @@ ROLLOUT_CAP = 1.0  # seconds: its discs grow this far at most
 _HEADINGS = 16  # directions at top speed that the robot may turn towards
 DODGE = 3.0  # seconds: how far ahead each way's dodge (turn, brake, stand) is judged; 0: off
 DODGE_MOVE = 1.0  # seconds: a dodge turns towards its aim this long, then brakes
-_TIE = 1e-6  # ways whose keys differ by less, of a step's length or of top speed, tie
 DODGE_CAP = 0.25  # seconds: its discs grow this far at most (the mean prediction, nearly)
+_TIE = 1e-6  # ways whose keys differ by less, of a step's length or of top speed, tie
 
 
 def braking_distance(speed: float, max_accel: float, dt: float) -> float:
@@ -161,7 +161,9 @@ class AccelLimit:
         the one whose way keeps the largest predicted gap (capped discs; clear counts as 0,
         and a way through a wall as the worst), then the one whose dodge does (`_rollouts`
         turning for DODGE_MOVE seconds, then braking, judged over DODGE seconds against
-        discs capped at DODGE_CAP, ranked the same), then the one nearest `follow`. When no
+        discs capped at DODGE_CAP, ranked the same), then the one nearest `follow`, then the
+        one whose way keeps widest of people (keys within _TIE of each other tie, at any
+        scale and anywhere: rounding noise does not choose). When no
         step can brake clear (someone seen first too close), the step of the way that keeps
         clearest, ranked the same (ranking those by braking's own gap instead did worse on
         the development seeds, docs/crowds.md). So a robot about to be walked into starts
@@ -180,10 +182,10 @@ class AccelLimit:
             dodges = self._rollouts(self.velocity, aims, DODGE, DODGE_MOVE)
             dodge = np.minimum(self._gaps(dodges, here, people.capped(DODGE_CAP), now), 0.0)
         nearest = np.linalg.norm(firsts - follow, axis=1)
-        metres, speed = _TIE * self.max_speed * self.dt, _TIE * self.max_speed
-        keys = (-np.round(gap / metres), np.round(nearest / speed), -np.round(dodge / metres),
-                -np.round(score / metres), clear < 0)
-        for i in np.lexsort(keys):  # equal within _TIE at any scale, then the widest way
+        length, speed = _TIE * self.max_speed * self.dt, _TIE * self.max_speed
+        keys = (-np.round(gap / length), np.round(nearest / speed), -np.round(dodge / length),
+                -np.round(score / length), clear < 0)
+        for i in np.lexsort(keys):  # the last key first
             if self._static_free(here, firsts[i]):
                 same = nearest[i] <= 1e-9 * self.max_speed
                 how = "braked" if clear[i] < 0 else "followed" if same else "evaded"
