@@ -123,3 +123,17 @@ def test_the_unit_is_written_back_and_survives_a_translation():
     from bitangent.scenario import translated
     assert translated(scenario, (5e5, 0.0)).workspace.metres_per_unit == 1e-3
     assert "metres_per_unit" not in bitangent.Scenario.from_dict(zara01()).to_dict()["workspace"]
+
+
+def test_a_map_from_shapely_or_geojson_says_its_unit():
+    from shapely.geometry import box
+    mm = bitangent.Scenario.from_shapely([box(4000, -1000, 6000, 1000)], (0, 0), (10000, 0),
+                                         radius=300).with_workspace(metres_per_unit=0.001)
+    assert mm.workspace.metre == 1000.0 and mm.obstacles and mm.robot.radius == 300
+    with pytest.raises(ScenarioError, match="workspace.metres_per_unit"):
+        mm.with_workspace(metres_per_unit=-1)
+    doc = {"type": "FeatureCollection", "metres_per_unit": 0.001, "features": [
+        {"type": "Feature", "properties": {"role": role},
+         "geometry": {"type": "Point", "coordinates": xy}}
+        for role, xy in (("start", [0, 0]), ("goal", [10000, 0]))]}
+    assert bitangent.Scenario.from_geojson(doc).workspace.metres_per_unit == 0.001

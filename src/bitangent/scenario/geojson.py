@@ -11,7 +11,8 @@ refused value is named the same way:
   (or give them apart: `Scenario.from_geojson(data, start=..., goal=...)`);
 * the robot's other fields (radius, speed, dt, ...) come from a foreign member `robot`, the
   workspace from a member `workspace` ({min, max}) or `bbox`, else from the bounds of every
-  feature, padded by 5% of the larger side plus the robot's clearance;
+  feature, padded by 5% of the larger side plus the robot's clearance; a member
+  `metres_per_unit` says the coordinates' unit (the workspace's field; default metres);
 * features with any other role (those an export writes: path, robot, person) are ignored.
 
 >>> doc = {"type": "FeatureCollection", "robot": {"radius": 0.5}, "features": [
@@ -72,8 +73,11 @@ def geojson_document(data, start=None, goal=None, **robot) -> dict:
                                 f"{end!r}, or give it apart", "features")
     robot_doc = {**_member(data, "robot"), **robot, "start": ends["start"],
                  "goal": ends["goal"]}
+    workspace = _workspace(data, obstacles, robot_doc)
+    if "metres_per_unit" in data:
+        workspace = {**workspace, "metres_per_unit": data["metres_per_unit"]}
     return {"name": str(data.get("name", "scenario")), "robot": robot_doc,
-            "workspace": _workspace(data, obstacles, robot_doc), "obstacles": obstacles}
+            "workspace": workspace, "obstacles": obstacles}
 
 
 def _parts(feature, where: str):

@@ -188,6 +188,11 @@ class Scenario:
     def with_robot(self, **changes) -> Scenario:
         return replace(self, robot=replace(self.robot, **changes))
 
+    def with_workspace(self, **changes) -> Scenario:
+        """The same scenario with workspace fields changed, e.g. `metres_per_unit=0.001` for
+        a map in millimetres (checked as on creation)."""
+        return replace(self, workspace=replace(self.workspace, **changes))
+
     # -- documents -------------------------------------------------------------------------
     @classmethod
     def from_dict(cls, data, source: str = "") -> Scenario:
