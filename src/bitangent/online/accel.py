@@ -92,8 +92,7 @@ def brake_clear(here, velocities, people: Predicted, now: float, dt: float,
     here = np.asarray(here, float)
     knots, moving = _braking_knots(velocities, max_accel, dt)
     times = now + dt * np.arange(knots.shape[1])
-    lo, hi = here + knots.reshape(-1, 2).min(axis=0), here + knots.reshape(-1, 2).max(axis=0)
-    people = people.near(lo - robot_radius, hi + robot_radius, now, times[-1])
+    people = _near(people, here, knots, robot_radius, now, times[-1])
     if not len(people):
         return np.full(len(knots), np.inf)
     gaps = piece_gaps(knots, times, people, robot_radius, here)  # (N, M, K)
@@ -254,12 +253,19 @@ def _rollout_gaps(ways, here, now: float, dt: float, people: Predicted,
     """The smallest predicted gap (each piece exact, its disc at its largest) along each
     rollout (M, K + 1, 2, from `here`) with knots every dt from now; inf without anyone
     near."""
-    lo, hi = here + ways.reshape(-1, 2).min(axis=0), here + ways.reshape(-1, 2).max(axis=0)
     times = now + dt * np.arange(ways.shape[1])
-    people = people.near(lo - radius, hi + radius, now, times[-1])
+    people = _near(people, here, ways, radius, now, times[-1])
     if not len(people):
         return np.full(len(ways), np.inf)
     return piece_gaps(ways, times, people, radius, here).min(axis=(0, 2))
+
+
+def _near(people: Predicted, here, knots, radius: float, now: float, until: float):
+    """The people who may come within `radius` of the knots' box (knots from `here`) by
+    `until`."""
+    flat = knots.reshape(-1, 2)
+    lo, hi = here + flat.min(axis=0), here + flat.max(axis=0)
+    return people.near(lo - radius, hi + radius, now, until)
 
 
 def _clip_rows(v: np.ndarray, most: float) -> np.ndarray:

@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..geometry.frame import shifted
-from .model import Obstacle, Scenario, Workspace
+from .model import Obstacle, Scenario
 from .moving import MovingObstacle
 
 __all__ = ["translated"]
@@ -32,7 +32,7 @@ def translated(scenario: Scenario, by: Point) -> Scenario:
     start, goal = shifted((robot.start, robot.goal), by)
     return replace(
         scenario,
-        workspace=Workspace(lo, hi, ws.metres_per_unit),
+        workspace=replace(ws, min=lo, max=hi),
         robot=replace(robot, start=start, goal=goal),
         obstacles=tuple(Obstacle(o.id, shifted(o.polygon, by),
                                  tuple(shifted(h, by) for h in o.holes))
