@@ -21,7 +21,11 @@ ways equally clear, the one whose dodge (the same turn for DODGE_MOVE seconds, t
 to stand) keeps clearest over DODGE seconds, so that the robot does not wait where someone
 walks in two or three seconds. A robot that is slow to change velocity has to start moving
 out of someone's way early; one step then braking sees no difference between turning and
-braking (docs/crowds.md).
+braking (docs/crowds.md). When stopping is itself predicted to be walked into (its way or
+its dodge is not clear), a step need only brake clear of the discs grown for CORNERED_CAP
+seconds at most, nearly the mean prediction: the full discs, grown for the second or so of
+braking, cover every spot near a crowd, so that the robot stood where it was and was walked
+into (docs/crowds.md, "Cornered").
 
 >>> round(braking_distance(1.2, 1.0, 0.1), 9), round(braking_distance(1.25, 1.0, 0.1), 9)
 (0.78, 0.845)
@@ -48,6 +52,7 @@ _HEADINGS = 16  # directions at top speed that the robot may turn towards
 DODGE = 3.0  # seconds: how far ahead each way's dodge (turn, brake, stand) is judged; 0: off
 DODGE_MOVE = 1.0  # seconds: a dodge turns towards its aim this long, then brakes
 DODGE_CAP = 0.25  # seconds: its discs grow this far at most (the mean prediction, nearly)
+CORNERED_CAP = 0.25  # seconds: when stopping would be walked into, a step brakes clear of these
 _TIE = 1e-6  # ways whose keys differ by less, of a step's length or of top speed, tie
 
 
@@ -156,7 +161,8 @@ class AccelLimit:
         """The first step of the best way of changing velocity: towards `aim` (the plan's
         velocity), to a stop, or towards top speed in one of _HEADINGS directions, each
         held for ROLLOUT seconds within the limit (`_rollouts`). Only a step that can brake
-        clear (`brake_clear`, or moving away) and misses the walls is taken; among those,
+        clear (`brake_clear`, or moving away; of the discs capped at CORNERED_CAP when
+        stopping's way or dodge is not clear) and misses the walls is taken; among those,
         the one whose way keeps the largest predicted gap (capped discs; clear counts as 0,
         and a way through a wall as the worst), then the one whose dodge does (`_rollouts`
         turning for DODGE_MOVE seconds, then braking, judged over DODGE seconds against
@@ -172,14 +178,16 @@ class AccelLimit:
                           self.max_speed * np.column_stack([np.cos(angles), np.sin(angles)])])
         ways = self._rollouts(self.velocity, aims)
         firsts = ways[:, 1] / self.dt
-        clear = brake_clear(here, firsts, people, now, self.dt, self.radius, self.max_accel,
-                            away=True)
         gap = self._gaps(ways, here, people.capped(ROLLOUT_CAP), now)
         score = np.minimum(gap, 0.0)
         dodge = np.zeros(len(aims))
         if DODGE > 0:  # where each way would leave the robot standing in a second or so
             dodges = self._rollouts(self.velocity, aims, DODGE, DODGE_MOVE)
             dodge = np.minimum(self._gaps(dodges, here, people.capped(DODGE_CAP), now), 0.0)
+        cornered = min(score[1], dodge[1]) < 0  # stopping (way 1) would be walked into
+        braking_against = people.capped(CORNERED_CAP) if cornered else people
+        clear = brake_clear(here, firsts, braking_against, now, self.dt, self.radius,
+                            self.max_accel, away=True)
         nearest = np.linalg.norm(firsts - follow, axis=1)
         length, speed = _TIE * self.max_speed * self.dt, _TIE * self.max_speed
         keys = (-np.round(gap / length), np.round(nearest / speed), -np.round(dodge / length),
