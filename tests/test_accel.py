@@ -126,6 +126,24 @@ def test_a_step_clear_by_itself_is_refused_without_room_to_brake():
     assert brake_clear(here, [v], people, 0.0, 0.1, 0.3, A)[0] >= 0
 
 
+def test_the_look_ahead_reads_its_horizon_when_it_runs(monkeypatch):
+    # ROLLOUT is a module constant like the look-ahead's others, and setting it takes effect
+    # (a default argument would have kept the value of import time): from rest towards +x
+    # at the limit, the way's knots are one a step, and it covers the distance the test
+    # sums itself
+    prepared = bitangent.get_planner("visibility").prepare(
+        bitangent.Scenario.from_dict({"workspace": {"min": [-5, -5], "max": [5, 5]},
+                                      "robot": {"start": [0, 0], "goal": [4, 0]}}))
+    limit = AccelLimit(prepared, (4.0, 0.0), 1.2, A, 0.1, 0.3)
+    for seconds in (0.5, 2.0):
+        monkeypatch.setattr(accel, "ROLLOUT", seconds)
+        way = limit._rollouts(np.zeros(2), np.array([[1.2, 0.0]]))[0]
+        steps = round(seconds / 0.1)
+        speeds = np.minimum(A * 0.1 * np.arange(1, steps + 1), 1.2)
+        assert len(way) == steps + 1
+        assert way[-1] == pytest.approx([0.1 * speeds.sum(), 0.0], abs=1e-12)
+
+
 def test_a_robot_slow_to_move_starts_out_of_the_way_of_someone_walking_at_it():
     # standing, no plan (evading): a person walks straight at the robot, predicted exactly.
     # Standing is always allowed, and one step then braking moves it a centimetre either

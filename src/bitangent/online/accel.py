@@ -207,13 +207,15 @@ class AccelLimit:
         inside = self._free(here + ways.reshape(-1, 2)).reshape(ways.shape[:2]).all(axis=1)
         return np.where(inside, gaps, -np.inf)
 
-    def _rollouts(self, v0, aims, seconds: float = ROLLOUT,
+    def _rollouts(self, v0, aims, seconds: float | None = None,
                   turning: float = math.inf) -> np.ndarray:
-        """Positions from where the robot stands (M, K + 1, 2) at every step of `seconds`,
+        """Positions from where the robot stands (M, K + 1, 2) at every step of `seconds`
+        (ROLLOUT when None, read at the call, so that setting the constant takes effect),
         the velocity turning from v0 towards each aim (M, 2) by at most max_accel * dt a
         step for `turning` seconds, then towards a stop. From the robot, not the map's
         origin: far from 0 the steps keep their digits."""
         dv = self.max_accel * self.dt
+        seconds = ROLLOUT if seconds is None else seconds
         v = np.broadcast_to(np.asarray(v0, float), aims.shape)
         out = [np.zeros(aims.shape)]
         for k in range(int(math.ceil(seconds / self.dt - 1e-9))):
