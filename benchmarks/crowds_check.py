@@ -40,8 +40,7 @@ bad = n = 0
 for scene in crowds.SCENES:
     for t0, scenario in crowds.pairs(scene, rng, args.pairs, 40 * args.pairs):
         row = rows[(scene, str(round(t0, 3)))]
-        if args.max_accel is not None:
-            scenario = scenario.with_robot(max_accel=args.max_accel)
+        scenario = scenario.with_robot(max_accel=args.max_accel)  # as crowds.py runs it
         knots = np.array(execute_online(scenario, "smooth").rows())
         gap, _, _ = exact_gap(knots[:, 0], knots[:, 1:], walks_of_document(scenario.to_dict()),
                               scenario.robot.radius)

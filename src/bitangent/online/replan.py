@@ -26,9 +26,10 @@ slow to move aside walked into (docs/crowds.md). When no
 candidate passes and the wavefront finds nothing, the evasion scores standing and one-step
 moves over the next EVADE seconds and takes the best allowed one (`Chooser._evade`): a
 robot about to be walked into steps aside. So without a limit the robot never moves into a
-full predicted disc (under one, a move leaves room to brake: `accel`). Limits, stated: safety is as good as the predicted discs (95 % coverage each, fitted
-on UCY), people beyond the horizon are ignored, and with instant stops the robot commits to
-one step at a time only.
+full predicted disc (under one, a move leaves room to brake: `accel`). Limits, stated:
+safety is as good as the predicted discs (95 % coverage each, fitted on UCY), people beyond
+the horizon are ignored, and with instant stops the robot commits to one step at a time
+only.
 """
 
 from __future__ import annotations
