@@ -13,7 +13,7 @@ import pytest
 
 import bitangent
 from bitangent.errors import MotionError, ScenarioError
-from bitangent.online import accel, replan
+from bitangent.online import accel, chooser, replan
 from bitangent.online.accel import AccelLimit, brake_clear, braking_distance, stopping_speed
 from bitangent.online.gaps import step_allowed
 from bitangent.online.sightings import Predicted
@@ -280,11 +280,13 @@ def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(m
     # waits while people pass; the limit's look-ahead makes those steps (since 2026-12-24),
     # and the run is clear by the tests' own exact gap, within the limit. Following the
     # waiting plan instead (standing where it stood) it is walked into, as before (with
-    # braking checked against the full discs, as then: the cornered rule saves it too)
+    # braking checked against the full discs and detours round them, as then: the cornered
+    # rule saves it too)
     doc = crowd_scenario_dict(read_recording(OBSMAT), (-1.33, 13.45), (-4.66, 5.75), 0.04,
                               walls=scene_walls(WALLS), max_accel=A)
     scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
     monkeypatch.setattr(accel, "CORNERED_CAP", math.inf)
+    monkeypatch.setattr(chooser, "DETOUR_CAP", math.inf)
     monkeypatch.setattr(replan, "_look_ahead_decides",
                         lambda plan, now: plan is None or not plan.to_goal)
     before = bitangent.simulate(scenario, policy="replan")
@@ -297,13 +299,15 @@ def test_a_limited_robot_does_not_wait_where_someone_will_walk_in_two_seconds(mo
     # ties between ways clear for 1.5 s by where each would leave the robot standing (its
     # dodge: the same turn for 1 s, then braking, judged over 3 s), so the run is clear by
     # the tests' own exact gap and within the limit. Without the dodge (and with braking
-    # checked against the full discs, as then) it stands in someone's way and is walked into
+    # checked against the full discs and detours round them, as then) it stands in
+    # someone's way and is walked into
     rec = read_recording(DATA / "zara01_dodge.obsmat.txt")
     doc = crowd_scenario_dict(rec, (-1.669, 16.119), (-2.351, 7.464), 128.824,
                               walls=scene_walls(WALLS), max_accel=A)
     scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
     monkeypatch.setattr(accel, "DODGE", 0.0)
     monkeypatch.setattr(accel, "CORNERED_CAP", math.inf)
+    monkeypatch.setattr(chooser, "DETOUR_CAP", math.inf)
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0
 
@@ -313,13 +317,15 @@ def test_a_cornered_limited_robot_moves_though_braking_may_meet_a_full_disc(monk
     # (0.274, 11.982) to (-3.637, 6.006) at t0 82.685 with 1.0 m/s². When stopping would be
     # walked into, a step need only brake clear of discs grown for 0.25 s at most
     # (`CORNERED_CAP`), so the robot moves out of the way: clear by the tests' own exact gap
-    # and within the limit. Braking checked against the full discs, every move near these
-    # people is refused; it stops where it is and is walked into
+    # and within the limit. Braking checked against the full discs (and detours round them,
+    # as then), every move near these people is refused; it stops where it is and is walked
+    # into
     rec = read_recording(DATA / "zara01_cornered.obsmat.txt")
     doc = crowd_scenario_dict(rec, (0.274, 11.982), (-3.637, 6.006), 82.685,
                               walls=scene_walls(WALLS), max_accel=A)
     scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
     monkeypatch.setattr(accel, "CORNERED_CAP", math.inf)
+    monkeypatch.setattr(chooser, "DETOUR_CAP", math.inf)
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0
     assert before.crowd["caused_collisions"] == 0

@@ -98,3 +98,28 @@ def test_a_clear_plan_is_kept_unless_a_new_one_arrives_switch_seconds_sooner(ext
     plan, how = choose([], 0.0, np.zeros(2), detour)
     assert (how == "kept") == kept
     assert len(plan.path) == (3 if kept else 2)
+
+
+PASSING = {
+    # someone standing just off the robot's line, halfway: passed within the polyline
+    # through a point 1.6 m beside them, 2 * hypot(3, 1.6) = 6.8 m
+    "standing": (walker(1, 0, 20, (3, 0.1), (0, 0)), 6.8, 6.5),
+    # someone walking the robot's way at 0.5 m/s, 1.5 m ahead: overtaken, not followed
+    # (behind them until they are past the goal would take 10 s)
+    "walking away": (walker(1, 0, 20, (1.5, 0.0), (0.5, 0)), 7.5, 7.5),
+}
+
+
+@pytest.mark.parametrize("case", PASSING)
+def test_a_robot_passes_a_person_at_about_a_metre_not_round_the_disc_of_its_horizon(case):
+    # detours go round the blocking disc grown for at most DETOUR_CAP (1 s): the full disc
+    # 3 s ahead is 2 m wider than the person, and the first version went that far round
+    # them (standing: 7.3 m and 6.1 s; walking away: 10.9 s)
+    rows, longest, latest = PASSING[case]
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(rows + walker(99, 0, 20, (-9, -9), (0, 0)))
+                       + "\n", start=(0.0, 0.0), goal=(6.0, 0.0))
+    result, gap, _ = run_and_judge(doc)
+    assert result.status == "arrived" and gap >= -1e-6  # the tests' own judge agrees
+    assert result.crowd["caused_collisions"] == result.crowd["suffered_collisions"] == 0
+    assert result.crowd["path_length"] <= longest
+    assert result.crowd["time_to_goal"] <= latest

@@ -15,10 +15,10 @@ from test_crowds import OBSMAT, crossing_doc, on_steps, walker
 T0 = 1.0
 
 
-def excerpt(rows=None, predictor="smooth", record=True):
+def excerpt(rows=None, predictor="smooth", record=True, walls=()):
     rec = read_recording(OBSMAT)
     doc = crowd_scenario_dict(rec if rows is None else type(rec)(rows), (-6, 12), (0.5, 12),
-                              T0, duration=10.0, walls=[])
+                              T0, duration=10.0, walls=list(walls))
     scenario = bitangent.Scenario.from_dict(doc)
     return scenario, execute_online(scenario, predictor, record_predictions=record)
 
@@ -57,8 +57,9 @@ def test_each_step_predicts_from_the_last_sample_seen_extrapolated(predictor):
     assert checked > 100 and extrapolated > 50  # between samples: the extrapolation counted
 
 
-def test_the_recorded_plan_is_the_one_driven(recorded):
-    scenario, result = recorded
+def test_the_recorded_plan_is_the_one_driven():
+    # a wall across the straight way, so that the plans turn corners within steps
+    scenario, result = excerpt(walls=[(-3.0, 11.0, -3.0, 12.6)])
     rows, dt = np.array(result.rows()), scenario.robot.dt
     assert result.status == "arrived"
     on_step = on_steps(rows[:, 0], dt)

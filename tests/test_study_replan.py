@@ -139,3 +139,18 @@ def test_replan_runs_once_a_cell_in_the_exact_planners_rows():
         ("pst", "model=hull")}
     with pytest.raises(ConfigError, match="replan.*'visibility'.*\\['pst', 'vct'\\]"):
         ExperimentConfig(planners=("pst", "vct"), policies=("delay", "replan"))
+
+
+def test_the_bounce_example_runs_delay_against_replan_among_people_who_bounce():
+    """examples/study_bounce.yaml (docs/crowds.md): the exact planner's delay and replan
+    rows among people who bounce off the border, the online robot judged against them."""
+    from pathlib import Path
+    cfg = ExperimentConfig.from_file(Path(__file__).parents[1] / "examples/study_bounce.yaml")
+    assert cfg.scene == {"bounce": True} and cfg.policies == ("delay", "replan")
+    assert (cfg.seeds, cfg.n_static, cfg.n_dynamic) == (100, (4,), (6,))
+    rows = seed_rows(BOUNCED, cfg)  # people bounce into the way: delay's straight guess fails
+    assert sorted(r["policy"] for r in rows) == ["delay", "replan"]
+    replan = next(r for r in rows if r["policy"] == "replan")
+    delay = next(r for r in rows if r["policy"] == "delay")
+    assert replan["dynamic_status"] == "arrived" and not replan["collided"]
+    assert delay["collided"] or delay["dynamic_status"] != "arrived"

@@ -2,11 +2,11 @@
 
 The candidates are the remaining plan (kept unless a new one arrives SWITCH seconds sooner),
 the exact shortest path from here, and detours through the tangent points of the predicted
-disc that blocks it; each is tried with every start delay up to the horizon against the discs
-capped at FAR_CAP seconds of growth. When the best has to wait, or none passes, the wavefront
-looks for a way on; when that finds nothing, the evasion (`Chooser._evade`) ranks standing
-and one-step moves. Every plan's next step must be allowed against the full discs
-(`gaps.step_allowed`).
+disc that blocks it (grown for at most DETOUR_CAP seconds); each is tried with every start
+delay up to the horizon against the discs capped at FAR_CAP seconds of growth. When the
+best has to wait, or none passes, the wavefront looks for a way on; when that finds nothing,
+the evasion (`Chooser._evade`) ranks standing and one-step moves. Every plan's next step
+must be allowed against the full discs (`gaps.step_allowed`).
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from .gaps import delay_gaps, sidestep_gaps, step_allowed
 from .sightings import predict_people
 from .wavefront import wavefront
 
-__all__ = ["Chooser", "Plan", "HORIZON", "FAR_CAP", "SWITCH", "WAVE_BUFFER",
+__all__ = ["Chooser", "Plan", "HORIZON", "FAR_CAP", "DETOUR_CAP", "SWITCH", "WAVE_BUFFER",
            "WAVE_BUFFER_LIMITED"]
 
 HORIZON = 3.0  # seconds of look-ahead
@@ -34,6 +34,7 @@ WAVE = 2.0  # seconds of look-ahead of the space-time grid search (`wavefront`)
 WAVE_BUFFER = 0.6  # metres kept from its discs beyond touching
 WAVE_BUFFER_LIMITED = 1.0  # metres, under an acceleration limit (docs/crowds.md: 0.6, 1.4)
 WAVE_CAP = 0.5  # seconds: its discs grow this far at most (it goes near people: kept wider)
+DETOUR_CAP = 1.0  # seconds: detours pass the blocking disc grown at most this far
 SWITCH = 0.5  # seconds: a new plan replaces a still clear one only when it arrives this sooner
 
 
@@ -168,7 +169,8 @@ class Chooser:
         yield "replanned", direct
         if not len(people):
             return
-        for waypoint in _tangent_waypoints(direct, people, now, here, self.speed, self.radius):
+        around = people.capped(DETOUR_CAP)
+        for waypoint in _tangent_waypoints(direct, around, now, here, self.speed, self.radius):
             first, rest = self._static(here, waypoint), self._static(waypoint, self.goal)
             if first is not None and rest is not None:
                 yield "detour", np.vstack([first, rest[1:]])
@@ -215,7 +217,9 @@ class Chooser:
 
 def _tangent_waypoints(path, people, now, here, speed, radius, spread: float = 1.2):
     """Two points beside the predicted disc nearest to the robot's path at the moment the
-    robot would pass it: the tangent points from here, pushed out by `spread`."""
+    robot would pass it: the tangent points from here, pushed out by `spread`. The chooser
+    gives discs capped at DETOUR_CAP: a full disc 3 s ahead is 2 m wider than the person, so
+    the detours went that far round them (docs/crowds.md, "Detours")."""
     cum = arc_lengths(path)
     ts = now + np.linspace(0, min(cum[-1] / speed, HORIZON), 16)
     s = (ts - now) * speed
