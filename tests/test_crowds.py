@@ -291,3 +291,15 @@ def test_an_online_run_says_when_a_track_is_seen_seldom(tmp_path, capsys):
     assert dense["moving"]
     result = bitangent.simulate(bitangent.Scenario.from_dict(dense), policy="replan")
     assert not any("only at its samples" in n for n in result.info["notes"])
+
+
+def test_an_online_run_that_never_waits_reports_no_delay_not_rounding_noise():
+    # nobody near: the robot drives straight at top speed, so it lost no time; the time lost
+    # is the arrival minus the driven length at top speed, and the sums' rounding once
+    # showed as "delay 1.421e-15 s" (or its negative) in the run's line
+    doc = crossing_doc("t,id,x,y\n" + "\n".join(walker(9, 0, 30, (9, 9), (0, 0))) + "\n",
+                       start=(-4.0, 0.3), goal=(3.7, -0.2))
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    assert result.status == "arrived" and result.delay_time == 0.0
+    assert result.arrival_time == pytest.approx(np.hypot(7.7, 0.5) / 1.2, rel=1e-12)
+    assert "delay 0 s" in result.summary()

@@ -47,8 +47,10 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
     plan = PlanResult(Status.SOLVED, ONLINE_PLANNER, tuple(map(tuple, driven.tolist())),
                       info={**info, "warnings": [unit]} if unit else info)
     free_steps = float(arc_lengths(driven)[-1]) / robot.speed
-    schedule = verified("arrived" if run.arrived else "not_arrived", REPLAN,
-                        traj.arrival - free_steps, traj, movers, robot.radius)
+    lost = traj.arrival - free_steps  # rounding noise of the sums, when no time was lost:
+    lost = 0.0 if lost <= 1e-9 * max(traj.arrival, 1.0) else lost  # then 0, not -1e-15 s
+    schedule = verified("arrived" if run.arrived else "not_arrived", REPLAN, lost, traj,
+                        movers, robot.radius)
     return {"status": schedule.status, "plan": plan, "schedule": schedule, "movers": movers,
             "static": static_clearance(scenario, driven), "planning_ms": tuple(run.planning_ms),
             "trace": tuple(run.trace or ())}
