@@ -337,3 +337,18 @@ def test_paper_results_are_verified_exactly():
 def test_misuse_is_an_error_that_names_the_argument(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+def test_wait_never_arrives_after_its_budget():
+    # found by the property test above (hypothesis, 2026-12-24): the search ran whole layers
+    # of half a step up to the budget, so its earliest way arrived at 18.99 against a budget
+    # of 18.85 steps and was returned as "arrived"; now there is no schedule within it
+    path = np.array([[5.0, 8.0], [1.0, 1.0], [0.0, 17.0]])
+    movers = [Mover("m0", 4.0, np.array([0.0, 1.0]), np.array([[-14.5, 3.5], [-13.5, 4.5]])),
+              Mover("m1", 0.0, np.array([0.0, 1.0]), np.array([[6.0, 3.0], [6.0, 4.0]]))]
+    t_max = 6 + float(np.hypot(*np.diff(path, axis=0).T).sum()) / 1.875
+    r = plan_wait(path, 1.875, 2.0, movers, t_max=t_max)
+    assert r.status == "no_safe_schedule" or r.arrival_time <= t_max + 1e-9
+    assert_wait_run(r, path, 1.875, 2.0, movers, t_max)
+    roomier = plan_wait(path, 1.875, 2.0, movers, t_max=t_max + 1.0)
+    assert roomier.status == "arrived" and t_max < roomier.arrival_time <= t_max + 1.0

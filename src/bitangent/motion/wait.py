@@ -168,6 +168,8 @@ def plan_wait(path, speed: float, robot_radius: float, movers: Sequence[Mover], 
         if nodes is None:
             break
         traj = _timed_path(nodes, grid, pts, speed)
+        if traj.arrival > t_max + 1e-9 * max(t_max, 1.0):
+            break  # its last layer ends up to a layer past the budget: none arrives within it
         if not conflicts(traj, movers, robot_radius, margin):
             if by_delay.status != "arrived" or traj.arrival < by_delay.arrival_time:
                 return verified("arrived", "wait", traj.arrival - free_time, traj, movers,
