@@ -275,6 +275,13 @@ def test_the_stopping_speed_stops_within_the_distance(distance):
     assert abs(covered - distance) <= accel * dt * dt + 1e-12
 
 
+def full_discs_as_before(monkeypatch):
+    """The counterfactual runs below as they ran before the cornered rule and the detours'
+    1 s discs: braking checked against the full discs, and detours round them."""
+    monkeypatch.setattr(accel, "CORNERED_CAP", math.inf)
+    monkeypatch.setattr(chooser, "DETOUR_CAP", math.inf)
+
+
 def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(monkeypatch):
     # the tests' zara01 excerpt, from (-1.33, 13.45) to (-4.66, 5.75) with 1.0 m/s²: the plan
     # waits while people pass; the limit's look-ahead makes those steps (since 2026-12-24),
@@ -285,8 +292,7 @@ def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(m
     doc = crowd_scenario_dict(read_recording(OBSMAT), (-1.33, 13.45), (-4.66, 5.75), 0.04,
                               walls=scene_walls(WALLS), max_accel=A)
     scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
-    monkeypatch.setattr(accel, "CORNERED_CAP", math.inf)
-    monkeypatch.setattr(chooser, "DETOUR_CAP", math.inf)
+    full_discs_as_before(monkeypatch)
     monkeypatch.setattr(replan, "_look_ahead_decides",
                         lambda plan, now: plan is None or not plan.to_goal)
     before = bitangent.simulate(scenario, policy="replan")
@@ -306,8 +312,7 @@ def test_a_limited_robot_does_not_wait_where_someone_will_walk_in_two_seconds(mo
                               walls=scene_walls(WALLS), max_accel=A)
     scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
     monkeypatch.setattr(accel, "DODGE", 0.0)
-    monkeypatch.setattr(accel, "CORNERED_CAP", math.inf)
-    monkeypatch.setattr(chooser, "DETOUR_CAP", math.inf)
+    full_discs_as_before(monkeypatch)
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0
 
@@ -324,8 +329,7 @@ def test_a_cornered_limited_robot_moves_though_braking_may_meet_a_full_disc(monk
     doc = crowd_scenario_dict(rec, (0.274, 11.982), (-3.637, 6.006), 82.685,
                               walls=scene_walls(WALLS), max_accel=A)
     scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
-    monkeypatch.setattr(accel, "CORNERED_CAP", math.inf)
-    monkeypatch.setattr(chooser, "DETOUR_CAP", math.inf)
+    full_discs_as_before(monkeypatch)
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0
     assert before.crowd["caused_collisions"] == 0

@@ -7,6 +7,7 @@ scenes."""
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,6 +21,7 @@ from bitangent.study.scenes import study_scenes
 from bitangent.study.sensing import sensed_every_step
 from judge import exact_gap, static_gap, walks_of_document
 
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 NO_SAFE_DELAY = 22  # the first of the 33 such scenes of seed 20210001 (4 static, 6 people)
 
 
@@ -144,8 +146,7 @@ def test_replan_runs_once_a_cell_in_the_exact_planners_rows():
 def test_the_bounce_example_runs_delay_against_replan_among_people_who_bounce():
     """examples/study_bounce.yaml (docs/crowds.md): the exact planner's delay and replan
     rows among people who bounce off the border, the online robot judged against them."""
-    from pathlib import Path
-    cfg = ExperimentConfig.from_file(Path(__file__).parents[1] / "examples/study_bounce.yaml")
+    cfg = ExperimentConfig.from_file(EXAMPLES / "study_bounce.yaml")
     assert cfg.scene == {"bounce": True} and cfg.policies == ("delay", "replan")
     assert (cfg.seeds, cfg.n_static, cfg.n_dynamic) == (100, (4,), (6,))
     rows = seed_rows(BOUNCED, cfg)  # people bounce into the way: delay's straight guess fails
