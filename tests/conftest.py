@@ -14,6 +14,7 @@ the `@reproduce_failure` blob printed with it. Profiles (`--hypothesis-profile=N
 
 from __future__ import annotations
 
+import os
 import random
 
 import pytest
@@ -32,10 +33,12 @@ _EXPLORING = dict(
 settings.register_profile("ci", max_examples=50, **_EXPLORING)
 settings.register_profile("deep", max_examples=5000, **_EXPLORING)
 settings.load_profile("ci")
-# the large runs behind `pytest -m fuzz`: many examples, derandomized (a run's figures can be
-# reproduced), each test function gets its own fixed seed
-settings.register_profile("bitangent-fuzz", max_examples=2500,
-                          **{**_EXPLORING, "derandomize": True})
+# the large runs behind `pytest -m fuzz`: many examples (BITANGENT_FUZZ_EXAMPLES, else 2,500),
+# each fuzz test drawn from a fixed `@seed` of its own, so a run's figures can be reproduced.
+# Not `derandomize`: Hypothesis warns that the per-run seed below has no effect on such a test,
+# and filterwarnings=error made that warning fail the test before it drew a case
+settings.register_profile("bitangent-fuzz", **{
+    **_EXPLORING, "max_examples": int(os.environ.get("BITANGENT_FUZZ_EXAMPLES", 2500))})
 
 
 @pytest.hookimpl(tryfirst=True)

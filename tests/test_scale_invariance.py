@@ -21,10 +21,14 @@ A small run here; `pytest -m fuzz` runs the same checks on thousands of cases
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import event, given, reject, settings
+from hypothesis import event, given, reject, seed, settings
 from hypothesis import strategies as st
 
 import bitangent
@@ -37,6 +41,7 @@ REL = 1e-9
 RADII = (0.0, 0.1, 0.25, 0.3, 0.5, 0.75, 1.0)
 CI = settings(max_examples=12)
 FUZZ = settings.get_profile("bitangent-fuzz")
+FUZZ_SEED = 20261225  # the fuzz run's cases (docs/robustness.md): the same on every run
 
 
 # an offset on each axis: none, any up to 1e7, or of any magnitude from 1e-3 to 1e7
@@ -162,7 +167,20 @@ def test_a_scene_and_its_mirror_image_give_the_same_exact_length(case):
 
 @pytest.mark.fuzz
 @FUZZ
+@seed(FUZZ_SEED)
 @given(cases())
 def test_fuzz_every_scale_property(case):
     for check in CHECKS:
         check(*case)
+
+
+def test_the_fuzz_run_starts_as_documented_as_a_subprocess():
+    # `pytest -m fuzz` as docs/robustness.md gives it, on 3 cases: it once failed before its
+    # first case (its profile's derandomize clashed with the per-run seed of conftest.py)
+    root = Path(__file__).resolve().parent.parent
+    run = subprocess.run(
+        [sys.executable, "-m", "pytest", "-m", "fuzz", "-p", "no:cacheprovider",
+         "tests/test_scale_invariance.py"], cwd=root, capture_output=True, text=True,
+        timeout=300, env={**os.environ, "BITANGENT_FUZZ_EXAMPLES": "3"})
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    assert "1 passed" in run.stdout
