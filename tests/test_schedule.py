@@ -7,7 +7,7 @@ the movers' samples), never by bitangent's `clearance`, `Trajectory.along` or `_
 import numpy as np
 import pytest
 import shapely
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 from shapely.geometry import LineString
 
@@ -164,7 +164,9 @@ def test_no_safe_delay_takes_the_delay_with_the_largest_clearance():
 @st.composite
 def crossings(draw):
     """A path, a speed, a radius and movers aimed at the path at random times."""
-    coord = st.floats(-30, 30, allow_nan=False)
+    # a coordinate under 1e-6 is 0: a path 1e-299 long ends before the schedule's times,
+    # rounded to 1e-12 of a step, can tell (the deep profile drew one)
+    coord = st.floats(-30, 30, allow_nan=False).map(lambda v: v if abs(v) >= 1e-6 else 0.0)
     path = np.array(draw(st.lists(st.tuples(coord, coord), min_size=2, max_size=4)))
     speed, radius = draw(st.floats(0.5, 3.0)), draw(st.floats(0.0, 3.0))
     movers = []
@@ -251,9 +253,13 @@ def assert_wait_run(result, path, speed, radius, movers, t_max):
     # forward along the path: the distance travelled is where on the path each row is
     on_path = shapely.line_interpolate_point(line, arc)
     assert shapely.distance(shapely.points(xy), on_path).max() < 1e3 * scale
-    assert arc[-1] == pytest.approx(line.length, rel=1e-9)
-    assert result.arrival_time <= t_max + 1e-9 or result.status != "arrived"
+    # the whole way; a corner within the scene's tolerance of the next leg may be skipped,
+    # which shortens it by up to twice that (hypothesis, deep: a 1e-9 turn back on a 1 m path).
+    # The length by hypot: GEOS squares the legs, which loses digits on a path 5e-161 long
     tol = tolerance(path, movers)
+    length = float(np.hypot(*np.diff(path, axis=0).T).sum())
+    assert arc[-1] == pytest.approx(length, rel=1e-9, abs=3 * tol * (len(path) - 2))
+    assert result.arrival_time <= t_max + 1e-9 or result.status != "arrived"
     exact = gap_of(t, xy, movers, radius)
     sampled, slack = sampled_gap(t, xy, [walk_of_mover(m) for m in movers], radius, 0.05)
     assert exact <= sampled + 1e-9 and sampled - exact <= slack + 1e-9
@@ -293,6 +299,8 @@ def test_wait_steps_forward_when_no_start_delay_is_safe():
 
 
 @given(crossings())
+@example((np.array([[0.0, 1.0], [0.0, 0.0], [0.0, 1e-9]]), 1.0, 0.0,
+          [Mover.linear("m0", 0.0, (0.0, 1.0), (0.0, 0.0))], 0))  # a corner 1e-9 off its leg
 def test_property_wait_is_safe_by_an_independent_judge(case):
     path, speed, radius, movers, budget = case
     length = float(np.hypot(*np.diff(path, axis=0).T).sum())
