@@ -303,3 +303,55 @@ def test_an_online_run_that_never_waits_reports_no_delay_not_rounding_noise():
     assert result.status == "arrived" and result.delay_time == 0.0
     assert result.arrival_time == pytest.approx(np.hypot(7.7, 0.5) / 1.2, rel=1e-12)
     assert "delay 0 s" in result.summary()
+
+
+def test_a_person_on_the_start_at_time_0_is_named_on_import_and_in_the_run(tmp_path, capsys):
+    # a recording cut where someone stands on the chosen start: no robot avoids that, so the
+    # import warns and the run says so, and its line names them as walked into (suffered),
+    # not just "COLLIDED"; the tests' own gap confirms the overlap at time 0
+    rows = walker(1, 0, 12, (-4.1, 0.2), (0, 0)) + walker(2, 0, 12, (0.0, 3.0), (0, 0))
+    csv = tmp_path / "r.csv"
+    csv.write_text("t,id,x,y\n" + "\n".join(rows) + "\n")
+    out = tmp_path / "s.json"
+    ends = ["--start", -4, 0, "--goal", 4, 0, "--t0", 0, "--out", out]
+    code, _, err = cli("import-crowd", csv, *ends, capsys=capsys)
+    assert code == 0 and "warning: the robot's start overlaps moving obstacle 'ped-1'" in err
+    assert "ped-2" not in err
+    doc = json.loads(out.read_text())
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    gap, _ = judge_online(result, doc)
+    assert gap < 0 and result.crowd["suffered_from"] == ["ped-1"]
+    code, text, _ = cli("simulate", out, "--online", capsys=capsys)
+    assert code == 1 and "COLLIDED: suffered ped-1\n" in text
+    assert "note: the robot's start overlaps moving obstacle 'ped-1' (gap -0.326)" in text
+    # a start 0.18 m clear of them: no warning, no note
+    code, _, err = cli("import-crowd", csv, *ends[:2], -4.8, *ends[3:], capsys=capsys)
+    assert code == 0 and "warning" not in err
+    doc = json.loads(out.read_text())
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    assert not any("start overlaps" in n for n in result.info["notes"])
+
+
+def test_a_run_that_moves_into_someone_names_them_as_caused(capsys):
+    # the paper's literal rule on the built-in crossing drives into 'dan'
+    crossing = Path(bitangent.__file__).parent / "data" / "crossing.json"
+    code, text, _ = cli("simulate", crossing, "--policy", "paper", capsys=capsys)
+    assert code == 1 and text.splitlines()[0].endswith("COLLIDED: caused dan")
+
+
+@pytest.mark.parametrize("y, footprints, gap", [
+    (0.6, "polygon", None), (0.6, "disc", 0.7 - 0.5 - np.hypot(2, 0.1)), (0.4, "polygon", -0.1)])
+def test_the_start_note_judges_a_polygon_mover_as_it_is_checked(y, footprints, gap):
+    # a bar 4 x 0.2 whose near edge is 0.6 (then 0.4) from the start of a robot of radius
+    # 0.5: clear as a polygon, inside its enclosing disc (radius 2.005, centre 0.7 away)
+    s = bitangent.Scenario.from_dict({
+        "workspace": {"min": [-6, -6], "max": [12, 6]},
+        "robot": {"start": [0, 0], "goal": [10, 0], "radius": 0.5, "speed": 1.0, "dt": 0.5},
+        "moving": [{"id": "bar", "polygon": [[0, 0], [4, 0], [4, 0.2], [0, 0.2]],
+                    "start": [-2, y], "velocity": [0, 0.5]}]})
+    notes = [n for n in bitangent.simulate(s, policy="delay", footprints=footprints)
+             .info["notes"] if "start overlaps" in n]
+    if gap is None:
+        assert notes == []
+    else:
+        assert len(notes) == 1 and f"'bar' (gap {gap:.3g})" in notes[0]

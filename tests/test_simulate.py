@@ -220,6 +220,7 @@ def test_a_point_robot_plan_grazing_walls_is_reported_as_a_collision():
     literal = simulate(s, "pst", "delay", inflate=False)
     assert literal.status == "arrived" and literal.collided and not literal.ok
     assert literal.to_json()["static_clearance_to"] == "obstacle-0"
+    assert literal.summary().splitlines()[0].endswith("COLLIDED: into obstacle-0")
     assert literal.min_clearance == pytest.approx(-1.0, abs=1e-9)
     inflated = check_run(simulate(s, "pst", "delay"), s)
     assert not inflated["collided"] and inflated["min_static_clearance"] >= -1e-9

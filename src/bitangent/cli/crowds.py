@@ -8,6 +8,7 @@ import os
 import sys
 
 from ..errors import OutputError
+from ..run.people import start_note
 from ..scenario import Scenario
 from ..scenario.crowd import CROWD_DEFAULTS, crowd_scenario_dict, read_recording, scene_walls
 from ..scenario.ucy import FPS
@@ -44,6 +45,9 @@ def cmd_import_crowd(args) -> int:
         json.dump(doc, f, indent=1)  # as built: keeps the description, the credit
     print(f"{out}: {len(scenario.moving)} people, {len(scenario.obstacles)} walls, "
           f"t0 = {args.t0:g} s of {args.file}")
+    note = start_note(scenario)
+    if note:
+        _warn([note])
     return 0
 
 

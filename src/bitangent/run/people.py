@@ -12,11 +12,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import MotionError
-from ..motion import Mover
+from ..motion import Mover, Trajectory, clearance
 from ..scenario import Scenario
 
-__all__ = ["movers_of", "discs_for_footprints", "disc_note", "predicted_motion", "FOOTPRINTS",
-           "check_footprints"]
+__all__ = ["movers_of", "discs_for_footprints", "disc_note", "start_note", "predicted_motion",
+           "FOOTPRINTS", "check_footprints"]
 
 FOOTPRINTS = ("polygon", "disc")  # how a polygon footprint is planned and verified
 _SHOWN = 6  # a note names this many movers, then counts the rest
@@ -86,6 +86,25 @@ def sparse_note(scenario: Scenario, most: float = SPARSE) -> str | None:
             f"these tracks have samples more than {most:g} s apart (the largest gap): "
             f"{named}{more}. Between samples it knows only what it predicted; give a track's "
             f"samples at the rate a sensor would see them")
+
+
+def start_note(scenario: Scenario, movers=None) -> str | None:
+    """One sentence naming the movers that overlap the robot where it starts, at time 0 (a
+    recording cut where someone stands on the chosen start), or None: no robot can avoid
+    that, whatever it plans."""
+    movers = movers_of(scenario) if movers is None else movers
+    standing = Trajectory(np.array([0.0]), np.asarray([scenario.robot.start], float))
+    gaps = [(m.id, clearance(standing, [m], scenario.robot.radius, 0.0, 0.0).min_gap)
+            for m in movers]  # the exact gap at that instant (inf when absent)
+    overlaps = [(i, g) for i, g in gaps if g < -scenario.tolerance]
+    if not overlaps:
+        return None
+    named = ", ".join(f"{i!r} (gap {g:.3g})" for i, g in overlaps[:_SHOWN])
+    more = f" and {len(overlaps) - _SHOWN} more" if len(overlaps) > _SHOWN else ""
+    one = len(overlaps) == 1
+    return (f"the robot's start overlaps moving obstacle{'' if one else 's'} {named}{more} "
+            f"at time 0: no plan can avoid that collision; start elsewhere, or at another "
+            f"time of the recording (--t0)")
 
 
 def predicted_motion(mover: Mover, t_end: float) -> np.ndarray | None:

@@ -33,7 +33,8 @@ from ..planners import PlanResult, get_planner
 from ..scenario import Scenario
 from .crowd_metrics import crowd_metrics
 from .online import ONLINE_PLANNER, REPLAN, drive_online
-from .people import check_footprints, disc_note, discs_for_footprints, movers_of, sparse_note
+from .people import (check_footprints, disc_note, discs_for_footprints, movers_of, sparse_note,
+                     start_note)
 from .verify import StaticClearance, static_clearance
 
 __all__ = ["SimulationResult", "simulate", "execute", "execute_online", "delay_cap",
@@ -168,7 +169,7 @@ class SimulationResult:
     def _notes(self) -> list[str]:
         online = sparse_note(self.scenario) if self.policy == REPLAN else None
         return [n for n in (self.plan.info.get("reason"), disc_note(self.scenario, self.movers),
-                            online) if n]
+                            start_note(self.scenario, self.movers), online) if n]
 
     def rows(self) -> list[list[float]]:
         """[[t_seconds, x, y], ...] at every step and every turn between steps, to arrival."""
@@ -212,7 +213,20 @@ class SimulationResult:
                f"at {self.clearance_time:.2f} s)")
         return (f"{self._head} at step {self.arrival_step} ({self.arrival_time:.2f} s), "
                 f"path {self.length:.7g}, delay {self.delay_time:.4g} s, {gap}, "
-                f"{'COLLIDED' if self.collided else 'no collision'}")
+                f"{self._collisions_text()}")
+
+    def _collisions_text(self) -> str:
+        """The run's verdict: "no collision", or "COLLIDED" and with whom: the people it
+        moved into (caused), those who walked into it (suffered, `run.crowd_metrics`), and
+        the obstacle or border it overlapped."""
+        if not self.collided:
+            return "no collision"
+        crowd = self.crowd
+        parts = [f"{kind} {', '.join(ids)}" for kind, ids in
+                 (("caused", crowd["caused_by"]), ("suffered", crowd["suffered_from"])) if ids]
+        if self.static.gap < -self.scenario.tolerance:
+            parts.append(f"into {self.static.to}")
+        return "COLLIDED" + (f": {'; '.join(parts)}" if parts else "")
 
 
 def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
