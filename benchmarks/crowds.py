@@ -45,6 +45,7 @@ from crowd_peers import PEERS  # noqa: E402
 DATA = Path("/work/shared/data/ucy")
 SCENES = {"zara01": "zara01.map.xml", "zara02": "zara02.map.xml", "students03": None}
 DURATION, MIN_APART, NEAR = 40.0, 6.0, 0.5
+IN_VIEW = 20  # people predicted at a step: the planning target's crowd (issue 11)
 APPEAR = 0.2  # seconds: a collision this soon after a person's first sample is unforeseeable
 WALL_TOL = 1e-6  # metres: a run whose disc overlaps a wall by more has hit it (the exact
 #                  planner's paths touch its grown outline to about 1e-11 m)
@@ -114,10 +115,30 @@ def plan_once(scenario):
 
 
 def online(predictor):
+    """The online mode with `predictor`; after each call, `run.in_view` holds how many people
+    the robot predicted at each step (the target's "people in view"; the trace only refers
+    to what the robot had, so recording it changes nothing it decides or times)."""
     def run(scenario):
-        result = execute_online(scenario, predictor)
+        result = execute_online(scenario, predictor, record_predictions=True)
+        run.in_view = [len(step.people) for step in result.trace]
         return result.schedule.trajectory, result.status == "arrived", list(result.planning_ms)
+    run.in_view = []
     return run
+
+
+def crowded_planning(rows, most: int = IN_VIEW) -> str:
+    """Each online method's planning ms per step (median / p95) over the steps at which it
+    predicted at least `most` people, pooled over its runs."""
+    lines = []
+    for method in dict.fromkeys(r["method"] for r in rows if r.get("_in_view")):
+        steps = [(m, n) for r in rows if r["method"] == method
+                 for m, n in zip(r["_ms"], r["_in_view"])]
+        ms = [m for m, n in steps if n >= most]
+        figures = (f"{np.median(ms):.2f} / {np.percentile(ms, 95):.2f} ms (median / p95)"
+                   if ms else "no such step")
+        lines.append(f"{method}: planning with {most} or more people in view: {figures} "
+                     f"over {len(ms)} of {len(steps)} steps")
+    return "\n".join(lines)
 
 
 def judged(scenario, traj, arrived, ms) -> dict:
@@ -195,7 +216,7 @@ def main(argv=None) -> int:
                     rows.append({"scene": scene, "t0": round(t0, 3), "method": method,
                                  "max_accel": "" if accel is None else accel,
                                  "start": scenario.robot.start, "goal": scenario.robot.goal,
-                                 **m, "_ms": ms})
+                                 **m, "_ms": ms, "_in_view": getattr(run, "in_view", None)})
                 print(f"{scene} t0={t0:.1f} max_accel {accel}: " + ", ".join(
                     f"{r['method']} {'ok' if r['arrived'] else 'no'}/{r['caused_collisions']}"
                     for r in rows[-len(mine):]), file=sys.stderr)
@@ -215,6 +236,7 @@ def main(argv=None) -> int:
         mine = [r for r in rows if r["max_accel"] == ("" if accel is None else accel)]
         print(table(mine))
         print(against_peers(mine))
+        print(crowded_planning(mine))
     return 0
 
 
