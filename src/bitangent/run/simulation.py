@@ -119,9 +119,12 @@ class SimulationResult:
     def collided(self) -> bool:
         """The robot's disc overlapped a person, a static obstacle or the border (touching
         is allowed)."""
-        if self.schedule is None:
-            return False
-        return bool(self.schedule.collided or self.static.gap < -self.scenario.tolerance)
+        return self.schedule is not None and (bool(self.schedule.collided) or self.hit_static)
+
+    @property
+    def hit_static(self) -> bool:
+        """The robot's disc overlapped a static obstacle or the border (touching is allowed)."""
+        return self.schedule is not None and bool(self.static.gap < -self.scenario.tolerance)
 
     @property
     def people_clearance(self) -> float | None:
@@ -224,7 +227,7 @@ class SimulationResult:
         crowd = self.crowd
         parts = [f"{kind} {', '.join(ids)}" for kind, ids in
                  (("caused", crowd["caused_by"]), ("suffered", crowd["suffered_from"])) if ids]
-        if self.static.gap < -self.scenario.tolerance:
+        if self.hit_static:
             parts.append(f"into {self.static.to}")
         return "COLLIDED" + (f": {'; '.join(parts)}" if parts else "")
 
