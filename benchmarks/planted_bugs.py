@@ -1,6 +1,6 @@
-"""Plant issue 10's bugs one at a time and check that a test catches each (docs/testing.md).
+"""Plant issue 10's and issue 11's bugs one at a time and check that a test catches each (docs/testing.md).
 
-    python benchmarks/planted_bugs.py
+    python benchmarks/planted_bugs.py [NAME ...]    # every plant, or only those named
 
 Each plant is a one-line edit made in a scratch `git worktree` of HEAD (your checkout is not
 touched), then the tests named for it run with that tree's `src` first on the path. Exit 0 when
@@ -44,8 +44,42 @@ P = [
      ["tests/test_reported_outcomes.py"]),
 ]
 
+# issue 11's online mode: what it sees, how it keeps clear, its limit, and how a run is judged
+P += [
+    ("robot sees 1 s ahead", "src/bitangent/online/sightings.py",
+     'np.searchsorted(self.times, now + _EPS, side="right")',
+     'np.searchsorted(self.times, now + 1.0, side="right")',
+     ["tests/test_crowds.py::test_the_robot_sees_only_samples_already_recorded",
+      "tests/test_crowds.py::test_the_motion_up_to_t_ignores_the_recording_after_t"]),
+    ("every step allowed", "src/bitangent/online/gaps.py",
+     "return (clear | away.all(axis=2)).all(axis=0) | (length == 0)",
+     "return np.ones(len(targets), bool)", ["tests/test_crowd_safety.py"]),
+    ("discs never grow", "src/bitangent/online/sightings.py",
+     "v, growth = s.velocity(predictor, n), predictor.sigma * metre",
+     "v, growth = s.velocity(predictor, n), 0.0", ["tests/test_crowd_safety.py"]),
+    ("disc at the piece's start", "src/bitangent/online/gaps.py",
+     "radii = people.radii(times[None])[..., 1:]", "radii = people.radii(times[None])[..., :-1]",
+     ["tests/test_crowd_safety.py"]),
+    ("no acceleration limit", "src/bitangent/online/accel.py",
+     "change = clip_length(clip_length(move / self.dt, cap) - v0, self.max_accel * self.dt)",
+     "change = clip_length(move / self.dt, cap) - v0", ["tests/test_accel.py"]),
+    ("every overlap caused", "src/bitangent/run/crowd_metrics.py",
+     "towards = _overlap_towards(rel, velocity, radius + m.radius - tol)",
+     "towards = _overlap_towards(rel, None, radius + m.radius - tol)",
+     ["tests/test_crowd_safety.py"]),
+    ("FDE is the ADE", "src/bitangent/online/evaluate.py",
+     '"fde": round(float(err[:, -1].mean()), 4)', '"fde": round(float(err.mean()), 4)',
+     ["tests/test_crowds.py::test_predict_eval_reports_ade_fde_over_8_and_12_steps"]),
+    ("personal space 0.6 m", "src/bitangent/run/crowd_metrics.py",
+     "PERSONAL, SAMPLE = 0.5, 0.02", "PERSONAL, SAMPLE = 0.6, 0.02",
+     ["tests/test_crowd_safety.py"]),
+    ("frames read as seconds", "src/bitangent/scenario/crowd.py",
+     "rows = np.column_stack([table[:, 0] / fps,", "rows = np.column_stack([table[:, 0],",
+     ["tests/test_crowds.py", "tests/test_ucy.py"]),
+]
 
-def main() -> int:
+
+def main(names=()) -> int:
     repo = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True,
                           text=True, check=True).stdout.strip()
     missed = 0
@@ -55,7 +89,8 @@ def main() -> int:
                        check=True)
         try:
             for name, f, old, new, tests in P:
-                missed += not _caught(root, name, f, old, new, tests)
+                if not names or name in names:
+                    missed += not _caught(root, name, f, old, new, tests)
         finally:
             subprocess.run(["git", "-C", repo, "worktree", "remove", "--force", root], check=True)
     print("every plant caught" if not missed else f"{missed} plant(s) not caught")
@@ -83,4 +118,4 @@ def _caught(root, name, f, old, new, tests) -> bool:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

@@ -83,3 +83,42 @@ def test_inside_someone_s_disc_only_a_step_away_from_every_centre_they_may_have_
     people = seen_at(0.45, vx)  # overlapping the robot's disc already
     allowed = step_allowed((0, 0), STEPS, people, 1.0, 0.1, R)
     assert allowed.tolist() == [False, True, False, True]
+
+
+@pytest.mark.parametrize("name, sigma", [("last2", 0.79), ("smooth", 0.72)])
+def test_a_predicted_disc_grows_from_the_last_sighting_at_the_fitted_rate(name, sigma):
+    # seen at 0 and 0.4 s; at now = 0.5 the disc 1 s after the sighting is sigma m wider
+    # (docs/crowds.md's fits), capped where asked, and a person seen once grows at 1.6 m/s
+    s = Sighting("p", 0.25, np.array([0.0, 0.4]), np.array([[0.0, 0.0], [0.4, 0.0]]))
+    people = predict_people([s], 0.5, PREDICTORS[name])
+    assert people.radii(np.array([[0.4, 1.4]]))[0] == pytest.approx([0.25, 0.25 + sigma])
+    assert people.capped(0.5).radii(np.array([[1.4]]))[0, 0] == pytest.approx(0.25 + sigma / 2)
+    once = predict_people([s], 0.2, PREDICTORS[name])
+    assert once.radii(np.array([[1.0]]))[0, 0] == pytest.approx(0.25 + 1.6)
+
+
+def test_the_predicted_gap_over_the_horizon_takes_each_disc_at_its_largest():
+    # a robot waiting out the horizon 2 m from someone standing, last seen at 0: the least
+    # gap is at the horizon's end, the disc grown for 3 s (computed here, not by gaps.py)
+    from bitangent.online.gaps import delay_gaps
+    s = Sighting("p", 0.25, np.array([-0.4, 0.0]), np.array([[0.0, 2.0], [0.0, 2.0]]))
+    people = predict_people([s], 0.0, PREDICTORS["smooth"])
+    gap = delay_gaps([(0, 0), (10, 0)], 1.0, R, people, 0.0, np.array([30]), 0.1, 3.0)[0]
+    assert gap == pytest.approx(2.0 - R - 0.25 - 0.72 * 3.0, abs=1e-9)
+    # leaving at once along +x: the gap at each instant, sampled finely, is never smaller
+    gap = delay_gaps([(0, 0), (10, 0)], 1.0, R, people, 0.0, np.array([0]), 0.1, 3.0)[0]
+    t = np.linspace(0.0, 3.0, 3001)
+    sampled = np.hypot(t, 2.0) - R - 0.25 - 0.72 * t
+    assert gap <= sampled.min() + 1e-9
+
+
+def test_personal_space_time_is_the_time_someone_is_within_half_a_metre():
+    # a person walking past a standing robot 1 m to its side at 1 m/s: within 0.5 m of its
+    # disc while sqrt(x^2 + 1) < 0.3 + 0.25 + 0.5, for 2 sqrt(1.05^2 - 1) seconds
+    from bitangent.run.crowd_metrics import crowd_metrics
+    person = Mover("p", 0.25, np.array([0.0, 100.0]), np.array([[-5.0, 1.0], [5.0, 1.0]]),
+                   extrapolate=False)
+    standing = Trajectory(np.array([0.0, 100.0]), np.array([[0.0, 0.0], [0.0, 0.0]]))
+    fields = crowd_metrics(standing, (person,), R, 0.1, True, np.inf)
+    assert fields["personal_space_time"] == pytest.approx(2 * np.sqrt(1.05 ** 2 - 1), abs=0.04)
+    assert fields["caused_collisions"] == fields["suffered_collisions"] == 0
