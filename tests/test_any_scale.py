@@ -178,3 +178,33 @@ def test_the_cli_prints_lengths_and_waypoints_that_a_micrometre_map_can_read(tmp
                                                   "visibility").length, rel=1e-6)
     assert "(0.00000100000, 0.00000100000)" in out   # a millionth of the map's extent
     assert not math.isclose(length, 0.0)
+
+
+def _demo_times(k: float) -> dict:
+    """The built-in demo with every length (and so the speed) multiplied by k."""
+    def scale(o):
+        if isinstance(o, list):
+            return [scale(x) for x in o]
+        if isinstance(o, dict):
+            return {key: v if key in ("id", "name", "description", "dt") else scale(v)
+                    for key, v in o.items()}
+        return o * k if isinstance(o, (int, float)) and not isinstance(o, bool) else o
+    return scale(builtin_scenario("demo").to_dict())
+
+
+@pytest.mark.parametrize("name", PLANNER_NAMES)
+def test_the_smallest_workspace_accepted_plans_as_at_metres(name):
+    # sides down to 1e-12 are accepted: the demo at 1e-13 (sides of 4e-12 and 3e-12) plans
+    # and runs as in metres. Far below that, at 1e-84, PST and VCT returned paths through a
+    # crate (products of four lengths underflow); a side under 1e-12 is refused, by name
+    k = 1e-13
+    small = bitangent.Scenario.from_dict(_demo_times(k))
+    ours, metres = bitangent.plan(small, name), bitangent.plan(builtin_scenario("demo"), name)
+    assert ours.status == metres.status == Status.SOLVED
+    assert ours.length == pytest.approx(metres.length * k, rel=1e-9)
+    assert_collision_free(ours.path, small)
+    run, ref = bitangent.simulate(small, name), bitangent.simulate(builtin_scenario("demo"), name)
+    assert (run.status, run.collided, run.arrival_step) == (ref.status, ref.collided,
+                                                            ref.arrival_step)
+    with pytest.raises(ScenarioError, match=r"workspace: .* is too small \(a side under 1e-12\)"):
+        bitangent.Scenario.from_dict(_demo_times(1e-14))

@@ -98,6 +98,7 @@ CASES = [
     workspace_case("workspace max not above min", (0, 0), (0, 10)),
     workspace_case("workspace max below min", (5, 5), (4, 10)),
     workspace_case("workspace too thin", (0, 0), (1e7, 1)),
+    workspace_case("workspace side under 1e-12", (0, 0), (1e-13, 1e-13)),
     workspace_case("workspace min not finite", (0, NAN), (10, 10), "workspace.min"),
     workspace_case("workspace max beyond 1e12", (0, 0), (2e12, 1e12), "workspace.max"),
     workspace_case("workspace min of three numbers", (0, 0, 0), (10, 10), "workspace.min"),

@@ -33,6 +33,8 @@ __all__ = ["Workspace", "Robot", "Obstacle", "MovingObstacle", "Scenario", "MAX_
 
 MAX_VERTICES = 200_000  # all polygons together; larger maps are refused, not left to hang
 MAX_ASPECT = 1e6        # a workspace's long side over its short side
+MIN_SIDE = 1e-12        # a workspace's shortest side: below ~1e-80, products of four lengths
+#                         underflow and the heuristic planners return paths through walls
 
 Point = tuple[float, float]
 Box = tuple[float, float, float, float]  # (xmin, ymin, xmax, ymax)
@@ -60,6 +62,10 @@ class Workspace:
             raise ScenarioError(f"max {list(hi)} must exceed min {list(lo)} in x and y",
                                 "workspace")
         width, height = hi[0] - lo[0], hi[1] - lo[1]
+        if min(width, height) < MIN_SIDE:
+            raise ScenarioError(f"{width:g} x {height:g} is too small (a side under "
+                                f"{MIN_SIDE:g}): give the coordinates in a smaller unit "
+                                f"(and say it in metres_per_unit)", "workspace")
         if max(width, height) > MAX_ASPECT * min(width, height):
             raise ScenarioError(f"{width:g} x {height:g} is too thin (sides more than "
                                 f"{MAX_ASPECT:g} apart): the tolerance, {REL_EPS:g} of the "
