@@ -46,7 +46,6 @@ DATA = Path("/work/shared/data/ucy")
 SCENES = {"zara01": "zara01.map.xml", "zara02": "zara02.map.xml", "students03": None}
 DURATION, MIN_APART, NEAR = 40.0, 6.0, 0.5
 IN_VIEW = 20  # people predicted at a step: the planning target's crowd (issue 11)
-APPEAR = 0.2  # seconds: a collision this soon after a person's first sample is unforeseeable
 WALL_TOL = 1e-6  # metres: a run whose disc overlaps a wall by more has hit it (the exact
 #                  planner's paths touch its grown outline to about 1e-11 m)
 OFFLINE = ("plan-once delay",)  # refuses an acceleration limit (run.simulation)
@@ -145,27 +144,8 @@ def judged(scenario, traj, arrived, ms) -> dict:
     path = traj.positions
     static = static_clearance(scenario, path).gap
     movers = movers_of(scenario)
-    m = crowd_metrics(traj, movers, scenario.robot.radius, scenario.robot.dt, arrived, static,
-                      ms)
-    hit = set(m["caused_by"]) | set(m["suffered_from"])
-    m["appeared_into"] = appeared_into(traj, [p for p in movers if p.id in hit],
-                                       scenario.robot.radius, scenario.robot.dt)
-    return m
-
-
-def appeared_into(traj, movers, radius: float, dt: float) -> list[str]:
-    """Of the people the robot collided with, those whose first overlap began within APPEAR
-    seconds of their first recorded sample: they appeared (entered the view, or their track
-    began) at or next to the robot, which could not have seen them coming. A label for the
-    write-up only: the collision still counts, caused or suffered as judged."""
-    out = []
-    for m in movers:
-        t = np.arange(m.span[0], min(m.span[1], traj.arrival) + 1e-9, 0.01 / dt)  # steps
-        gap = np.linalg.norm(m.track(t) - traj.position(t), axis=1) - radius - m.radius
-        inside = np.flatnonzero(gap < 0)
-        if len(inside) and (t[inside[0]] - m.span[0]) * dt <= APPEAR:
-            out.append(m.id)
-    return out
+    return crowd_metrics(traj, movers, scenario.robot.radius, scenario.robot.dt, arrived,
+                         static, ms)  # with `appeared_into`: tracks that began at the robot
 
 
 def table(rows) -> str:

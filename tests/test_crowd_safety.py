@@ -122,3 +122,20 @@ def test_personal_space_time_is_the_time_someone_is_within_half_a_metre():
     fields = crowd_metrics(standing, (person,), R, 0.1, True, np.inf)
     assert fields["personal_space_time"] == pytest.approx(2 * np.sqrt(1.05 ** 2 - 1), abs=0.04)
     assert fields["caused_collisions"] == fields["suffered_collisions"] == 0
+
+
+def test_a_person_whose_track_begins_at_the_robot_is_marked_as_appeared_into():
+    # the robot drives along y = 0 at 0.1 m a step (dt 0.1 s) and meets three standing
+    # people, each when their track has just begun: A at once, D 0.05 s later, C 0.3 s later
+    # (overlap from x = 2.45, step 24.5; C's track begins at step 21.5). Within 0.2 s is
+    # appeared; every one of them still counts as a collision
+    from bitangent.run.crowd_metrics import crowd_metrics
+
+    def standing(pid, x, first):
+        return Mover(pid, 0.25, np.array([first, 90.0]), np.array([[x, 0.0], [x, 0.0]]),
+                     extrapolate=False)
+    people = (standing("A", 5.2, 50.0), standing("C", 3.0, 21.5), standing("D", 7.0, 64.0))
+    drive = Trajectory(np.array([0.0, 100.0]), np.array([[0.0, 0.0], [10.0, 0.0]]))
+    fields = crowd_metrics(drive, people, R, 0.1, True, np.inf)
+    assert sorted(fields["caused_by"]) == ["A", "C", "D"]
+    assert fields["appeared_into"] == ["A", "D"]

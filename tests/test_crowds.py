@@ -320,9 +320,9 @@ def test_a_person_on_the_start_at_time_0_is_named_on_import_and_in_the_run(tmp_p
     doc = json.loads(out.read_text())
     result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
     gap, _ = judge_online(result, doc)
-    assert gap < 0 and result.crowd["suffered_from"] == ["ped-1"]
+    assert gap < 0 and result.crowd["suffered_from"] == result.crowd["appeared_into"] == ["ped-1"]
     code, text, _ = cli("simulate", out, "--online", capsys=capsys)
-    assert code == 1 and "COLLIDED: suffered ped-1\n" in text
+    assert code == 1 and "COLLIDED: suffered ped-1 (appeared at the robot)\n" in text
     assert "note: the robot's start overlaps moving obstacle 'ped-1' (gap -0.326)" in text
     # a start 0.18 m clear of them: no warning, no note
     code, _, err = cli("import-crowd", csv, *ends[:2], -4.8, *ends[3:], capsys=capsys)

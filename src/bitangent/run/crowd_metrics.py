@@ -10,7 +10,10 @@ do not react). Each person counts once, as caused if any overlap with them was. 
 fail a run (`success` needs neither), so the split says who closed the gap, not whether the
 run was safe. A polygon person's overlaps are exact too; who closed the gap is judged at
 `OVERLAP_SAMPLES` instants of each. Personal-space time (someone within `PERSONAL` of the
-robot's disc) is measured on a grid of `SAMPLE` seconds.
+robot's disc) is measured on a grid of `SAMPLE` seconds. A person *appeared into* when their
+first overlap began within `APPEARED` seconds of their first recorded sample: their track
+began at or next to the robot, which could not have seen them coming (a label; the
+collision still counts).
 """
 
 from __future__ import annotations
@@ -21,9 +24,10 @@ from ..motion import Mover, Trajectory
 from ..motion.clearance import clearance, scene_tolerance
 from ..motion.footprint import signed_distance_at, signed_distance_on_pieces
 
-__all__ = ["crowd_metrics", "PERSONAL", "SAMPLE"]
+__all__ = ["crowd_metrics", "appeared_into", "PERSONAL", "SAMPLE", "APPEARED"]
 
 PERSONAL, SAMPLE = 0.5, 0.02  # metres; seconds
+APPEARED = 0.2  # seconds: an overlap this soon after a person's first sample is unforeseeable
 OVERLAP_SAMPLES = 33  # instants per overlapping piece at which a polygon's overlap is classed
 
 
@@ -121,6 +125,24 @@ def _edge_of(inside, s: float, end: float) -> float:
     return s
 
 
+def appeared_into(traj: Trajectory, movers, ids, radius: float, dt: float) -> list[str]:
+    """Of the people `ids` the robot overlapped, those whose first overlap began within
+    APPEARED seconds of their first sample (sampled every 0.01 s of their recorded span)."""
+    out = []
+    for m in movers:
+        if m.id not in ids or not np.isfinite(m.span[0]):
+            continue
+        t = np.arange(m.span[0], min(m.span[1], traj.arrival) + 1e-9, 0.01 / dt)  # steps
+        if m.shape is None:
+            gap = np.linalg.norm(m.track(t) - traj.position(t), axis=1) - radius - m.radius
+        else:
+            gap = signed_distance_at(traj.position(t) - m.track(t), m.shape) - radius
+        inside = np.flatnonzero(gap < 0)
+        if len(inside) and (t[inside[0]] - m.span[0]) * dt <= APPEARED:
+            out.append(m.id)
+    return out
+
+
 def personal_space_steps(traj: Trajectory, movers, radius: float, dt: float,
                          metre: float = 1.0) -> float:
     """Steps with a person within PERSONAL metres (`metre`: one metre in the scene's units)
@@ -157,6 +179,7 @@ def crowd_metrics(traj: Trajectory, movers: tuple[Mover, ...], radius: float, dt
         "personal_space_time": personal_space_steps(traj, movers, radius, dt, metre) * dt,
         "planning_ms_median": float(np.median(ms)) if len(ms) else None,
         "planning_ms_p95": float(np.percentile(ms, 95)) if len(ms) else None,
+        "appeared_into": appeared_into(traj, movers, caused + suffered, radius, dt),
     }
 
 

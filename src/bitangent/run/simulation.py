@@ -220,13 +220,17 @@ class SimulationResult:
 
     def _collisions_text(self) -> str:
         """The run's verdict: "no collision", or "COLLIDED" and with whom: the people it
-        moved into (caused), those who walked into it (suffered, `run.crowd_metrics`), and
-        the obstacle or border it overlapped."""
+        moved into (caused), those who walked into it (suffered, `run.crowd_metrics`), each
+        marked when their track began at the robot, and the obstacle or border it
+        overlapped."""
         if not self.collided:
             return "no collision"
         crowd = self.crowd
-        parts = [f"{kind} {', '.join(ids)}" for kind, ids in
-                 (("caused", crowd["caused_by"]), ("suffered", crowd["suffered_from"])) if ids]
+        appeared = set(crowd["appeared_into"])
+        parts = [f"{kind} " + ", ".join(f"{i} (appeared at the robot)" if i in appeared else i
+                                        for i in ids)
+                 for kind, ids in (("caused", crowd["caused_by"]),
+                                   ("suffered", crowd["suffered_from"])) if ids]
         if self.hit_static:
             parts.append(f"into {self.static.to}")
         return "COLLIDED" + (f": {'; '.join(parts)}" if parts else "")
