@@ -73,6 +73,8 @@ P += [
     ("personal space 0.6 m", "src/bitangent/run/crowd_metrics.py",
      "PERSONAL, SAMPLE = 0.5, 0.02", "PERSONAL, SAMPLE = 0.6, 0.02",
      ["tests/test_crowd_safety.py"]),
+    ("appeared within 0.5 s", "src/bitangent/run/crowd_metrics.py",
+     "APPEARED = 0.2  #", "APPEARED = 0.5  #", ["tests/test_crowd_safety.py"]),
     ("frames read as seconds", "src/bitangent/scenario/crowd.py",
      "rows = np.column_stack([table[:, 0] / fps,", "rows = np.column_stack([table[:, 0],",
      ["tests/test_crowds.py", "tests/test_ucy.py"]),
