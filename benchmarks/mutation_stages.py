@@ -33,7 +33,7 @@ _NOT_SUBPROCESS = ["-k", "not subprocess and not exits_1"]  # a subprocess runs 
 STAGES = {
     "motion_run": {
         "groups": {"motion": ["clearance", "delay", "schedule", "wait"],
-                   "run": ["verify", "simulation"]},
+                   "run": ["verify", "simulation", "result"]},
         "tests": ["tests/test_dynamics.py", "tests/test_schedule.py", "tests/test_simulate.py",
                   "tests/test_one_run_path.py", "tests/test_reported_outcomes.py",
                   "tests/test_values_check_themselves.py", "tests/test_mutants_motion.py",

@@ -26,7 +26,7 @@ def _scene(**parts):
     return bitangent.Scenario.from_dict({"workspace": BOX, "robot": ROBOT, **parts})
 
 
-# -- run.simulation: the one line a run is summed up in ------------------------------------
+# -- run.result: the one line a run is summed up in ----------------------------------------
 
 def test_the_summary_line_of_a_crossing_says_the_hand_worked_figures():
     # the delay doctest's crossing: delay 3 steps (1.5 s); then the robot is at (t - 3, 0)
