@@ -1,4 +1,5 @@
-"""Plant issue 10's and issue 11's bugs one at a time and check that a test catches each (docs/testing.md).
+"""Plant issue 10's and issue 11's bugs one at a time and check that a test catches each
+(docs/testing.md).
 
     python benchmarks/planted_bugs.py [NAME ...]    # every plant, or only those named
 

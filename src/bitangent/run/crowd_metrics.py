@@ -125,6 +125,14 @@ def _edge_of(inside, s: float, end: float) -> float:
     return s
 
 
+def _gap_at(m: Mover, t: np.ndarray, xy: np.ndarray, radius: float) -> np.ndarray:
+    """The gap between the robot's disc at xy (k, 2) and the person at times t (steps): to
+    their disc, or to their polygon by its signed distance."""
+    if m.shape is None:
+        return np.linalg.norm(m.track(t) - xy, axis=1) - radius - m.radius
+    return signed_distance_at(xy - m.track(t), m.shape) - radius
+
+
 def appeared_into(traj: Trajectory, movers, ids, radius: float, dt: float) -> list[str]:
     """Of the people `ids` the robot overlapped, those whose first overlap began within
     APPEARED seconds of their first sample (sampled every 0.01 s of their recorded span)."""
@@ -133,11 +141,7 @@ def appeared_into(traj: Trajectory, movers, ids, radius: float, dt: float) -> li
         if m.id not in ids or not np.isfinite(m.span[0]):
             continue
         t = np.arange(m.span[0], min(m.span[1], traj.arrival) + 1e-9, 0.01 / dt)  # steps
-        if m.shape is None:
-            gap = np.linalg.norm(m.track(t) - traj.position(t), axis=1) - radius - m.radius
-        else:
-            gap = signed_distance_at(traj.position(t) - m.track(t), m.shape) - radius
-        inside = np.flatnonzero(gap < 0)
+        inside = np.flatnonzero(_gap_at(m, t, traj.position(t), radius) < 0)
         if len(inside) and (t[inside[0]] - m.span[0]) * dt <= APPEARED:
             out.append(m.id)
     return out
@@ -154,11 +158,7 @@ def personal_space_steps(traj: Trajectory, movers, radius: float, dt: float,
     xy = traj.position(t)
     near = np.zeros(len(t), bool)
     for m in movers:
-        if m.shape is None:
-            gap = np.linalg.norm(m.track(t) - xy, axis=1) - radius - m.radius
-        else:
-            gap = signed_distance_at(xy - m.track(t), m.shape) - radius
-        near |= m.present(t) & (gap < PERSONAL * metre)
+        near |= m.present(t) & (_gap_at(m, t, xy, radius) < PERSONAL * metre)
     return float(near.sum() * h)
 
 
