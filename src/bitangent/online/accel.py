@@ -21,11 +21,11 @@ ways equally clear, the one whose dodge (the same turn for DODGE_MOVE seconds, t
 to stand) keeps clearest over DODGE seconds, so that the robot does not wait where someone
 walks in two or three seconds. A robot that is slow to change velocity has to start moving
 out of someone's way early; one step then braking sees no difference between turning and
-braking (docs/crowds.md). When stopping is itself predicted to be walked into (its way or
+braking (docs/crowds_log.md). When stopping is itself predicted to be walked into (its way or
 its dodge is not clear), a step need only brake clear of the discs grown for CORNERED_CAP
 seconds at most, nearly the mean prediction: the full discs, grown for the second or so of
 braking, cover every spot near a crowd, so that the robot stood where it was and was walked
-into (docs/crowds.md, "Cornered").
+into (docs/crowds_log.md, "Cornered").
 
 >>> round(braking_distance(1.2, 1.0, 0.1), 9), round(braking_distance(1.25, 1.0, 0.1), 9)
 (0.78, 0.845)
@@ -171,7 +171,7 @@ class AccelLimit:
         scale and anywhere: rounding noise does not choose). When no
         step can brake clear (someone seen first too close), the step of the way that keeps
         clearest, ranked the same (ranking those by braking's own gap instead did worse on
-        the development seeds, docs/crowds.md). So a robot about to be walked into starts
+        the development seeds, docs/crowds_log.md). So a robot about to be walked into starts
         moving out of the way, which one step of braking-then-turning cannot see."""
         angles = np.arange(_HEADINGS) * 2 * math.pi / _HEADINGS
         aims = np.vstack([aim, np.zeros(2),

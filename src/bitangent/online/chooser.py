@@ -27,12 +27,12 @@ __all__ = ["Chooser", "Plan", "HORIZON", "FAR_CAP", "DETOUR_CAP", "SWITCH", "WAV
 HORIZON = 3.0  # seconds of look-ahead
 FAR_CAP = 0.5  # seconds: plans keep clear of discs grown at most this far (see `capped`)
 EVADE = 1.5  # seconds of look-ahead of the one-step evasion
-EVADE_CAP = 1.0  # seconds: its discs grow this far at most (docs/crowds.md: 0.5 s and 1 s)
+EVADE_CAP = 1.0  # seconds: its discs grow this far at most (docs/crowds_log.md: 0.5 s and 1 s)
 _SIDESTEPS = 16  # directions of the one-step evasion
 _REMEMBERED = 64  # static paths kept between steps
 WAVE = 2.0  # seconds of look-ahead of the space-time grid search (`wavefront`)
 WAVE_BUFFER = 0.6  # metres kept from its discs beyond touching
-WAVE_BUFFER_LIMITED = 1.0  # metres, under an acceleration limit (docs/crowds.md: 0.6, 1.4)
+WAVE_BUFFER_LIMITED = 1.0  # metres, under an acceleration limit (docs/crowds_log.md: 0.6, 1.4)
 WAVE_CAP = 0.5  # seconds: its discs grow this far at most (it goes near people: kept wider)
 DETOUR_CAP = 1.0  # seconds: detours pass the blocking disc grown at most this far
 SWITCH = 0.5  # seconds: a new plan replaces a still clear one only when it arrives this sooner
@@ -219,7 +219,7 @@ def _tangent_waypoints(path, people, now, here, speed, radius, spread: float = 1
     """Two points beside the predicted disc nearest to the robot's path at the moment the
     robot would pass it: the tangent points from here, pushed out by `spread`. The chooser
     gives discs capped at DETOUR_CAP: a full disc 3 s ahead is 2 m wider than the person, so
-    the detours went that far round them (docs/crowds.md, "Detours")."""
+    the detours went that far round them (docs/crowds_log.md, "Detours")."""
     cum = arc_lengths(path)
     ts = now + np.linspace(0, min(cum[-1] / speed, HORIZON), 16)
     s = (ts - now) * speed

@@ -22,7 +22,7 @@ behind. Under an acceleration limit its moves, which change velocity at once, ar
 the limit's look-ahead (`AccelLimit.step`), and its discs are kept WAVE_BUFFER_LIMITED wider:
 a robot that cannot stop at once keeps farther from people. The look-ahead also makes the
 step while a plan waits to leave: standing where someone may walk is what gets a robot
-slow to move aside walked into (docs/crowds.md). When no
+slow to move aside walked into (docs/crowds_log.md). When no
 candidate passes and the wavefront finds nothing, the evasion scores standing and one-step
 moves over the next EVADE seconds and takes the best allowed one (`Chooser._evade`): a
 robot about to be walked into steps aside. So without a limit the robot never moves into a
@@ -128,5 +128,5 @@ def _look_ahead_decides(plan, now: float) -> bool:
     """Under a limit, whether the limit's look-ahead makes the step (`AccelLimit._evade`)
     rather than following the plan: standing (no plan), a one-step move (the wavefront's or
     a sidestep), or a plan that has yet to leave. A robot slow to move aside that stands
-    where someone may walk is walked into; the look-ahead moves it early (docs/crowds.md)."""
+    where someone may walk is walked into; the look-ahead moves it early (docs/crowds_log.md)."""
     return plan is None or not plan.to_goal or plan.leave > now + 1e-9
