@@ -224,3 +224,18 @@ def test_a_point_robot_plan_grazing_walls_is_reported_as_a_collision():
     assert literal.min_clearance == pytest.approx(-1.0, abs=1e-9)
     inflated = check_run(simulate(s, "pst", "delay"), s)
     assert not inflated["collided"] and inflated["min_static_clearance"] >= -1e-9
+
+
+def test_crowd_fields_are_computed_once_and_handed_out_as_copies(monkeypatch):
+    # summary() and to_json() both read the crowd fields; a caller editing them edits a copy
+    import bitangent.run.result as result_module
+    calls = []
+    real = result_module.crowd_metrics
+    monkeypatch.setattr(result_module, "crowd_metrics",
+                        lambda *a, **k: calls.append(1) or real(*a, **k))
+    result = simulate(builtin_scenario("crossing"), "visibility", "delay")
+    result.summary(), result.to_json(), result.summary()
+    fields = result.crowd
+    fields["caused_by"].append("nobody")
+    assert result.crowd["caused_by"] == [] and result.to_json()["crowd"]["caused_by"] == []
+    assert len(calls) == 1

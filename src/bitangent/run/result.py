@@ -5,8 +5,10 @@ are the exact verification's, never a policy's own belief."""
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from ..motion import Mover, ScheduleResult
 from ..planners import PlanResult
@@ -42,7 +44,11 @@ class SimulationResult:
     @property
     def crowd(self) -> dict | None:
         """The fields of a run among people (`run.crowd_metrics`), the same for every policy;
-        None without a run."""
+        None without a run. A copy of what was computed once for the run."""
+        return copy.deepcopy(self._crowd)
+
+    @cached_property
+    def _crowd(self) -> dict | None:
         if self.schedule is None:
             return None
         return crowd_metrics(self.schedule.trajectory, self.movers, self.scenario.robot.radius,
@@ -142,9 +148,14 @@ class SimulationResult:
                 "notes": self._notes()}
 
     def _notes(self) -> list[str]:
+        return list(self._computed_notes)
+
+    @cached_property
+    def _computed_notes(self) -> tuple[str, ...]:
         online = sparse_note(self.scenario) if self.policy == REPLAN else None
-        return [n for n in (self.plan.info.get("reason"), disc_note(self.scenario, self.movers),
-                            start_note(self.scenario, self.movers), online) if n]
+        notes = (self.plan.info.get("reason"), disc_note(self.scenario, self.movers),
+                 start_note(self.scenario, self.movers), online)
+        return tuple(n for n in notes if n)
 
     def rows(self) -> list[list[float]]:
         """[[t_seconds, x, y], ...] at every step and every turn between steps, to arrival."""
@@ -197,7 +208,7 @@ class SimulationResult:
         overlapped."""
         if not self.collided:
             return "no collision"
-        crowd = self.crowd
+        crowd = self._crowd
         appeared = set(crowd["appeared_into"])
         parts = [f"{kind} " + ", ".join(f"{i} (appeared at the robot)" if i in appeared else i
                                         for i in ids)
