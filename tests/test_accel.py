@@ -276,10 +276,13 @@ def test_the_stopping_speed_stops_within_the_distance(distance):
 
 
 def full_discs_as_before(monkeypatch):
-    """The counterfactual runs below as they ran before the cornered rule and the detours'
-    1 s discs: braking checked against the full discs, and detours round them."""
+    """The counterfactual runs below as they ran before the cornered rule, the detours' 1 s
+    discs and `CLEAR_WAY_FIRST`: braking checked against the full discs, detours round them,
+    and a step that can brake clear ranked first (each of these saves some of the runs by
+    itself)."""
     monkeypatch.setattr(accel, "CORNERED_CAP", math.inf)
     monkeypatch.setattr(chooser, "DETOUR_CAP", math.inf)
+    monkeypatch.setattr(accel, "CLEAR_WAY_FIRST", False)
 
 
 def test_waiting_to_leave_a_limited_robot_moves_aside_before_it_is_walked_into(monkeypatch):
@@ -333,3 +336,21 @@ def test_a_cornered_limited_robot_moves_though_braking_may_meet_a_full_disc(monk
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0 and before.crowd["suffered_collisions"] > 0
     assert before.crowd["caused_collisions"] == 0
+
+
+def test_a_limited_robot_fleeing_a_faster_walker_keeps_going_rather_than_braking(monkeypatch):
+    # tests/data/zara01_clear_way.obsmat.txt (8 people, 16.4 s of zara01 from frame 2671),
+    # from (-2.491, 7.512) to (-0.956, 16.892) at t0 108.547 with 1.0 m/s²: ped-39 walks at
+    # the robot at 1.4 m/s. A way that keeps clear over the look-ahead now ranks above a
+    # step that can brake clear (`CLEAR_WAY_FIRST`), so the run is clear by the tests' own
+    # exact gap and within the limit. Ranked the other way round, as before, the robot,
+    # fleeing at 0.9 m/s, slows to keep room to stop and is caught from behind: braking
+    # clear checks the stop, not standing after it
+    rec = read_recording(DATA / "zara01_clear_way.obsmat.txt")
+    doc = crowd_scenario_dict(rec, (-2.491, 7.512), (-0.956, 16.892), 108.547,
+                              walls=scene_walls(WALLS), max_accel=A)
+    scenario, _ = arrives_within_the_limit(doc, least_gap=0.0, least_wall_gap=-1e-9)
+    monkeypatch.setattr(accel, "CLEAR_WAY_FIRST", False)
+    before = bitangent.simulate(scenario, policy="replan")
+    assert judge_online(before, doc)[0] < 0
+    assert before.crowd["suffered_from"] == ["ped-39"] and before.crowd["caused_collisions"] == 0

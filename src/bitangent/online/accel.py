@@ -13,19 +13,15 @@ without a limit: it is the braking checked clear one step earlier, against the p
 of then.
 
 When the plan cannot be followed, or is only a one-step move (the wavefront's or a sidestep)
-or standing, or has yet to leave, the step is chosen
-by looking further than one step of braking (`AccelLimit._evade`): each way of changing
-velocity (towards the plan's, to a stop, towards top speed in one of 16 directions) is held
-for ROLLOUT seconds, and the allowed first step of the way that keeps clearest is taken; among
-ways equally clear, the one whose dodge (the same turn for DODGE_MOVE seconds, then braking
-to stand) keeps clearest over DODGE seconds, so that the robot does not wait where someone
-walks in two or three seconds. A robot that is slow to change velocity has to start moving
-out of someone's way early; one step then braking sees no difference between turning and
-braking (docs/crowds_log.md). When stopping is itself predicted to be walked into (its way or
-its dodge is not clear), a step need only brake clear of the discs grown for CORNERED_CAP
-seconds at most, nearly the mean prediction: the full discs, grown for the second or so of
-braking, cover every spot near a crowd, so that the robot stood where it was and was walked
-into (docs/crowds_log.md, "Cornered").
+or standing, or has yet to leave, the step is chosen by looking further than one step of
+braking (`AccelLimit._evade`): each way of changing velocity is held for ROLLOUT seconds and
+ranked by how clear it keeps, then by where its dodge (the same turn for DODGE_MOVE seconds,
+then braking) leaves the robot standing. A robot that is slow to change velocity has to
+start moving out of someone's way early; one step then braking sees no difference between
+turning and braking. When stopping is itself predicted to be walked into, a step need only
+brake clear of the discs grown for CORNERED_CAP seconds at most, nearly the mean prediction:
+the full discs, grown for the second or so of braking, cover every spot near a crowd, so
+that the robot stood where it was and was walked into (docs/crowds_log.md, "Cornered").
 
 >>> round(braking_distance(1.2, 1.0, 0.1), 9), round(braking_distance(1.25, 1.0, 0.1), 9)
 (0.78, 0.845)
@@ -53,6 +49,7 @@ DODGE = 3.0  # seconds: how far ahead each way's dodge (turn, brake, stand) is j
 DODGE_MOVE = 1.0  # seconds: a dodge turns towards its aim this long, then brakes
 DODGE_CAP = 0.25  # seconds: its discs grow this far at most (the mean prediction, nearly)
 CORNERED_CAP = 0.25  # seconds: when stopping would be walked into, a step brakes clear of these
+CLEAR_WAY_FIRST = True  # a way clear for ROLLOUT seconds ranks above a step that brakes clear
 _TIE = 1e-6  # ways whose keys differ by less, of a step's length or of top speed, tie
 
 
@@ -160,19 +157,21 @@ class AccelLimit:
     def _evade(self, here, aim, follow, people, now):
         """The first step of the best way of changing velocity: towards `aim` (the plan's
         velocity), to a stop, or towards top speed in one of _HEADINGS directions, each
-        held for ROLLOUT seconds within the limit (`_rollouts`). Only a step that can brake
-        clear (`brake_clear`, or moving away; of the discs capped at CORNERED_CAP when
-        stopping's way or dodge is not clear) and misses the walls is taken; among those,
-        the one whose way keeps the largest predicted gap (capped discs; clear counts as 0,
-        and a way through a wall as the worst), then the one whose dodge does (`_rollouts`
-        turning for DODGE_MOVE seconds, then braking, judged over DODGE seconds against
-        discs capped at DODGE_CAP, ranked the same), then the one nearest `follow`, then the
-        one whose way keeps widest of people (keys within _TIE of each other tie, at any
-        scale and anywhere: rounding noise does not choose). When no
-        step can brake clear (someone seen first too close), the step of the way that keeps
-        clearest, ranked the same (ranking those by braking's own gap instead did worse on
-        the development seeds, docs/crowds_log.md). So a robot about to be walked into starts
-        moving out of the way, which one step of braking-then-turning cannot see."""
+        held for ROLLOUT seconds within the limit (`_rollouts`); the best whose step misses
+        the walls is taken. Ranked: first the ways that keep clear of the capped discs all
+        along (CLEAR_WAY_FIRST: `brake_clear` checks the stop, not standing after it, so
+        braking to keep room to stop in front of a faster walker got the robot walked
+        into); among those, and then among the others, a step that can brake clear
+        (`brake_clear`, or moving away; of the discs capped at CORNERED_CAP when stopping's
+        way or dodge is not clear) before one that cannot; then the way that keeps the
+        largest predicted gap (capped discs; clear counts as 0, a way through a wall the
+        worst), then the one whose dodge does (`_rollouts` turning for DODGE_MOVE seconds,
+        then braking, judged over DODGE seconds against discs capped at DODGE_CAP, ranked
+        the same), then the one nearest `follow`, then the one whose way keeps widest of
+        people (keys within _TIE of each other tie, at any scale and anywhere: rounding
+        noise does not choose). So a robot about to be walked into starts moving out of the
+        way, which one step of braking-then-turning cannot see; ranking the steps that
+        cannot brake clear by braking's own gap did worse (docs/crowds_log.md)."""
         angles = np.arange(_HEADINGS) * 2 * math.pi / _HEADINGS
         aims = np.vstack([aim, np.zeros(2),
                           self.max_speed * np.column_stack([np.cos(angles), np.sin(angles)])])
@@ -192,6 +191,7 @@ class AccelLimit:
         length, speed = _TIE * self.max_speed * self.dt, _TIE * self.max_speed
         keys = (-np.round(gap / length), np.round(nearest / speed), -np.round(dodge / length),
                 -np.round(score / length), clear < 0)
+        keys += (score < 0,) if CLEAR_WAY_FIRST else ()
         for i in np.lexsort(keys):  # the last key first
             if self._static_free(here, firsts[i]):
                 same = nearest[i] <= 1e-9 * self.max_speed
