@@ -145,13 +145,10 @@ class SimulationResult:
         their enclosing discs, and `notes`, sentences saying so and why planning failed or
         a budget ran out (the planner's own fields are in `plan.info`)."""
         return {"movers_as_discs": discs_for_footprints(self.scenario, self.movers),
-                "notes": self._notes()}
-
-    def _notes(self) -> list[str]:
-        return list(self._computed_notes)
+                "notes": list(self._notes)}
 
     @cached_property
-    def _computed_notes(self) -> tuple[str, ...]:
+    def _notes(self) -> tuple[str, ...]:
         online = sparse_note(self.scenario) if self.policy == REPLAN else None
         notes = (self.plan.info.get("reason"), disc_note(self.scenario, self.movers),
                  start_note(self.scenario, self.movers), online)
@@ -187,7 +184,7 @@ class SimulationResult:
             line = f"{self._head}: {reason}" if reason else self._head
         else:
             line = self._run_line() + (f"\nwarning: {reason}" if reason else "")
-        return line + "".join(f"\nnote: {n}" for n in self._notes() if n != reason)
+        return line + "".join(f"\nnote: {n}" for n in self._notes if n != reason)
 
     @property
     def _head(self) -> str:
