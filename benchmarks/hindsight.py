@@ -27,6 +27,8 @@ bound it from above, each for a robot that starts at rest: `trapped` (someone re
 start before the robot can leave it) and `relaxed` (a robot freer than the real one cannot
 stay clear for TRAP_WINDOW seconds). `--against` sets a crowds.py CSV of the same pairs
 against the bound; `--from` prints that from a CSV written before, without running.
+The grid and the people on it are in `hindsight_grid.py`, the limited beam in
+`hindsight_limited.py`.
 """
 
 from __future__ import annotations
@@ -40,134 +42,17 @@ from pathlib import Path
 
 import numpy as np
 from scipy import ndimage
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import dijkstra
 
 from bitangent.motion import Trajectory
-from bitangent.online.wavefront import static_test
-from bitangent.planners import get_planner
 from bitangent.run.people import movers_of
 
 sys.path.insert(0, str(Path(__file__).parent))
 import crowds  # noqa: E402
+from hindsight_grid import CELL, MAX_TIME, SNAP, Crowd, Grid, stood  # noqa: E402
+from hindsight_limited import limited  # noqa: E402
 
-CELL = {None: 0.04, "limited": 0.02}  # metres between grid cells, without and with a limit
-MARGIN = 0.04  # metres kept from each disc beyond touching (the motion between checks)
-BEAM = 6000  # ways kept at each step under a limit
-# one way kept per square of position and of velocity (metres, m/s): fine velocities keep
-# the first second's ways apart (all within millimetres of the start), coarse ones keep the
-# beam spread later; each is tried in turn until one finds a way
-KEYS = ((0.12, 0.05), (0.12, 0.2), (0.24, 0.1))
-ARRIVE, ARRIVE_SPEED = 0.15, 0.3  # metres, m/s: where a limited way may end its run
-_TRIED = 20  # ways within ARRIVE whose approach is tried at each step
-MAX_TIME = 60.0  # seconds
 RELAXED_CELL = 0.02  # metres, the grid of `relaxed`
-WALL_MARGIN = 0.04  # metres: a limited way's cells keep this far inside the free space
-SNAP = math.sqrt(2.0)  # cells: a point and its cell's centre are at most half this apart
 TRAP_WINDOW = 3.0  # seconds after the start in which `trapped` looks
-
-
-class Grid:
-    """The scene's cells, which are free of the walls, and each one's distance to the goal
-    round the walls (8-neighbour, metres)."""
-
-    def __init__(self, scenario, cell: float, erode: float = 0.0):
-        r, self.cell = scenario.robot, cell
-        free = static_test(get_planner("visibility").prepare(scenario))
-        (x0, y0), (x1, y1) = scenario.workspace.min, scenario.workspace.max
-        start = np.asarray(r.start, float)  # a cell's centre: the way starts exactly there
-        self.origin = start - cell * np.floor((start - [x0, y0]) / cell)
-        self.shape = (int((x1 - x0) / cell) + 1, int((y1 - y0) / cell) + 1)
-        ij = np.indices(self.shape).reshape(2, -1).T
-        self.free = free(self.origin + ij * cell).reshape(self.shape)
-        if erode > 0:  # cells this far inside the free space only
-            k = int(math.ceil(erode / cell))
-            di, dj = np.mgrid[-k:k + 1, -k:k + 1]
-            self.free = ndimage.binary_erosion(self.free, np.hypot(di, dj) <= k,
-                                               border_value=1)
-        self.goal = np.asarray(r.goal, float)
-        # the goal's cell counts as free: its centre may lie in a wall's grown outline when
-        # the goal is next to it; a way then goes to the goal itself instead (`unlimited`)
-        goal_cell = tuple(self.cell_of(self.goal[None])[0])
-        self.goal_cell_free = bool(self.free[goal_cell])
-        self.free[goal_cell] = True
-        self.togo = _distance_field(self.free, goal_cell, cell)
-
-    def cell_of(self, xy) -> np.ndarray:
-        return np.rint((np.asarray(xy, float) - self.origin) / self.cell).astype(int)
-
-    def inside(self, ij) -> np.ndarray:
-        return (ij >= 0).all(axis=-1) & (ij < self.shape).all(axis=-1)
-
-
-def _distance_field(free: np.ndarray, goal, cell: float) -> np.ndarray:
-    """Metres from every free cell to `goal` (i, j) by 8-neighbour moves among free cells."""
-    n = free.size
-    idx = np.arange(n).reshape(free.shape)
-    rows, cols, w = [], [], []
-    for di, dj in ((0, 1), (1, 0), (1, 1), (1, -1)):
-        a_, b_ = _shifted(idx, -di, -dj).ravel(), _shifted(idx, di, dj).ravel()
-        both = free.ravel()[a_] & free.ravel()[b_]
-        rows.append(a_[both])
-        cols.append(b_[both])
-        w.append(np.full(both.sum(), cell * math.hypot(di, dj)))
-    graph = coo_matrix((np.concatenate(w), (np.concatenate(rows), np.concatenate(cols))),
-                       shape=(n, n)).tocsr()
-    dist = dijkstra(graph, directed=False, indices=int(idx[tuple(goal)]))
-    return dist.reshape(free.shape)
-
-
-def _shifted(a: np.ndarray, di: int, dj: int) -> np.ndarray:
-    """`a` without its first di rows and dj columns (its last ones when negative), so that
-    `_shifted(a, -di, -dj)` and `_shifted(a, di, dj)` hold each cell and its neighbour
-    (di, dj) on, element for element."""
-    n0, n1 = a.shape
-    return a[max(0, di):n0 + min(0, di), max(0, dj):n1 + min(0, dj)]
-
-
-class Crowd:
-    """Which cells each person's disc, grown by the robot's radius and `grow` metres, covers
-    at a time: a stencil stamped at each present person's centre (its cell's centre). The
-    searches grow it by MARGIN and the snapping of both centres to cells, so a cell it leaves
-    free is clear; `relaxed` shrinks it by that snapping, so a cell it covers is in contact
-    wherever in it the robot is."""
-
-    def __init__(self, scenario, grid: Grid, grow: float | None = None):
-        self.movers, self.grid = movers_of(scenario), grid
-        cell = grid.cell
-        grow = MARGIN + SNAP * cell if grow is None else grow
-        reach = scenario.robot.radius + max((m.radius for m in self.movers), default=0) + grow
-        k = int(math.ceil(max(reach, 0.0) / cell))
-        di, dj = np.mgrid[-k:k + 1, -k:k + 1]
-        self.radii = {m.id: scenario.robot.radius + m.radius + grow for m in self.movers}
-        self.stencils = {}
-        for m in self.movers:
-            keep = np.hypot(di, dj) * cell <= self.radii[m.id]
-            self.stencils[m.id] = (di[keep], dj[keep])
-
-    def blocked(self, step: float) -> np.ndarray:
-        """Cells covered at time `step` (in robot steps)."""
-        out = np.zeros(self.grid.shape, bool)
-        t = np.array([step])
-        for m in self.movers:
-            if not m.present(t)[0]:
-                continue
-            c = self.grid.cell_of(m.track(t))[0]
-            di, dj = self.stencils[m.id]
-            i, j = c[0] + di, c[1] + dj
-            ok = (i >= 0) & (j >= 0) & (i < out.shape[0]) & (j < out.shape[1])
-            out[i[ok], j[ok]] = True
-        return out
-
-    def covers(self, step: float, ij) -> bool:
-        """Whether cell `ij` is covered at time `step`: `blocked(step)[ij]`, for one cell."""
-        t = np.array([step])
-        for m in self.movers:
-            if m.present(t)[0]:
-                offset = np.asarray(ij) - self.grid.cell_of(m.track(t))[0]
-                if np.hypot(*offset) * self.grid.cell <= self.radii[m.id]:
-                    return True
-        return False
 
 
 def unlimited(scenario):
@@ -197,12 +82,7 @@ def unlimited(scenario):
             if last > 0:
                 knots, xy = np.append(knots, knots[-1] + last), np.vstack([xy, grid.goal])
             return Trajectory(knots, xy), True
-    return _stood(r), False
-
-
-def _stood(robot) -> Trajectory:
-    """The way of a search that found none: the robot stands at its start."""
-    return Trajectory(np.array([0.0, 1.0]), np.array([robot.start, robot.start], float))
+    return stood(r), False
 
 
 def relaxed(scenario) -> bool:
@@ -266,92 +146,6 @@ def _backwards(reached, goal, foot) -> np.ndarray:
         hit = np.flatnonzero(ok)[mask[a[ok], b[ok]]]
         path.append(np.array([a[hit[0]], b[hit[0]]]))
     return np.array(path[::-1])
-
-
-def limited(scenario):
-    """A beam of ways that keep their velocity within the limit: (trajectory, arrived), the
-    first way found by the beam of each of KEYS in turn."""
-    grid = Grid(scenario, CELL["limited"], erode=WALL_MARGIN)
-    crowd = Crowd(scenario, grid)
-    for key in KEYS:
-        traj, arrived = _beam(scenario, grid, crowd, *key)
-        if arrived:
-            break
-    return traj, arrived
-
-
-def _beam(scenario, grid, crowd, key_size: float, key_speed: float):
-    r = scenario.robot
-    dv, dt = r.max_accel * r.dt, r.dt
-    angles = np.arange(8) * math.pi / 4
-    turns = dv * np.column_stack([np.cos(angles), np.sin(angles)])
-    xy, v = np.array([r.start], float), np.zeros((1, 2))
-    history = []
-    for step in range(1, int(MAX_TIME / dt) + 1):
-        n = np.linalg.norm(v, axis=1, keepdims=True)
-        brake = -v * np.minimum(1.0, dv / np.maximum(n, 1e-300))
-        changes = np.concatenate([np.zeros((len(v), 1, 2)), brake[:, None],
-                                  np.broadcast_to(turns, (len(v), 8, 2))], axis=1)
-        nv = v[:, None] + changes
-        speed = np.linalg.norm(nv, axis=-1, keepdims=True)
-        nv = nv * np.where(speed > r.max_speed, r.max_speed / np.maximum(speed, 1e-300), 1.0)
-        nv = nv.reshape(-1, 2)
-        parent = np.repeat(np.arange(len(v)), changes.shape[1])
-        nxy = xy[parent] + nv * dt
-        mid = grid.cell_of(xy[parent] + nv * dt / 2)
-        end = grid.cell_of(nxy)
-        ok = grid.inside(mid) & grid.inside(end)
-        mid, end = mid[ok], end[ok]
-        half, full = crowd.blocked(step - 0.5), crowd.blocked(step)
-        good = grid.free[mid[:, 0], mid[:, 1]] & grid.free[end[:, 0], end[:, 1]] & \
-            ~half[mid[:, 0], mid[:, 1]] & ~full[end[:, 0], end[:, 1]]
-        rows = np.flatnonzero(ok)[good]
-        if not len(rows):
-            break
-        nxy, nv, parent, end = nxy[rows], nv[rows], parent[rows], end[good]
-        togo = grid.togo[end[:, 0], end[:, 1]]
-        done = np.flatnonzero((np.hypot(*(nxy - grid.goal).T) <= ARRIVE) &
-                              (np.linalg.norm(nv, axis=1) <= ARRIVE_SPEED))
-        history.append((nxy, parent))
-        for row in done[:_TRIED]:
-            if _approach_clear(nxy[row], grid, crowd, step, dt):
-                return _limited_way(history, int(row), r, grid.goal, dt), True
-        order = np.argsort(togo, kind="stable")
-        vk = np.floor(nv[order] / key_speed).astype(np.int64) + 64
-        pk = end[order] // max(1, round(key_size / grid.cell))
-        key = ((pk[:, 0].astype(np.int64) * grid.shape[1] + pk[:, 1]) * 128 +
-               vk[:, 0]) * 128 + vk[:, 1]
-        _, first = np.unique(key, return_index=True)
-        keep = order[np.sort(first)][:BEAM]
-        keep = keep[np.isfinite(togo[keep])]
-        history[-1] = (nxy[keep], parent[keep])
-        xy, v = nxy[keep], nv[keep]
-    return _stood(r), False
-
-
-def _approach_clear(xy, grid, crowd, step: int, dt: float) -> bool:
-    """Whether the straight approach from xy to the goal at ARRIVE_SPEED, which a way that
-    arrives ends with, keeps clear: its cells at every half step."""
-    length = float(np.hypot(*(grid.goal - xy)))
-    halves = max(1, int(math.ceil(2 * length / (ARRIVE_SPEED * dt))))
-    for h in range(1, halves + 1):
-        c = grid.cell_of(xy + (grid.goal - xy) * min(1.0, h * ARRIVE_SPEED * dt / 2 / length))
-        if crowd.covers(step + h / 2, c):
-            return False
-    return True
-
-
-def _limited_way(history, row, robot, goal, dt):
-    points = []
-    for positions, parents in reversed(history):
-        points.append(positions[row])
-        row = parents[row]
-    points = [np.asarray(robot.start, float)] + points[::-1]
-    last = float(np.hypot(*(goal - points[-1])))
-    knots = list(np.arange(len(points), dtype=float))
-    knots.append(knots[-1] + last / ARRIVE_SPEED / dt)
-    points.append(goal)
-    return Trajectory(np.array(knots), np.array(points))
 
 
 def trapped(scenario):

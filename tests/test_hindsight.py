@@ -17,6 +17,7 @@ from test_crowds import crossing_doc, walker
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "benchmarks"))
 import hindsight  # noqa: E402
+import hindsight_limited  # noqa: E402
 
 FAR = walker(9, 0, 45, (9, 9), (0, 0))  # someone standing far away (a recording needs one)
 WALL = [[-0.5, 0.6], [0.5, 0.6], [0.5, 0.7], [-0.5, 0.7]]  # beside the straight line
@@ -56,8 +57,8 @@ def test_a_way_with_hindsight_is_clear_by_the_tests_own_gap_and_within_the_limit
     if accel is not None:  # every step within a·dt of the last, from rest; then the approach
         changes = np.diff(np.vstack([[0.0, 0.0], velocity[:-1]]), axis=0)
         assert np.linalg.norm(changes, axis=1).max() <= accel * robot.dt * (1 + 1e-9)
-        assert np.hypot(*velocity[-1]) <= hindsight.ARRIVE_SPEED * (1 + 1e-9)
-        assert np.hypot(*(xy[-1] - xy[-2])) <= hindsight.ARRIVE + 1e-9
+        assert np.hypot(*velocity[-1]) <= hindsight_limited.ARRIVE_SPEED * (1 + 1e-9)
+        assert np.hypot(*(xy[-1] - xy[-2])) <= hindsight_limited.ARRIVE + 1e-9
 
 
 def test_with_nobody_in_the_way_it_arrives_as_soon_as_a_straight_drive():
