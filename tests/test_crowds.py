@@ -14,6 +14,7 @@ import pytest
 import bitangent
 from bitangent.cli.main import main
 from bitangent.online import PREDICTORS, evaluate_predictors, predict_people, sightings_of
+from bitangent.scenario import crowd
 from bitangent.scenario.crowd import crowd_scenario_dict, parse_recording, read_recording
 from judge import exact_gap, static_gap, walks_of_document
 
@@ -64,6 +65,73 @@ def test_people_gone_by_t0_are_dropped_and_late_ones_appear_later():
     doc = crowd_scenario_dict(parse_recording(text, "r.csv"), (0, -3), (3, -3), 1.0)
     assert [m["id"] for m in doc["moving"]] == ["ped-2"]
     assert doc["moving"][0]["track"][0][0] == pytest.approx(4.0)
+
+
+def test_a_recording_sampled_every_second_keeps_every_person_whole(tmp_path, capsys):
+    # a track splits where a sample is missing: more than 1.5 of the recording's own
+    # interval between two samples (it once assumed UCY's 0.4 s, and a 1 Hz CSV lost everyone)
+    rows = [f"{t},{pid},{0.8 * t},{pid}" for pid in (1, 2) for t in range(10)]
+    rows += ["12,1,9.6,1", "13,1,10.4,1"]  # person 1 missing for 3 s: a second mover
+    csv = tmp_path / "walk.csv"
+    csv.write_text("t,id,x,y\n" + "\n".join(rows) + "\n")
+    code, text, err = cli("import-crowd", csv, "--start", 0, -3, "--goal", 5, -3, "--t0", 0,
+                          "--out", tmp_path / "s.json", capsys=capsys)
+    doc = json.loads((tmp_path / "s.json").read_text())
+    tracks = {m["id"]: [s[0] for s in m["track"]] for m in doc["moving"]}
+    assert code == 0 and "3 people" in text and "warning" not in err
+    assert tracks == {"ped-1": list(range(10)), "ped-1b": [12, 13], "ped-2": list(range(10))}
+
+
+def test_an_obsmat_file_at_another_frame_rate_keeps_its_people(tmp_path, capsys):
+    # a sample every frame at 1 fps, the velocity columns agreeing: no warning, and each
+    # person one mover of all their samples
+    lines = [f"{k} {pid} {1.2 * k:.3f} 0 {pid:.1f} 1.2 0 0" for pid in (1, 2)
+             for k in range(12)]
+    rec = tmp_path / "other.obsmat.txt"
+    rec.write_text("\n".join(lines) + "\n")
+    code, text, err = cli("import-crowd", rec, "--fps", 1, "--start", 0, -3, "--goal", 5, -3,
+                          "--t0", 1, "--out", tmp_path / "s.json", capsys=capsys)
+    doc = json.loads((tmp_path / "s.json").read_text())
+    assert code == 0 and "2 people" in text and "warning" not in err
+    assert [len(m["track"]) for m in doc["moving"]] == [12, 12]  # from 0 s, one before t0
+
+
+def test_predict_eval_without_a_window_of_the_standard_split_says_why(tmp_path, capsys):
+    # 20 samples a second apart: no run of 20 samples 0.4 s apart to evaluate on
+    csv = tmp_path / "slow.csv"
+    csv.write_text("t,id,x,y\n" + "\n".join(f"{t},1,{t},0" for t in range(20)) + "\n")
+    for json_flag in ((), ("--json",)):
+        code, out, err = cli("predict-eval", csv, *json_flag, capsys=capsys)
+        assert code == 2 and "Traceback" not in err and "internal" not in err
+        assert "20 samples 0.4 s apart" in err and "samples every 1 s" in err
+    assert json.loads(out)["status"] == "error"
+
+
+def test_a_window_of_too_many_samples_is_refused_before_it_is_built(tmp_path, capsys,
+                                                                     monkeypatch):
+    monkeypatch.setattr(crowd, "MAX_VERTICES", 30)  # as a recording of millions of rows
+    csv = tmp_path / "long.csv"
+    csv.write_text("t,id,x,y\n" + "\n".join(walker(1, 0, 16, (0, 1), (0.5, 0))
+                                             + walker(2, 0, 16, (0, 2), (0.5, 0))) + "\n")
+    args = ("import-crowd", csv, "--start", 0, -3, "--goal", 5, -3, "--t0", 0, "--out",
+            tmp_path / "s.json")
+    code, _, err = cli(*args, capsys=capsys)
+    assert code == 2 and "--duration: 82 samples of people from t0 to the end exceed the " \
+        "limit of 30; give a shorter --duration (about 5.268 s fits)" in err
+    assert not (tmp_path / "s.json").exists()
+    code, text, _ = cli(*args, "--duration", 5, capsys=capsys)
+    assert code == 0 and "2 people" in text
+
+
+def test_only_ucy_scenes_are_credited_to_ucy_and_an_empty_window_is_said(tmp_path, capsys):
+    csv = tmp_path / "lab.csv"
+    csv.write_text("t,id,x,y\n0,1,0,0\n0.4,1,1,0\n10,2,0,1\n10.4,2,1,1\n")
+    code, text, err = cli("import-crowd", csv, "--start", 0, -3, "--goal", 3, -3, "--t0", 2,
+                          "--duration", 3, "--out", tmp_path / "s.json", capsys=capsys)
+    doc = json.loads((tmp_path / "s.json").read_text())
+    assert code == 0 and "0 people" in text and doc["moving"] == []
+    assert "no one is in" in err and "t0 = 2 s and t0 + 3 s" in err
+    assert "Lerner" not in doc["description"] and "lab.csv" in doc["description"]
 
 
 @pytest.mark.parametrize("text, message", [

@@ -7,11 +7,11 @@ import json
 import os
 import sys
 
-from ..errors import OutputError
+from ..errors import OutputError, ScenarioError
 from ..run.people import start_note
 from ..scenario import Scenario
 from ..scenario.crowd import CROWD_DEFAULTS, crowd_scenario_dict, read_recording, scene_walls
-from ..scenario.ucy import FPS
+from ..scenario.ucy import FPS, sample_step
 
 __all__ = ["add_crowd_commands"]
 
@@ -45,6 +45,10 @@ def cmd_import_crowd(args) -> int:
         json.dump(doc, f, indent=1)  # as built: keeps the description, the credit
     print(f"{out}: {len(scenario.moving)} people, {len(scenario.obstacles)} walls, "
           f"t0 = {args.t0:g} s of {args.file}")
+    if not scenario.moving:
+        until = "its end" if args.duration is None else f"t0 + {args.duration:g} s"
+        _warn([f"no one is in {args.file} between t0 = {args.t0:g} s and {until}: the "
+               f"scenario has no people"])
     note = start_note(scenario)
     if note:
         _warn([note])
@@ -57,6 +61,12 @@ def cmd_predict_eval(args) -> int:
     recording = read_recording(args.file, args.fps)
     _warn(recording.warnings)
     report = evaluate_predictors(recording.rows)
+    if not report["windows"]:
+        raise ScenarioError(
+            f"{args.file}: no person has {report['observed'] + report['predicted']} samples "
+            f"{report['step']:g} s apart in a row ({report['observed']} observed + "
+            f"{report['predicted']} predicted, the standard split); this recording samples "
+            f"every {sample_step(recording.rows):.3g} s (for obsmat frames, check --fps)")
     if args.json:
         print(json.dumps(report))
     else:

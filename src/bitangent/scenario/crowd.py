@@ -15,6 +15,7 @@ bitangent.errors.ScenarioError: one.csv: person 1 has a single sample at t = 0 s
 
 from __future__ import annotations
 
+import io
 import math
 import os
 from dataclasses import dataclass
@@ -23,6 +24,7 @@ import numpy as np
 
 from ..errors import ScenarioError
 from . import ucy
+from .model import MAX_VERTICES
 
 __all__ = ["Recording", "read_recording", "parse_recording", "crowd_scenario_dict",
            "scene_walls", "CROWD_DEFAULTS"]
@@ -31,13 +33,25 @@ CROWD_DEFAULTS = {"robot_radius": 0.3, "robot_speed": 1.2, "person_radius": 0.25
                   "margin": 1.0}
 _FPS_AGREEMENT = 0.2  # the velocity columns and the frame rate may disagree by 20 %
 _OBSMAT_COLUMNS, _CSV_COLUMNS = 8, 4
+_UCY_SCENES = ("zara", "students", "uni_examples", "arxiepiskopi", "crowds_")
 
 
 @dataclass(frozen=True)
 class Recording:
-    """Rows (t seconds, id, x, y) sorted by person then time; sentences worth a warning."""
+    """Rows (t seconds, id, x, y) sorted by person then time; sentences worth a warning; the
+    file it came from."""
     rows: np.ndarray
     warnings: tuple[str, ...] = ()
+    source: str = ""
+
+    @property
+    def credit(self) -> str:
+        """Whose trajectories these are: UCY's credit for their scenes' files (by name, as
+        the authors ask), else the file's name."""
+        name = os.path.basename(self.source)
+        if name.lower().startswith(_UCY_SCENES):
+            return ucy.CREDIT
+        return f"Pedestrian trajectories from {name}." if name else "Pedestrian trajectories."
 
 
 def read_recording(path: str | os.PathLike, fps: float = ucy.FPS) -> Recording:
@@ -63,25 +77,28 @@ def scene_walls(path: str | os.PathLike) -> list[tuple[float, float, float, floa
 def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
     if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
         raise ScenarioError(f"{source}: fps must be a finite number > 0, got {fps!r}")
-    lines = [(k + 1, line) for k, line in enumerate(text.splitlines()) if line.strip()]
-    if not lines:
+    first = next((line.rstrip("\r\n") for line in io.StringIO(text) if line.strip()), None)
+    if first is None:
         raise ScenarioError(f"{source}: the recording is empty")
-    as_csv = source.lower().endswith(".csv") or "," in lines[0][1]
-    if as_csv and not _numbers(lines[0][1].split(","), None):
-        lines = lines[1:]  # a header
-    table = _table(lines, source, as_csv)
+    as_csv = source.lower().endswith(".csv") or "," in first
+    header = as_csv and not _numbers(first.split(","), None)
+    table = _fast_table(text, first, as_csv, header)
+    if table is None:  # something is wrong: find it line by line, and name it
+        table = _table(_lines(text, header), source, as_csv)
+    if not len(table):
+        raise ScenarioError(f"{source}: the recording has a header and no rows")
     if as_csv:
         rows, warnings = table, ()
     else:
         if (table[:, 0] < 0).any():
             k = int(np.flatnonzero(table[:, 0] < 0)[0])
-            raise ScenarioError(f"{source}: line {lines[k][0]}: frame {table[k, 0]:g} is "
-                                f"negative")
+            raise ScenarioError(f"{source}: line {_lines(text, header)[k][0]}: frame "
+                                f"{table[k, 0]:g} is negative")
         rows = np.column_stack([table[:, 0] / fps, table[:, 1], table[:, 2], table[:, 4]])
         warnings = _fps_check(table, fps, source)
     rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
     _check_tracks(rows, source)
-    return Recording(rows, warnings)
+    return Recording(rows, warnings, source)
 
 
 def _numbers(fields, where):
@@ -99,6 +116,42 @@ def _numbers(fields, where):
                                 f"finite number")
         out.append(value)
     return out
+
+
+def _refuse_too_many(rows: np.ndarray, t0: float, duration: float, explicit: bool) -> None:
+    """Refuse a window with more samples than a scenario may hold (`MAX_VERTICES`) before
+    building it, naming a --duration that fits."""
+    n = int(((rows[:, 0] >= t0) & (rows[:, 0] <= t0 + duration)).sum())
+    if n > MAX_VERTICES:
+        window = f"in the {duration:g} s from t0" if explicit else "from t0 to the end"
+        raise ScenarioError(f"{n} samples of people {window} exceed the limit of "
+                            f"{MAX_VERTICES}; give a shorter --duration (about "
+                            f"{0.9 * duration * MAX_VERTICES / n:.4g} s fits)", "--duration")
+
+
+def _lines(text: str, header: bool) -> list[tuple[int, str]]:
+    """(line number, line) of the data lines: blank ones and the header left out."""
+    lines = [(k + 1, line) for k, line in enumerate(text.splitlines()) if line.strip()]
+    return lines[1:] if header else lines
+
+
+def _fast_table(text: str, first: str, as_csv: bool, header: bool) -> np.ndarray | None:
+    """The table read by numpy, a few times faster and leaner than line by line (a recording
+    of millions of rows), or None when a line is not as `_table` wants it: then `_table`
+    says which. `first` is the first non-blank line (the header, when there is one)."""
+    if header:  # only blanks come before it
+        text = text[text.index(first) + len(first):]
+    if not text.strip():
+        return None
+    try:
+        table = np.loadtxt(io.StringIO(text), delimiter="," if as_csv else None,
+                           comments=None, ndmin=2)
+    except ValueError:
+        return None
+    width = _CSV_COLUMNS if as_csv else _OBSMAT_COLUMNS
+    if table.shape[1] != width or not np.isfinite(table).all():
+        return None
+    return table
 
 
 def _table(lines, source: str, as_csv: bool) -> np.ndarray:
@@ -164,12 +217,14 @@ def crowd_scenario_dict(recording: Recording, start, goal, t0: float, *,
     if not (math.isfinite(t0) and first <= t0 < last):
         raise ScenarioError(f"t0 = {t0:g} s is outside the recording, which runs from "
                             f"{first:g} to {last:g} s", "--t0")
+    explicit = duration is not None
     duration = last - t0 if duration is None else duration
     if not (math.isfinite(duration) and duration > 0):
         raise ScenarioError(f"must be a number of seconds > 0, got {duration:g}", "--duration")
+    _refuse_too_many(rows, t0, duration, explicit)
     robot = {"start": list(start), "goal": list(goal), "radius": robot_radius,
              "max_speed": robot_speed, "dt": dt}
     if max_accel is not None:
         robot["max_accel"] = max_accel
     return ucy.scenario_dict(rows, walls, t0, duration, None, robot, name,
-                             f"{ucy.CREDIT} From t0 = {t0:g} s.", person_radius, margin)
+                             f"{recording.credit} From t0 = {t0:g} s.", person_radius, margin)

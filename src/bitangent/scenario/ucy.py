@@ -24,7 +24,7 @@ from ..errors import ScenarioError
 from .moving import MovingObstacle
 
 __all__ = ["FPS", "CREDIT", "ZARA01_WALL_SHIFT", "read_obsmat", "read_walls", "zara01_walls",
-           "pedestrian_tracks", "wall_obstacles", "scenario_dict"]
+           "sample_step", "pedestrian_tracks", "wall_obstacles", "scenario_dict"]
 
 FPS = 25.0  # video frames per second: time in seconds is frame / 25
 CREDIT = ('Pedestrian trajectories: UCY "Crowds by Example" (Lerner, Chrysanthou, Lischinski, '
@@ -79,21 +79,37 @@ def _runs(keep: np.ndarray, t: np.ndarray, step: float) -> list[np.ndarray]:
     return runs
 
 
+def sample_step(rows: np.ndarray) -> float:
+    """Seconds between a person's successive samples, the median over the recording (0.4 s
+    in UCY's files: every 10th frame at 25 fps); 0.4 s when no one has two samples.
+
+    >>> sample_step(np.array([[0.0, 1, 0, 0], [1.0, 1, 0, 0], [2.0, 1, 0, 0], [0.5, 2, 0, 0]]))
+    1.0
+    """
+    rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
+    gaps = np.diff(rows[:, 0])[np.diff(rows[:, 1]) == 0]
+    gaps = gaps[gaps > 0]
+    return float(np.median(gaps)) if len(gaps) else 10 / FPS
+
+
 def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radius: float = 0.25,
                       prefix: str = "ped") -> list[MovingObstacle]:
-    """People seen in [t0, t1] inside region (xmin, ymin, xmax, ymax), as `track` movers.
+    """People seen in [t0, t1] inside region (xmin, ymin, xmax, ymax), as `track` movers, of
+    `rows` (t, id, x, y).
 
     Time is shifted so that t0 becomes 0. Each run of samples in the window and region keeps
     one sample either side, so people walk in and out rather than pop up; a person who leaves
-    and comes back becomes two movers (`ped-7`, `ped-7b`). They are absent outside their runs.
+    and comes back, or is missing for more than _GAP of the recording's `sample_step`, becomes
+    two movers (`ped-7`, `ped-7b`). They are absent outside their runs.
     """
     if not t1 > t0:
         raise ScenarioError(f"pedestrian_tracks: t1 must exceed t0, got t0={t0}, t1={t1}")
     lo_x, lo_y, hi_x, hi_y = region if region is not None else (-math.inf,) * 2 + (math.inf,) * 2
-    step = 10 / FPS
+    step = sample_step(rows)
+    rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
+    ids, starts = np.unique(rows[:, 1], return_index=True)
     out = []
-    for pid in np.unique(rows[:, 1]):
-        mine = rows[rows[:, 1] == pid]
+    for pid, mine in zip(ids, np.split(rows, starts[1:])):  # one block per person
         t, x, y = mine[:, 0], mine[:, 2], mine[:, 3]
         keep = (t >= t0) & (t <= t1) & (x >= lo_x) & (x <= hi_x) & (y >= lo_y) & (y <= hi_y)
         for k, run in enumerate(_runs(keep, t, step)):
