@@ -155,6 +155,13 @@ def test_bad_csv_t0_and_output_are_refused_with_exit_2(tmp_path, capsys):
     args = ["--start", 0, 0, "--goal", 1, 1, "--out", tmp_path / "s.json"]
     code, _, err = cli("import-crowd", csv, "--t0", 0, *args, capsys=capsys)
     assert code == 2 and "line 3: expected 4 columns (t,id,x,y), got 3" in err
+    for text in ("0,1,nan,0\n0.4,1,1,0\n", "t,id,x,y\n0,1,nan,0\n0.4,1,1,0\n"):
+        csv.write_text(text)  # a first row with a NaN is a row, not a header
+        code, _, err = cli("import-crowd", csv, "--t0", 0, *args, capsys=capsys)
+        assert code == 2 and "column 3: 'nan' is not a finite number" in err
+    csv.write_text("t,id,x,y\n")
+    code, _, err = cli("import-crowd", csv, "--t0", 0, *args, capsys=capsys)
+    assert code == 2 and "a header and no rows" in err
     code, _, err = cli("import-crowd", OBSMAT, "--t0", 99, *args, capsys=capsys)
     assert code == 2 and "--t0" in err and "outside the recording" in err
     code, _, err = cli("import-crowd", OBSMAT, "--t0", 1, *args[:-1], tmp_path / "no/s.json",

@@ -81,7 +81,7 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
     if first is None:
         raise ScenarioError(f"{source}: the recording is empty")
     as_csv = source.lower().endswith(".csv") or "," in first
-    header = as_csv and not _numbers(first.split(","), None)
+    header = as_csv and not all(map(_parses, first.split(",")))
     table = _fast_table(text, first, as_csv, header)
     if table is None:  # something is wrong: find it line by line, and name it
         table = _table(_lines(text, header), source, as_csv)
@@ -99,6 +99,16 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
     rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
     _check_tracks(rows, source)
     return Recording(rows, warnings, source)
+
+
+def _parses(text: str) -> bool:
+    """Whether `text` reads as a float at all (a header's names do not; 'nan' does, and is
+    then refused by `_numbers` as not finite)."""
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 def _numbers(fields, where):
