@@ -92,3 +92,32 @@ def test_a_bad_geojson_file_exits_2_naming_the_place(tmp_path, capsys, doc, name
     assert main(["plan", str(path)]) == 2
     err = capsys.readouterr().err
     assert named in err and "bad.geojson" in err and err.count("\n") == 1, err
+
+
+BERLIN = collection(feature(mapping(box(13.4050, 52.5200, 13.4056, 52.5204)), id="building"),
+                    point(13.4045, 52.5202, "start"), point(13.4062, 52.5202, "goal"))
+
+
+def test_a_map_in_longitude_and_latitude_is_refused_rather_than_planned_in_degrees(
+        tmp_path, capsys):
+    # GeoJSON's coordinates are degrees (RFC 7946); planned as metres, the path was
+    # "0.00177" long and the robot 0.3 degrees wide. Refused, saying how to go on
+    path = tmp_path / "block.geojson"
+    path.write_text(json.dumps(BERLIN))
+    code = main(["plan", str(path)])
+    err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err
+    assert "features: the coordinates look like longitude and latitude degrees" in err
+    assert "span 0.0017 by 0.0004" in err and '"metres_per_unit": 1' in err
+    with pytest.raises(bitangent.ScenarioError, match="longitude and latitude"):
+        bitangent.Scenario.from_geojson(BERLIN)
+
+
+def test_a_small_map_that_says_its_unit_or_comes_from_shapely_is_planned():
+    said = bitangent.Scenario.from_geojson({**BERLIN, "metres_per_unit": 1})
+    assert bitangent.plan(said, "visibility").ok
+    tiny = bitangent.Scenario.from_shapely([box(0.4, -0.1, 0.6, 0.1)], (0, 0), (1, 0))
+    assert bitangent.plan(tiny, "visibility").ok  # shapely carries no convention: as given
+    wide = collection(feature(mapping(box(4, -1, 6, 1))), point(0, 0, "start"),
+                      point(10, 0, "goal"))
+    assert bitangent.Scenario.from_geojson(wide).obstacles  # 10 units: not degrees

@@ -14,6 +14,9 @@ refused value is named the same way:
   feature, padded by 5% of the larger side plus the robot's clearance; a member
   `metres_per_unit` says the coordinates' unit (the workspace's field; default metres);
 * features with any other role (those an export writes: path, robot, person) are ignored.
+* a plain collection (none of the members above) whose points all lie within ±180 by ±90
+  and span under a unit is refused as longitude/latitude degrees (RFC 7946's coordinates):
+  project it to metres, or say its unit with `metres_per_unit`.
 
 >>> doc = {"type": "FeatureCollection", "robot": {"radius": 0.5}, "features": [
 ...     {"type": "Feature", "id": "crate", "properties": {}, "geometry": {"type": "Polygon",
@@ -34,6 +37,8 @@ from ..errors import ScenarioError
 __all__ = ["geojson_document", "shapely_collection", "is_geojson"]
 
 ENDS = ("start", "goal")
+OWN_MEMBERS = ("robot", "workspace", "metres_per_unit")  # a file written for bitangent
+DEGREES_SPAN = 1.0  # a plain GeoJSON map this small, within ±180 by ±90, is in degrees
 OBSTACLE_TYPES = ("Polygon", "MultiPolygon")
 
 
@@ -54,8 +59,11 @@ def shapely_collection(geometries, workspace=None, name: str = "scenario") -> di
     return collection
 
 
-def geojson_document(data, start=None, goal=None, **robot) -> dict:
-    """The scenario document a FeatureCollection stands for (not yet checked)."""
+def geojson_document(data, start=None, goal=None, *, check_degrees: bool = True,
+                     **robot) -> dict:
+    """The scenario document a FeatureCollection stands for (not yet checked); without
+    `check_degrees` (shapely geometries, which carry no convention) small maps within
+    ±180 by ±90 are not taken for degrees."""
     features = data.get("features")
     if not isinstance(features, list):
         raise ScenarioError(f"expected a list of features, got {features!r:.60}", "features")
@@ -73,6 +81,8 @@ def geojson_document(data, start=None, goal=None, **robot) -> dict:
                                 f"{end!r}, or give it apart", "features")
     robot_doc = {**_member(data, "robot"), **robot, "start": ends["start"],
                  "goal": ends["goal"]}
+    if check_degrees and not any(key in data for key in OWN_MEMBERS):
+        _refuse_degrees(robot_doc, obstacles)
     workspace = _workspace(data, obstacles, robot_doc)
     if "metres_per_unit" in data:
         workspace = {**workspace, "metres_per_unit": data["metres_per_unit"]}
@@ -141,6 +151,27 @@ def _workspace(data: dict, obstacles: list[dict], robot: dict) -> dict:
         return {"min": [0, 0], "max": [0, 0]}  # a bad point: from_dict names it
     pad = 0.05 * max(max(xs) - min(xs), max(ys) - min(ys)) + _clearance(robot)
     return {"min": [min(xs) - pad, min(ys) - pad], "max": [max(xs) + pad, max(ys) + pad]}
+
+
+def _refuse_degrees(robot: dict, obstacles: list[dict]) -> None:
+    """Refuse a plain FeatureCollection whose points all lie within ±180 by ±90 and span
+    less than DEGREES_SPAN: longitude and latitude (GeoJSON's own coordinates, RFC 7946),
+    which planned as metres would give a path in degrees and a robot of degrees."""
+    points = [robot["start"], robot["goal"]] + [p for o in obstacles for p in o["polygon"]]
+    try:
+        xs, ys = [float(p[0]) for p in points], [float(p[1]) for p in points]
+    except (TypeError, ValueError, IndexError, KeyError):
+        return  # a bad point: from_dict names it
+    inside = all(abs(x) <= 180 for x in xs) and all(abs(y) <= 90 for y in ys)
+    width, height = max(xs) - min(xs), max(ys) - min(ys)
+    if inside and max(width, height) < DEGREES_SPAN:
+        raise ScenarioError(
+            f"the coordinates look like longitude and latitude degrees (GeoJSON's own, RFC "
+            f"7946): all lie within 180 by 90 and they span {width:.3g} by {height:.3g}. "
+            f"bitangent plans in the coordinates' unit, metres unless a member "
+            f"\"metres_per_unit\" says otherwise. Project the map to metres first (e.g. "
+            f"ogr2ogr -t_srs EPSG:<its UTM zone> out.geojson in.geojson), or, if these are "
+            f"metres, add \"metres_per_unit\": 1", "features")
 
 
 def _clearance(robot: dict) -> float:

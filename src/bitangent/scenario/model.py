@@ -182,8 +182,8 @@ class Scenario:
         >>> len(s.obstacles), s.workspace.max
         (1, (11.0, 2.0))
         """
-        return cls.from_geojson(shapely_collection(geometries, workspace, name), start, goal,
-                                **robot)
+        return cls.from_dict(geojson_document(shapely_collection(geometries, workspace, name),
+                                              start, goal, check_degrees=False, **robot))
 
     @classmethod
     def from_geojson(cls, data, start=None, goal=None, **robot) -> Scenario:
