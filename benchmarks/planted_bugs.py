@@ -82,6 +82,12 @@ P += [
     ("frames read as seconds", "src/bitangent/scenario/crowd.py",
      "rows = np.column_stack([table[:, 0] / fps,", "rows = np.column_stack([table[:, 0],",
      ["tests/test_crowds.py", "tests/test_ucy.py"]),
+    ("tracks split by UCY's interval", "src/bitangent/scenario/ucy.py",
+     "    step = sample_step(rows)\n", "    step = 10 / FPS\n",
+     ["tests/test_crowds.py::test_a_recording_sampled_every_second_keeps_every_person_whole"]),
+    ("degrees planned as metres", "src/bitangent/scenario/geojson.py",
+     "    if inside and max(width, height) < DEGREES_SPAN:", "    if False:",
+     ["tests/test_geojson.py"]),
 ]
 
 
