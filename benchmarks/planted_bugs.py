@@ -1,5 +1,5 @@
-"""Plant issue 10's and issue 11's bugs one at a time and check that a test catches each
-(docs/testing.md).
+"""Plant issue 10's, issue 11's and the map loader's bugs one at a time and check that a
+test catches each (docs/testing.md).
 
     python benchmarks/planted_bugs.py [NAME ...]    # every plant, or only those named
 
@@ -85,6 +85,10 @@ P += [
     ("tracks split by UCY's interval", "src/bitangent/scenario/ucy.py",
      "    step = sample_step(rows)\n", "    step = 10 / FPS\n",
      ["tests/test_crowds.py::test_a_recording_sampled_every_second_keeps_every_person_whole"]),
+]
+
+# maps in: a GeoJSON file's units
+P += [
     ("degrees planned as metres", "src/bitangent/scenario/geojson.py",
      "    if inside and max(width, height) < DEGREES_SPAN:", "    if False:",
      ["tests/test_geojson.py"]),
