@@ -144,30 +144,38 @@ def _workspace(data: dict, obstacles: list[dict], robot: dict) -> dict:
         if not (isinstance(box, list) and len(box) == 4):
             raise ScenarioError(f"expected [xmin, ymin, xmax, ymax], got {box!r:.60}", "bbox")
         return {"min": box[:2], "max": box[2:]}
-    points = [robot["start"], robot["goal"]] + [p for o in obstacles for p in o["polygon"]]
-    try:
-        xs, ys = [float(p[0]) for p in points], [float(p[1]) for p in points]
-    except (TypeError, ValueError, IndexError, KeyError):
+    xy = _all_points(robot, obstacles)
+    if xy is None:
         return {"min": [0, 0], "max": [0, 0]}  # a bad point: from_dict names it
+    xs, ys = xy
     pad = 0.05 * max(max(xs) - min(xs), max(ys) - min(ys)) + _clearance(robot)
     return {"min": [min(xs) - pad, min(ys) - pad], "max": [max(xs) + pad, max(ys) + pad]}
+
+
+def _all_points(robot: dict, obstacles: list[dict]):
+    """(xs, ys) of the start, the goal and every obstacle's outline, or None when one is not
+    a pair of numbers."""
+    points = [robot["start"], robot["goal"]] + [p for o in obstacles for p in o["polygon"]]
+    try:
+        return [float(p[0]) for p in points], [float(p[1]) for p in points]
+    except (TypeError, ValueError, IndexError, KeyError):
+        return None
 
 
 def _refuse_degrees(robot: dict, obstacles: list[dict]) -> None:
     """Refuse a plain FeatureCollection whose points all lie within ±180 by ±90 and span
     less than DEGREES_SPAN: longitude and latitude (GeoJSON's own coordinates, RFC 7946),
     which planned as metres would give a path in degrees and a robot of degrees."""
-    points = [robot["start"], robot["goal"]] + [p for o in obstacles for p in o["polygon"]]
-    try:
-        xs, ys = [float(p[0]) for p in points], [float(p[1]) for p in points]
-    except (TypeError, ValueError, IndexError, KeyError):
+    xy = _all_points(robot, obstacles)
+    if xy is None:
         return  # a bad point: from_dict names it
+    xs, ys = xy
     inside = all(abs(x) <= 180 for x in xs) and all(abs(y) <= 90 for y in ys)
     width, height = max(xs) - min(xs), max(ys) - min(ys)
     if inside and max(width, height) < DEGREES_SPAN:
         raise ScenarioError(
             f"the coordinates look like longitude and latitude degrees (GeoJSON's own, RFC "
-            f"7946): all lie within 180 by 90 and they span {width:.3g} by {height:.3g}. "
+            f"7946): all lie within ±180 by ±90 and they span {width:.3g} by {height:.3g}. "
             f"bitangent plans in the coordinates' unit, metres unless a member "
             f"\"metres_per_unit\" says otherwise. Project the map to metres first (e.g. "
             f"ogr2ogr -t_srs EPSG:<its UTM zone> out.geojson in.geojson), or, if these are "
