@@ -82,6 +82,16 @@ def test_a_recording_sampled_every_second_keeps_every_person_whole(tmp_path, cap
     assert tracks == {"ped-1": list(range(10)), "ped-1b": [12, 13], "ped-2": list(range(10))}
 
 
+def test_a_person_seen_in_many_pieces_gets_one_readable_id_per_piece():
+    # 30 runs of 3 samples a second apart, 8 s between runs: ids ped-1, ped-1b ... ped-1z,
+    # then ped-1_26 ... (a letter past z was "{")
+    rows = "".join(f"{10 * j + k},1,{k},0\n" for j in range(30) for k in range(3))
+    doc = crowd_scenario_dict(parse_recording(rows, "pieces.csv"), (0, -3), (3, -3), 0.0)
+    ids = [m["id"] for m in doc["moving"]]
+    assert len(ids) == len(set(ids)) == 30
+    assert ids[:3] == ["ped-1", "ped-1b", "ped-1c"] and ids[25:27] == ["ped-1z", "ped-1_26"]
+
+
 def test_an_obsmat_file_at_another_frame_rate_keeps_its_people(tmp_path, capsys):
     # a sample every frame at 1 fps, the velocity columns agreeing: no warning, and each
     # person one mover of all their samples

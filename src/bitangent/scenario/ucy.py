@@ -79,6 +79,11 @@ def _runs(keep: np.ndarray, t: np.ndarray, step: float) -> list[np.ndarray]:
     return runs
 
 
+def _part(k: int) -> str:
+    """The suffix of a person's k-th run: none, then b, c, ... z, then _26, _27, ..."""
+    return "" if k == 0 else chr(ord("a") + k) if k < 26 else f"_{k}"
+
+
 def sample_step(rows: np.ndarray) -> float:
     """Seconds between a person's successive samples, the median over the recording (0.4 s
     in UCY's files: every 10th frame at 25 fps); 0.4 s when no one has two samples.
@@ -113,7 +118,7 @@ def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radiu
         t, x, y = mine[:, 0], mine[:, 2], mine[:, 3]
         keep = (t >= t0) & (t <= t1) & (x >= lo_x) & (x <= hi_x) & (y >= lo_y) & (y <= hi_y)
         for k, run in enumerate(_runs(keep, t, step)):
-            name = f"{prefix}-{int(pid)}" + ("" if k == 0 else chr(ord("a") + k))
+            name = f"{prefix}-{int(pid)}" + _part(k)
             times = tuple(round(float(v - t0), 6) for v in t[run])
             points = tuple((round(float(a), 4), round(float(b), 4)) for a, b in zip(x[run], y[run]))
             out.append(MovingObstacle(name, radius, times, points, extrapolate=False,
