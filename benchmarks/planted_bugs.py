@@ -83,7 +83,7 @@ P += [
      "rows = np.column_stack([table[:, 0] / fps,", "rows = np.column_stack([table[:, 0],",
      ["tests/test_crowds.py", "tests/test_ucy.py"]),
     ("tracks split by UCY's interval", "src/bitangent/scenario/ucy.py",
-     "    step = sample_step(rows)\n", "    step = 10 / FPS\n",
+     "    step = _sorted_step(rows)\n", "    step = 10 / FPS\n",
      ["tests/test_crowds.py::test_a_recording_sampled_every_second_keeps_every_person_whole"]),
 ]
 

@@ -103,7 +103,7 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
 
 def _parses(text: str) -> bool:
     """Whether `text` reads as a float at all (a header's names do not; 'nan' does, and is
-    then refused by `_numbers` as not finite)."""
+    then refused by `_numbers`)."""
     try:
         float(text)
     except ValueError:
@@ -111,8 +111,8 @@ def _parses(text: str) -> bool:
     return True
 
 
-def _numbers(fields, where):
-    """The fields as floats, or None when one is not a finite number (with `where`, say so)."""
+def _numbers(fields, where: str) -> list[float]:
+    """The fields as floats; one that is not a finite number is refused, named at `where`."""
     out = []
     for k, text in enumerate(fields):
         try:
@@ -120,8 +120,6 @@ def _numbers(fields, where):
         except ValueError:
             value = math.nan
         if not math.isfinite(value):
-            if where is None:
-                return None
             raise ScenarioError(f"{where}, column {k + 1}: {text.strip()!r:.30} is not a "
                                 f"finite number")
         out.append(value)

@@ -91,7 +91,11 @@ def sample_step(rows: np.ndarray) -> float:
     >>> sample_step(np.array([[0.0, 1, 0, 0], [1.0, 1, 0, 0], [2.0, 1, 0, 0], [0.5, 2, 0, 0]]))
     1.0
     """
-    rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
+    return _sorted_step(rows[np.lexsort((rows[:, 0], rows[:, 1]))])
+
+
+def _sorted_step(rows: np.ndarray) -> float:
+    """`sample_step` of rows already sorted by person, then time."""
     gaps = np.diff(rows[:, 0])[np.diff(rows[:, 1]) == 0]
     gaps = gaps[gaps > 0]
     return float(np.median(gaps)) if len(gaps) else 10 / FPS
@@ -110,8 +114,8 @@ def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radiu
     if not t1 > t0:
         raise ScenarioError(f"pedestrian_tracks: t1 must exceed t0, got t0={t0}, t1={t1}")
     lo_x, lo_y, hi_x, hi_y = region if region is not None else (-math.inf,) * 2 + (math.inf,) * 2
-    step = sample_step(rows)
     rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
+    step = _sorted_step(rows)
     ids, starts = np.unique(rows[:, 1], return_index=True)
     out = []
     for pid, mine in zip(ids, np.split(rows, starts[1:])):  # one block per person
