@@ -51,7 +51,8 @@ def main(argv=None) -> int:
             policy, s = ((REPLAN, scenario.with_robot(max_accel=args.max_accel))
                          if name == limited else (name, scenario))
             t0 = time.process_time()
-            runs[name].append(bitangent.simulate(s, planner=args.planner, policy=policy))
+            planner = None if policy == REPLAN else args.planner  # replan: always visibility
+            runs[name].append(bitangent.simulate(s, planner=planner, policy=policy))
             cpu[name].append(time.process_time() - t0)
     print(f"seed {args.seed}, {args.scenes} scenes, {args.static} static, {args.people} people, "
           f"planner {args.planner}")

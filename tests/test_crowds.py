@@ -82,6 +82,39 @@ def test_a_recording_sampled_every_second_keeps_every_person_whole(tmp_path, cap
     assert tracks == {"ped-1": list(range(10)), "ped-1b": [12, 13], "ped-2": list(range(10))}
 
 
+def test_a_person_sampled_less_often_than_the_rest_is_kept_whole():
+    # person 2 is seen every 0.8 s where everyone else is seen every 0.4 s: split by the
+    # recording's interval alone, every gap of theirs was a missing sample and they vanished
+    rows = [f"{0.4 * k:.1f},1,{0.5 * k},0" for k in range(20)]
+    rows += [f"{0.8 * k:.1f},2,{k},1" for k in range(10)]
+    rows += ["1.2,3,0,2", "1.6,3,0.5,2", "2.0,3,1,2"]
+    doc = crowd_scenario_dict(parse_recording("\n".join(rows), "mixed.csv"), (0, -3),
+                              (3, -3), 0.0)
+    tracks = {m["id"]: len(m["track"]) for m in doc["moving"]}
+    assert tracks == {"ped-1": 20, "ped-2": 10, "ped-3": 3}
+
+
+@pytest.mark.parametrize("header", ["t,id,x,y", "x,y,t,id", " ID , T,Y,X"])
+def test_a_csv_header_names_its_columns_in_any_order(header):
+    names = [h.strip().lower() for h in header.split(",")]
+    sample = {"t": [0, 0.4], "id": [7, 7], "x": [1, 2], "y": [5, 6]}
+    text = header + "\n" + "\n".join(",".join(str(sample[n][k]) for n in names)
+                                      for k in (0, 1))
+    assert parse_recording(text, "cols.csv").rows.tolist() == [[0, 7, 1, 5], [0.4, 7, 2, 6]]
+
+
+@pytest.mark.parametrize("header, hint", [("frame,id,x,y", "turn frames into t"),
+                                          ("t,id,x,z", "t,id,x,y in any order")])
+def test_a_csv_header_without_t_id_x_y_is_refused_by_its_names(tmp_path, capsys, header,
+                                                               hint):
+    csv = tmp_path / "h.csv"
+    csv.write_text(header + "\n0,1,0,0\n10,1,1,0\n")
+    code, _, err = cli("import-crowd", csv, "--start", 0, 0, "--goal", 1, 1, "--t0", 0,
+                       "--out", tmp_path / "s.json", capsys=capsys)
+    assert code == 2 and f"line 1: the header names the columns {header}" in err
+    assert hint in err and not (tmp_path / "s.json").exists()
+
+
 def test_a_person_seen_in_many_pieces_gets_one_readable_id_per_piece():
     # 30 runs of 3 samples a second apart, 8 s between runs: ids ped-1, ped-1b ... ped-1z,
     # then ped-1_26 ... (a letter past z was "{")

@@ -85,7 +85,7 @@ def cmd_plan(args) -> int:
         viz.picture_path(args.plot, "--plot")
     if args.export:
         export_path(args.export)
-    planner, _ = _planner(args.planner, args.option, args.paper_literal)
+    planner, _ = _planner(args.planner or "pst", args.option, args.paper_literal)
     scenario = load(args.scenario)
     result = planner.plan(scenario)
     if args.export:
@@ -114,10 +114,13 @@ def cmd_simulate(args) -> int:
         viz.picture_path(args.frames, "--frames")
     if args.export:
         export_path(args.export)
-    _, options = _planner(args.planner, args.option, args.paper_literal)
     if args.online and args.policy not in (None, REPLAN):
         raise BitangentError(f"--online replans every step: it is --policy {REPLAN}, not "
                              f"--policy {args.policy}")
+    if args.online and args.paper_literal:
+        raise BitangentError("--paper-literal is the paper's plan-once method; --online "
+                             "replans every step: give one of them")
+    _, options = _planner(args.planner or "pst", args.option, args.paper_literal)
     policy = (REPLAN if args.online else
               args.policy or (PAPER_LITERAL_POLICY if args.paper_literal else "delay"))
     if args.predictor and policy != REPLAN:

@@ -54,13 +54,15 @@ __all__ = ["OnlineRun", "run_online", "HORIZON"]
 class OnlineRun:
     """The executed motion: knot times (s) and positions, whether it arrived, planning
     milliseconds per step, how each step was decided, and (when asked) what the robot
-    predicted and chose at each step (`StepRecord`, one per step)."""
+    predicted and chose at each step (`StepRecord`, one per step); the time limit it ran
+    under (s)."""
     times: list = field(default_factory=list)
     xy: list = field(default_factory=list)
     arrived: bool = False
     planning_ms: list = field(default_factory=list)
     decisions: dict = field(default_factory=dict)
     trace: list | None = None
+    max_time: float = math.inf
 
 
 def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float = HORIZON,
@@ -78,7 +80,11 @@ def run_online(scenario, prepared, predictor: str = "smooth", *, horizon: float 
                     trace=[] if record_predictions else None)
     if not first.path:
         return run
+    if np.hypot(*(goal - run.xy[0])) <= scenario.tolerance:  # already there: step 0
+        run.arrived = True
+        return run
     max_time = max_time if max_time is not None else 3 * first.length / speed + 60.0
+    run.max_time = max_time
     sightings = sightings_of(scenario, max_time + dt)
     free = static_test(prepared)  # the map's point test, built once for the chooser and limit
     limit = AccelLimit.of(scenario, prepared, free)

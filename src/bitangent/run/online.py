@@ -36,13 +36,16 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
     run = run_online(scenario, prepared, predictor, people_margin=people_margin,
                      record_predictions=record_predictions, **options)
     movers = movers_of(scenario)
-    if len(run.times) < 2:
+    if len(run.times) < 2 and not run.arrived:
         plan = prepared.query(scenario.robot.start, scenario.robot.goal)
         return {"status": plan.status.value, "plan": plan, "schedule": None, "movers": movers}
     dt, robot = scenario.robot.dt, scenario.robot
     traj = Trajectory(np.asarray(run.times) / dt, np.asarray(run.xy))
     driven = _polyline(np.asarray(run.xy))
     info = {"predictor": predictor, "decisions": run.decisions}
+    if not run.arrived:
+        info["reason"] = (f"not at the goal after {run.max_time:.4g} s, the online mode's time "
+                          f"limit (3 times the static shortest path at top speed, plus 60 s)")
     unit = _unit_warning(scenario)
     plan = PlanResult(Status.SOLVED, ONLINE_PLANNER, tuple(map(tuple, driven.tolist())),
                       info={**info, "warnings": [unit]} if unit else info)

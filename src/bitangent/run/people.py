@@ -16,7 +16,7 @@ from ..motion import Mover, Trajectory, clearance
 from ..scenario import Scenario
 
 __all__ = ["movers_of", "discs_for_footprints", "disc_note", "start_note", "predicted_motion",
-           "FOOTPRINTS", "check_footprints"]
+           "FOOTPRINTS", "check_footprints", "ended_note"]
 
 FOOTPRINTS = ("polygon", "disc")  # how a polygon footprint is planned and verified
 _SHOWN = 6  # a note names this many movers, then counts the rest
@@ -86,6 +86,21 @@ def sparse_note(scenario: Scenario, most: float = SPARSE) -> str | None:
             f"these tracks have samples more than {most:g} s apart (the largest gap): "
             f"{named}{more}. Between samples it knows only what it predicted; give a track's "
             f"samples at the rate a sensor would see them")
+
+
+def ended_note(scenario: Scenario, until: float | None) -> str | None:
+    """One sentence when every mover is a recording's track (not extrapolated) and the run
+    goes on past the last one's end, `until` seconds: after it, the run was judged against
+    no one (an import's --duration shorter than the run), or None."""
+    tracks = [m for m in scenario.moving if not m.extrapolate]
+    if until is None or not tracks or len(tracks) < len(scenario.moving):
+        return None
+    end = max(float(m.times[-1]) for m in tracks)
+    if until <= end + scenario.robot.dt:
+        return None
+    return (f"the recorded people end at {end:.3g} s and the run goes on to {until:.3g} s: "
+            f"after {end:.3g} s it meets no one (import a longer --duration to judge it "
+            f"against the crowd)")
 
 
 def start_note(scenario: Scenario, movers=None) -> str | None:

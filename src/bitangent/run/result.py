@@ -15,7 +15,7 @@ from ..planners import PlanResult
 from ..scenario import Scenario
 from .crowd_metrics import crowd_metrics
 from .online import REPLAN
-from .people import disc_note, discs_for_footprints, sparse_note, start_note
+from .people import disc_note, discs_for_footprints, ended_note, sparse_note, start_note
 from .verify import StaticClearance
 
 __all__ = ["SimulationResult"]
@@ -150,8 +150,10 @@ class SimulationResult:
     @cached_property
     def _notes(self) -> tuple[str, ...]:
         online = sparse_note(self.scenario) if self.policy == REPLAN else None
+        until = self.schedule.trajectory.arrival * self.dt if self.schedule else None
         notes = (self.plan.info.get("reason"), disc_note(self.scenario, self.movers),
-                 start_note(self.scenario, self.movers), online)
+                 start_note(self.scenario, self.movers), online,
+                 ended_note(self.scenario, until))
         return tuple(n for n in notes if n)
 
     def rows(self) -> list[list[float]]:

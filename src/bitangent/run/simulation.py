@@ -100,7 +100,7 @@ def execute_online(scenario: Scenario, predictor: str = "smooth", *,
     return SimulationResult(planner=ONLINE_PLANNER, policy=REPLAN, scenario=scenario, **fields)
 
 
-def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
+def simulate(scenario: Scenario, planner: str | None = None, policy: str = "delay", *,
              d_max: int | None = None, max_delay: float | None = None,
              people_margin: float | None = None, margin: float | None = None,
              predictor: str = "smooth", footprints: str = "polygon",
@@ -114,20 +114,39 @@ def simulate(scenario: Scenario, planner: str = "pst", policy: str = "delay", *,
     name of `people_margin`. Policy `replan` drives online (the exact planner replans
     every step, people predicted by `predictor`; `record_predictions` keeps its `trace`).
     `footprints="disc"` times and verifies a polygon mover as its enclosing disc (default:
-    as its polygon).
+    as its polygon). `planner` defaults to "pst"; `replan` takes no planner, planner option,
+    delay cap or footprints other than its own, and says so rather than ignore them.
     """
     if margin is not None:
         warnings.warn("simulate(margin=...) is deprecated; use people_margin=...",
                       DeprecationWarning, stacklevel=2)
         people_margin = margin
+    if policy == REPLAN:
+        _online_only(planner, planner_options, d_max, max_delay, footprints)
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     if policy == REPLAN:
         return execute_online(scenario, predictor, people_margin=people_margin,
                               record_predictions=record_predictions)
     check_footprints(footprints)
-    plan = get_planner(planner, **planner_options).plan(scenario)
+    plan = get_planner(planner or "pst", **planner_options).plan(scenario)
     return execute(scenario, plan, policy, d_max=d_max, people_margin=people_margin,
                    footprints=footprints)
+
+
+def _online_only(planner, options: dict, d_max, max_delay, footprints: str) -> None:
+    """Refuse what the online policy would otherwise ignore: it replans with the exact
+    planner every step, looks ahead its own horizon, and judges polygons as polygons."""
+    given = [f"planner {planner!r}"] if planner not in (None, ONLINE_PLANNER) else []
+    given += [f"planner option {key}" for key in options]
+    given += [f"{name}, a start delay cap" for name, value in
+              (("d_max (--d-max)", d_max), ("max_delay (--max-delay)", max_delay))
+              if value is not None]
+    given += [f"footprints {footprints!r}"] if footprints != "polygon" else []
+    if given:
+        hint = (" (an acceleration limit is the robot's: robot.max_accel, or "
+                "scenario.with_robot(max_accel=...))" if "max_accel" in options else "")
+        raise MotionError(f"policy {REPLAN!r} (--online) replans with the exact planner every "
+                          f"step and would ignore {', '.join(given)}{hint}")
 
 
 def _timing(scenario, policy, d_max, max_delay, people_margin) -> tuple[int, float]:

@@ -33,6 +33,7 @@ CROWD_DEFAULTS = {"robot_radius": 0.3, "robot_speed": 1.2, "person_radius": 0.25
                   "margin": 1.0}
 _FPS_AGREEMENT = 0.2  # the velocity columns and the frame rate may disagree by 20 %
 _OBSMAT_COLUMNS, _CSV_COLUMNS = 8, 4
+_CSV_NAMES = ("t", "id", "x", "y")
 _UCY_SCENES = ("zara", "students", "uni_examples", "arxiepiskopi", "crowds_")
 
 
@@ -82,13 +83,14 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
         raise ScenarioError(f"{source}: the recording is empty")
     as_csv = source.lower().endswith(".csv") or "," in first
     header = as_csv and not all(map(_parses, first.split(",")))
+    order = _csv_order(first, source) if header else list(range(_CSV_COLUMNS))
     table = _fast_table(text, first, as_csv, header)
     if table is None:  # something is wrong: find it line by line, and name it
         table = _table(_lines(text, header), source, as_csv)
     if not len(table):
         raise ScenarioError(f"{source}: the recording has a header and no rows")
     if as_csv:
-        rows, warnings = table, ()
+        rows, warnings = table[:, order], ()
     else:
         if (table[:, 0] < 0).any():
             k = int(np.flatnonzero(table[:, 0] < 0)[0])
@@ -99,6 +101,18 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
     rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
     _check_tracks(rows, source)
     return Recording(rows, warnings, source)
+
+
+def _csv_order(header: str, source: str) -> list[int]:
+    """Where t, id, x and y are among a CSV header's columns (in any order, any case)."""
+    names = [name.strip().lower() for name in header.split(",")]
+    if sorted(names) != sorted(_CSV_NAMES):
+        hint = (" (a CSV counts seconds: turn frames into t first)" if "frame" in names
+                else "")
+        raise ScenarioError(f"{source}: line 1: the header names the columns "
+                            f"{','.join(names)}; a CSV recording needs t,id,x,y in any "
+                            f"order{hint}")
+    return [names.index(name) for name in _CSV_NAMES]
 
 
 def _parses(text: str) -> bool:
@@ -217,12 +231,12 @@ def crowd_scenario_dict(recording: Recording, start, goal, t0: float, *,
                         margin: float = CROWD_DEFAULTS["margin"],
                         max_accel: float | None = None) -> dict:
     """A scenario document: the people of [t0, t0 + duration] (default: to the recording's
-    end) as tracks with t0 as time 0, the walls as thin obstacles, the workspace the box of
+    end) as tracks with t0 as time 0 (t0 may come before the first sample), the walls as thin obstacles, the workspace the box of
     tracks, walls, start and goal plus `margin`; the robot's `max_accel` (m/s²) when given.
     The Scenario made from it checks the rest."""
     rows = recording.rows
     first, last = float(rows[:, 0].min()), float(rows[:, 0].max())
-    if not (math.isfinite(t0) and first <= t0 < last):
+    if not (math.isfinite(t0) and t0 < last):  # before the first sample: people appear later
         raise ScenarioError(f"t0 = {t0:g} s is outside the recording, which runs from "
                             f"{first:g} to {last:g} s", "--t0")
     explicit = duration is not None

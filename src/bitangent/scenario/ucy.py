@@ -79,6 +79,11 @@ def _runs(keep: np.ndarray, t: np.ndarray, step: float) -> list[np.ndarray]:
     return runs
 
 
+def _id_text(pid: float) -> str:
+    """A recording's id as written: 7 for 7.0, 1.2 for 1.2 (both int() to 1 once)."""
+    return str(int(pid)) if pid == int(pid) else repr(float(pid))
+
+
 def _part(k: int) -> str:
     """The suffix of a person's k-th run: none, then b, c, ... z, then _26, _27, ..."""
     return "" if k == 0 else chr(ord("a") + k) if k < 26 else f"_{k}"
@@ -108,7 +113,8 @@ def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radiu
 
     Time is shifted so that t0 becomes 0. Each run of samples in the window and region keeps
     one sample either side, so people walk in and out rather than pop up; a person who leaves
-    and comes back, or is missing for more than _GAP of the recording's `sample_step`, becomes
+    and comes back, or is missing for more than _GAP of their sampling interval (the
+    recording's `sample_step`, or their own median when they are sampled less often), becomes
     two movers (`ped-7`, `ped-7b`). They are absent outside their runs.
     """
     if not t1 > t0:
@@ -121,8 +127,10 @@ def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radiu
     for pid, mine in zip(ids, np.split(rows, starts[1:])):  # one block per person
         t, x, y = mine[:, 0], mine[:, 2], mine[:, 3]
         keep = (t >= t0) & (t <= t1) & (x >= lo_x) & (x <= hi_x) & (y >= lo_y) & (y <= hi_y)
-        for k, run in enumerate(_runs(keep, t, step)):
-            name = f"{prefix}-{int(pid)}" + _part(k)
+        own = np.diff(t)
+        own = float(np.median(own[own > 0])) if (own > 0).any() else step
+        for k, run in enumerate(_runs(keep, t, max(step, own))):
+            name = f"{prefix}-{_id_text(pid)}" + _part(k)
             times = tuple(round(float(v - t0), 6) for v in t[run])
             points = tuple((round(float(a), 4), round(float(b), 4)) for a, b in zip(x[run], y[run]))
             out.append(MovingObstacle(name, radius, times, points, extrapolate=False,
