@@ -13,6 +13,7 @@ from PIL import Image
 from shapely.geometry import Polygon
 
 import bitangent
+from bitangent.errors import ScenarioError
 from bitangent.maps import OCCUPIED, UNKNOWN, classify, from_occupancy, load_map
 from bitangent.testing import assert_collision_free, cell_squares, grid_violations
 
@@ -131,6 +132,20 @@ def test_modes_and_negate():
     rgba = np.zeros((1, 2, 4), np.uint8)
     rgba[..., 3] = [255, 0]  # black and opaque; black and transparent
     assert classify(rgba, "scale").tolist() == [[OCCUPIED, UNKNOWN]]
+
+
+def test_numpy_grids_as_a_robot_programmer_has_them():
+    # a ROS OccupancyGrid's data is int8 with -1 unknown: unknown, not free (it was free)
+    grid = np.array([[-1, 0, 100, 50]], np.int8)
+    assert classify(grid, "raw").tolist() == [[UNKNOWN, 0, OCCUPIED, UNKNOWN]]
+    # a boolean grid is the occupancy itself, in any mode
+    mask = np.array([[True, False]])
+    assert classify(mask).tolist() == classify(mask, "raw").tolist() == [[OCCUPIED, 0]]
+    # a 0/1 grid or a 0..1 float image read as 0..255 pixels was all occupied: refused
+    for pixels in (np.array([[0, 1]], np.uint8), np.array([[0.0, 0.5, 1.0]])):
+        with pytest.raises(ScenarioError, match="every pixel lies within 0..1.*as bool"):
+            classify(pixels)
+    assert classify(np.zeros((2, 2), np.uint8)).tolist() == [[OCCUPIED] * 2] * 2  # all black
 
 
 # -- planning on an imported map -----------------------------------------------------------

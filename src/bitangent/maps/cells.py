@@ -8,9 +8,12 @@ The three modes of map_server (its YAML key `mode`):
   planner of hard obstacles cannot use, so here they are unknown too. A transparent pixel
   (alpha 0) is unknown;
 * `raw`: the pixel is the occupancy itself, 0..100 (p = v / 100, then the same thresholds);
-  any value above 100 (255, ROS's -1) is unknown.
+  any value above 100 (255, ROS's -1 read as a byte) or below 0 (-1 in an int8
+  `OccupancyGrid.data`) is unknown.
 
-v is the mean of the colour channels, as map_server takes it.
+v is the mean of the colour channels, as map_server takes it. A boolean grid is the
+occupancy itself (True occupied, whatever the mode). Image pixels run 0..255, so a grid whose
+pixels all lie within 0..1 (a float image, or a 0/1 grid) is refused with the way to say it.
 
 >>> import numpy as np
 >>> classify(np.array([[0, 128, 254, 205]], np.uint8)).tolist()
@@ -43,11 +46,17 @@ def classify(pixels, mode: str = "trinary", negate: bool = False,
     if pixels.ndim not in (2, 3) or 0 in pixels.shape[:2]:
         raise ScenarioError(f"expected a 2-d grid of pixels (rows, columns[, channels]), "
                             f"got shape {pixels.shape}", "image")
+    if pixels.dtype == bool and pixels.ndim == 2:
+        return np.where(pixels, OCCUPIED, FREE).astype(np.uint8)
     if not np.issubdtype(pixels.dtype, np.number) or np.issubdtype(pixels.dtype, np.complexfloating):
         raise ScenarioError(f"expected numeric pixels, got dtype {pixels.dtype}", "image")
     value, transparent = _value_and_alpha(pixels.astype(float))
+    if mode != "raw" and 0 < np.nanmax(value) <= 1 and np.nanmin(value) >= 0:
+        raise ScenarioError("every pixel lies within 0..1, but image pixels run 0..255 (0 "
+                            "black, occupied); pass a 0/1 occupancy grid as bool (True "
+                            "occupied), or a float image times 255", "image")
     if mode == "raw":
-        p, unknown = value / 100.0, value > 100
+        p, unknown = value / 100.0, (value > 100) | (value < 0)
     else:
         p, unknown = (value / 255.0 if negate else (255.0 - value) / 255.0), transparent
     cells = np.full(value.shape, UNKNOWN, np.uint8)
