@@ -47,6 +47,15 @@ def test_unknown_free_frees_the_unknown_patch(tmp_path, capsys):
     assert len(bitangent.load(out).obstacles) == 2
 
 
+def test_keys_map_server_does_not_know_are_ignored_unless_a_misspelling(tmp_path, capsys):
+    yaml_path = write_map(tmp_path, yard(), 0.1, (-2.0, 7.0, 0.0))
+    with open(yaml_path, "a") as f:
+        f.write("comment: the yard\norigin_x: -2.0\n")  # metadata; origin itself is given
+    out = tmp_path / "s.json"
+    assert run(capsys, "import-map", yaml_path, *ARGS, "--out", out)[0] == 0
+    assert len(bitangent.load(out).obstacles) == 3
+
+
 BAD = [
     ("image: map.pgm\nresolution: 0.1\n", "'origin' is missing"),
     ("image: map.pgm\nresolution: -1\norigin: [0, 0, 0]\n", "resolution"),
@@ -57,6 +66,9 @@ BAD = [
     ("image: nowhere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n", "does not exist"),
     ("image: [map.pgm\n", "not valid YAML"),
     ("- just\n- a list\n", "expected a mapping"),
+    ("image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nfree_tresh: 0.3\n",
+     "'free_tresh' is not a map_server key; did you mean 'free_thresh'?"),
+    ("image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegat: 1\n", "mean 'negate'?"),
 ]
 
 

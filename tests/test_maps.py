@@ -183,6 +183,16 @@ def test_the_exact_planner_goes_through_the_door(tmp_path):
     assert bitangent.plan(s, "pst").status is bitangent.Status.INVALID_START
 
 
+def test_a_tile_too_fine_for_the_map_is_refused_naming_one_that_fits(tmp_path):
+    # 0.0001 m tiles on this 6 m map: billions of boxes (a MemoryError of 37 GiB before)
+    write_map(tmp_path, rooms(), 0.1, (5.0, 5.0, 0.0))
+    with pytest.raises(ScenarioError, match=r"tile: a tile of 0.0001 m cuts the map into "
+                                            r"about \d+ tiles, more than 200000; give a tile "
+                                            r"of at least 0.01\d* m"):
+        load_map(tmp_path / "map.yaml", tile=0.0001)
+    assert load_map(tmp_path / "map.yaml", tile=0.02).obstacles  # the size it names works
+
+
 def test_tiles_cover_the_same_cells_and_let_pst_into_the_rooms(tmp_path):
     whole = load_map(write_map(tmp_path, rooms(), 0.1, (5.0, 5.0, 0.0)))
     tiled = load_map(tmp_path / "map.yaml", tile=0.5)

@@ -99,7 +99,7 @@ def from_occupancy(image, resolution: float, origin=(0.0, 0.0, 0.0), *, negate: 
     exact = cell_union(mask)
     simple, vertex_error = simplified(exact, tol / resolution)
     kept, dropped = _by_area(simple, min_area / resolution ** 2)
-    kept = tiled(kept, size(tile, "tile", allow_zero=True) / resolution)
+    kept = tiled(kept, size(tile, "tile", allow_zero=True) / resolution, resolution)
     world = _in_world(kept, resolution, origin)
     workspace, outside = _workspace(cells.shape, resolution, origin)
     if unknown == "occupied" and outside is not None:

@@ -28,6 +28,8 @@ shrinks). A polygon that simplifying would not make smaller is kept exact.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import shapely
 from shapely.geometry import MultiPolygon, Polygon
@@ -96,13 +98,20 @@ def simplified(exact: list[Polygon], tol: float) -> tuple[list[Polygon], float]:
     return polygons_of(shapely.union_all(out)), vertex_error
 
 
-def tiled(polygons: list[Polygon], size: float) -> list[Polygon]:
+def tiled(polygons: list[Polygon], size: float, metres: float = 1.0) -> list[Polygon]:
     """The polygons cut along a square grid of `size` (cell units) into pieces, which cover
     exactly what the polygons did. The hull-based planners (PST, VCT) plan round each piece's
-    hull, so walls cut into pieces stay walls, where a wall round a room would fill it."""
+    hull, so walls cut into pieces stay walls, where a wall round a room would fill it. More
+    than MAX_RUNS tiles are refused, naming (in `metres` per cell) a size that fits."""
     if size <= 0 or not polygons:
         return polygons
     x0, y0, x1, y1 = shapely.total_bounds(polygons)
+    count = math.ceil((x1 - x0) / size + 1) * math.ceil((y1 - y0) / size + 1)
+    if count > MAX_RUNS:
+        fits = size * math.sqrt(count / MAX_RUNS) * 1.1 * metres
+        raise ScenarioError(f"a tile of {size * metres:g} m cuts the map into about {count} "
+                            f"tiles, more than {MAX_RUNS}; give a tile of at least "
+                            f"{fits:.3g} m", "tile")
     xs = np.arange(np.floor(x0 / size) * size, x1, size)
     ys = np.arange(np.floor(y0 / size) * size, y1, size)
     gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))

@@ -9,11 +9,13 @@
     mode: trinary              # trinary, scale or raw (optional)
 
 A malformed file is refused with a `ScenarioError` naming the file and the key. Other keys
-are ignored, as map_server ignores them.
+are ignored, as map_server ignores them, unless one is a near miss of one of these that the file lacks (`free_tresh`, `negat`):
+then it is surely a misspelling, and ignoring it would change the map unseen.
 """
 
 from __future__ import annotations
 
+import difflib
 import os
 
 from ..errors import ScenarioError
@@ -51,7 +53,13 @@ def read_map_yaml(path) -> dict:
     if missing:
         raise ScenarioError(f"the key {missing[0]!r} is missing (a map_server map needs "
                             f"{', '.join(REQUIRED)})", path)
-    settings = {**DEFAULTS, **{k: data[k] for k in (*REQUIRED, *DEFAULTS) if k in data}}
+    known = (*REQUIRED, *DEFAULTS)
+    for key in data:
+        near = difflib.get_close_matches(str(key), known, n=1, cutoff=0.8)
+        if key not in known and near and near[0] not in data:
+            raise ScenarioError(f"{key!r} is not a map_server key; did you mean {near[0]!r}?",
+                                path)
+    settings = {**DEFAULTS, **{k: data[k] for k in known if k in data}}
     image = settings["image"]
     if not isinstance(image, str) or not image:
         raise ScenarioError(f"expected the image file's name, got {image!r:.60}",
