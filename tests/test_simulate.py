@@ -177,6 +177,9 @@ def test_misuse_raises():
         simulate(scene(), colour="red")
     with pytest.raises(bitangent.MotionError, match="d_max"):
         simulate(scene(), d_max=-1)
+    for cap in ({"d_max": 10**8}, {"max_delay": 1e12}, {"policy": "wait", "max_delay": 1e6}):
+        with pytest.raises(bitangent.MotionError, match="steps, more than 1000000"):
+            simulate(scene(), **cap)  # ran for minutes, or hung
 
 
 def test_zara01_example_with_wait(capsys):
