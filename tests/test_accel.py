@@ -354,3 +354,18 @@ def test_a_limited_robot_fleeing_a_faster_walker_keeps_going_rather_than_braking
     before = bitangent.simulate(scenario, policy="replan")
     assert judge_online(before, doc)[0] < 0
     assert before.crowd["suffered_from"] == ["ped-39"] and before.crowd["caused_collisions"] == 0
+
+
+def test_a_limited_robot_enters_a_corridor_exactly_its_width():
+    # walls 0.6 m apart for a 0.3 m robot: the exact planner's path is the centre line, and
+    # the robot came to it at a slant, its step aimed past the corner onto it refused (it
+    # would graze the far wall), and it stood at the mouth for 70 s in an empty scene
+    walker = [[0.4 * k, 9 - 0.5 * k, 2] for k in range(13)]  # gone at 4.8 s
+    doc = {"workspace": {"min": [0, 0], "max": [10, 4]},
+           "robot": {"start": [1, 2], "goal": [9, 2], "radius": 0.3, "max_speed": 1.0,
+                     "max_accel": A},
+           "obstacles": [{"id": "low", "polygon": [[4, 0], [6, 0], [6, 1.7], [4, 1.7]]},
+                         {"id": "high", "polygon": [[4, 2.3], [6, 2.3], [6, 4], [4, 4]]}],
+           "moving": [{"id": "p", "radius": 0.25, "track": walker}]}
+    _, result = arrives_within_the_limit(doc)
+    assert result.arrival_time < 30

@@ -150,8 +150,10 @@ class AccelLimit:
             if corner is not None:  # the plan turns a corner within the step: aim along its leg
                 lead = (corner - here) * (np.hypot(*(wanted - here)) / np.hypot(*(corner - here)))
                 follow = self._towards(lead, v0, cap)
-                if self._allowed(here, follow, people, now):
-                    return self._moved(here, follow, "followed")
+                onto = self._towards(corner - here, v0, cap)  # or stop on the corner: a 2r
+                for v in (follow, onto):  # corridor's mouth has no room to overshoot it
+                    if self._allowed(here, v, people, now):
+                        return self._moved(here, v, "followed")
         return self._evade(here, aim, follow, people, now)
 
     def _evade(self, here, aim, follow, people, now):
