@@ -407,7 +407,7 @@ def test_simulate_human_summary_says_what_the_json_says(tmp_path, capsys):
     assert code == 0 and text.count("\n") == 1
     assert text.startswith("pst + delay: arrived")
     assert f"at step {js['arrival_step']} ({js['arrival_time']:.2f} s)" in text
-    shown = float(re.search(r"min clearance ([-\d.e]+)", text).group(1))
+    shown = float(re.search(r"min clearance to people ([-\d.e]+)", text).group(1))
     assert shown == pytest.approx(js["min_people_clearance"], abs=5e-4)
     assert "no collision" in text
 

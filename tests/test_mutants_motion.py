@@ -35,7 +35,7 @@ def test_the_summary_line_of_a_crossing_says_the_hand_worked_figures():
     gap = 1.5 * math.sqrt(2) - 2
     line = bitangent.simulate(_scene(moving=[person]), policy="delay").summary()
     assert line == (f"pst + delay: arrived at step 23 (11.50 s), path 20, delay 1.5 s, "
-                    f"min clearance {gap:.4g} (p at 5.75 s), no collision")
+                    f"min clearance to people {gap:.4g} (p at 5.75 s), no collision")
 
 
 def test_the_summary_says_no_people_a_budget_that_ran_out_and_a_disc_note():

@@ -194,7 +194,7 @@ class SimulationResult:
 
     def _run_line(self) -> str:
         gap = ("no people" if self.people_clearance is None else
-               f"min clearance {self.people_clearance:.4g} ({self.clearance_mover} "
+               f"min clearance to people {self.people_clearance:.4g} ({self.clearance_mover} "
                f"at {self.clearance_time:.2f} s)")
         return (f"{self._head} at step {self.arrival_step} ({self.arrival_time:.2f} s), "
                 f"path {self.length:.7g}, delay {self.delay_time:.4g} s, {gap}, "
