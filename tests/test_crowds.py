@@ -139,6 +139,18 @@ def test_an_obsmat_file_at_another_frame_rate_keeps_its_people(tmp_path, capsys)
     assert [len(m["track"]) for m in doc["moving"]] == [12, 12]  # from 0 s, one before t0
 
 
+def test_predict_eval_takes_every_fourth_sample_of_a_10_hz_recording(tmp_path, capsys):
+    # a 10 Hz CSV has runs of samples 0.4 s apart in it: every 4th, from each of 4 phases
+    # (it was refused: "no person has 20 samples 0.4 s apart")
+    csv = tmp_path / "ten_hz.csv"
+    csv.write_text("t,id,x,y\n" + "".join(f"{0.1 * k:.1f},1,{0.12 * k:.2f},0\n"
+                                          for k in range(100)))
+    code, out, _ = cli("predict-eval", csv, "--json", capsys=capsys)
+    report = json.loads(out)
+    assert code == 0 and report["windows"] == 4 * (25 - 20 + 1)  # 25 samples in each phase
+    assert report["predictors"]["last2"]["ade"] == pytest.approx(0.0, abs=1e-9)
+
+
 def test_predict_eval_without_a_window_of_the_standard_split_says_why(tmp_path, capsys):
     # 20 samples a second apart: no run of 20 samples 0.4 s apart to evaluate on
     csv = tmp_path / "slow.csv"

@@ -22,16 +22,22 @@ _COVER = 95.0  # percent of windows whose truth lies inside the grown disc
 
 def windows(rows: np.ndarray, step: float = STEP) -> tuple[np.ndarray, np.ndarray]:
     """(times, positions) of every run of OBSERVED + PREDICTED samples `step` apart of one
-    person: shapes (w, 20) and (w, 20, 2)."""
+    person: shapes (w, 20) and (w, 20, 2). A person sampled k times as often (a 10 Hz
+    recording: k = 4) gives the runs of every k-th sample, from each of the k phases."""
     n = OBSERVED + PREDICTED
     ts, ps = [], []
     for pid in np.unique(rows[:, 1]):
         mine = rows[rows[:, 1] == pid]
-        regular = np.abs(np.diff(mine[:, 0]) - step) < 0.25 * step
-        for start in range(len(mine) - n + 1):
-            if regular[start:start + n - 1].all():
-                ts.append(mine[start:start + n, 0])
-                ps.append(mine[start:start + n, 2:4])
+        gaps = np.diff(mine[:, 0])
+        own = float(np.median(gaps)) if len(gaps) else step
+        k = max(1, round(step / own)) if own > 0 else 1
+        for phase in range(k):
+            every = mine[phase::k]
+            regular = np.abs(np.diff(every[:, 0]) - step) < 0.25 * step
+            for start in range(len(every) - n + 1):
+                if regular[start:start + n - 1].all():
+                    ts.append(every[start:start + n, 0])
+                    ps.append(every[start:start + n, 2:4])
     return np.array(ts).reshape(-1, n), np.array(ps).reshape(-1, n, 2)
 
 
