@@ -224,6 +224,18 @@ def test_bad_csv_t0_and_output_are_refused_with_exit_2(tmp_path, capsys):
     assert code == 2 and "does not exist" in err
 
 
+def test_a_csv_in_centimetres_or_milliseconds_gets_a_warning(tmp_path, capsys):
+    rows = {"cm": [(0.4 * k, 50 * k) for k in range(5)],  # 125 m/s if read as metres
+            "ms": [(400 * k, 0.5 * k) for k in range(5)],  # 0.00125 m/s as seconds
+            "m": [(0.4 * k, 0.5 * k) for k in range(5)]}
+    for name, samples in rows.items():
+        csv = tmp_path / f"{name}.csv"
+        csv.write_text("t,id,x,y\n" + "".join(f"{t},1,{x},0\n" for t, x in samples))
+        code, _, err = cli("predict-eval", csv, capsys=capsys)  # refused: too few samples
+        warned = "convert them (centimetres? milliseconds?)" in err
+        assert warned == (name != "m"), (name, err)
+
+
 def test_a_wrong_frame_rate_is_caught_by_the_velocity_columns(tmp_path, capsys):
     assert read_recording(OBSMAT).warnings == ()
     code, _, err = cli("import-crowd", OBSMAT, "--fps", 10, "--start", -6, 12, "--goal", 0.5,

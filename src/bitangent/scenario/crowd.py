@@ -34,6 +34,7 @@ CROWD_DEFAULTS = {"robot_radius": 0.3, "robot_speed": 1.2, "person_radius": 0.25
 _FPS_AGREEMENT = 0.2  # the velocity columns and the frame rate may disagree by 20 %
 _OBSMAT_COLUMNS, _CSV_COLUMNS = 8, 4
 _CSV_NAMES = ("t", "id", "x", "y")
+_WALKING = (0.05, 5.0)  # m/s: a crowd whose median speed lies outside is in other units
 _UCY_SCENES = ("zara", "students", "uni_examples", "arxiepiskopi", "crowds_")
 
 
@@ -90,7 +91,8 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
     if not len(table):
         raise ScenarioError(f"{source}: the recording has a header and no rows")
     if as_csv:
-        rows, warnings = table[:, order], ()
+        rows = table[:, order]
+        warnings = _speed_check(rows[np.lexsort((rows[:, 0], rows[:, 1]))], source)
     else:
         if (table[:, 0] < 0).any():
             k = int(np.flatnonzero(table[:, 0] < 0)[0])
@@ -202,6 +204,22 @@ def _check_tracks(rows: np.ndarray, source: str) -> None:
         k = int(np.flatnonzero(same)[0])
         raise ScenarioError(f"{source}: person {rows[k, 1]:g} has two samples at t = "
                             f"{rows[k, 0]:g} s")
+
+
+def _speed_check(rows: np.ndarray, source: str) -> tuple[str, ...]:
+    """A warning when the people of a CSV (sorted by person, then time) walk at a median
+    speed no person walks at (0.05 to 5 m/s): its units are not seconds and metres."""
+    same = (np.diff(rows[:, 1]) == 0) & (np.diff(rows[:, 0]) > 0)
+    speed = np.hypot(np.diff(rows[:, 2]), np.diff(rows[:, 3]))[same] / np.diff(rows[:, 0])[same]
+    moving = speed[speed > 0]
+    if len(moving) < 3:
+        return ()
+    median = float(np.median(moving))
+    if _WALKING[0] <= median <= _WALKING[1]:
+        return ()
+    return (f"{source}: its people move at a median {median:.3g} m/s, if its units are "
+            f"seconds and metres, as a CSV recording's are; convert them (centimetres? "
+            f"milliseconds?)",)
 
 
 def _fps_check(table: np.ndarray, fps: float, source: str) -> tuple[str, ...]:
