@@ -93,3 +93,14 @@ def test_t0_may_come_before_the_first_sample_and_ids_keep_their_decimals():
     assert sorted(m["id"] for m in doc["moving"]) == ["ped-1", "ped-1.2"]
     assert {m["track"][0][0] for m in doc["moving"]} == {2.0}  # they appear at 2 s
     bitangent.Scenario.from_dict(doc)
+
+
+def test_a_robot_left_at_the_default_speed_of_10_m_s_is_warned_of_online():
+    # no speed given: a unit a step, 10 units/s at dt 0.1, read as metres: 10 m/s among
+    # people (the warning began above 10)
+    robot = {k: v for k, v in CROSSING["robot"].items() if k != "max_speed"}
+    result = bitangent.simulate(bitangent.Scenario.from_dict({**CROSSING, "robot": robot}),
+                                policy="replan")
+    warning = " ".join(result.plan.info.get("warnings", ()))
+    assert "top speed is 10 units/s" in warning and "10 units/s at dt 0.1 s" in warning
+    assert "warnings" not in bitangent.simulate(scenario(), policy="replan").plan.info

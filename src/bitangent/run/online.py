@@ -19,7 +19,7 @@ __all__ = ["drive_online", "REPLAN", "ONLINE_PLANNER"]
 
 REPLAN = "replan"
 ONLINE_PLANNER = "visibility"  # the planner the online policy replans with, whatever was planned
-PLAUSIBLE_SPEEDS = (0.01, 10.0)  # m/s: a robot among people outside these is in other units
+PLAUSIBLE_SPEEDS = (0.01, 5.0)  # m/s: a robot among people outside these is in other units
 
 
 def drive_online(scenario: Scenario, predictor: str = "smooth", *,
@@ -67,7 +67,9 @@ def _unit_warning(scenario: Scenario) -> str | None:
         return None
     return (f"the robot's top speed is {speed:.6g} units/s, read as metres per second; the "
             f"online mode models people in metres (walking at about 1.3 m/s), so if the "
-            f"units are not metres give workspace.metres_per_unit (0.001 for millimetres)")
+            f"units are not metres give workspace.metres_per_unit (0.001 for millimetres); "
+            f"if they are, give the robot's speed (without one it moves a unit a step, "
+            f"{1 / scenario.robot.dt:g} units/s at dt {scenario.robot.dt:g} s)")
 
 
 def _polyline(xy: np.ndarray) -> np.ndarray:
