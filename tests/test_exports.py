@@ -60,6 +60,17 @@ def test_plan_geojson_reads_back_as_the_scenario(tmp_path, capsys):
         original.workspace, original.robot, original.obstacles, original.name)
 
 
+def test_a_geojson_export_keeps_the_unit_of_a_map_in_millimetres(tmp_path, capsys):
+    with open("examples/crate.json") as f:
+        doc = json.load(f)
+    doc["workspace"]["metres_per_unit"] = 0.001  # it was dropped: read back in metres
+    scenario_path, out = tmp_path / "mm.json", tmp_path / "mm.geojson"
+    scenario_path.write_text(json.dumps(doc))
+    cli_json(capsys, "plan", scenario_path, "--export", out)
+    assert bitangent.load(out).workspace == bitangent.load(scenario_path).workspace
+    assert bitangent.load(out).workspace.metres_per_unit == 0.001
+
+
 def test_run_geojson_has_timed_points(tmp_path, run):
     from bitangent.exports import export_run
 

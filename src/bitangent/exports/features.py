@@ -4,8 +4,10 @@ Features: each obstacle (Polygon, `role` "obstacle", its id), the start and goal
 `role` "start"/"goal"), the path (LineString, `role` "path", with `status`, `length`,
 `planner`), and the timed samples (Points, `role` "robot" or "person", with `t` in seconds and
 a person's `id`). Foreign members `name`, `robot` (its fields but the ends) and `workspace`
-carry the rest, so `bitangent plan export.geojson` plans the same scenario again (the roles
-path, robot and person are ignored on reading).
+carry the rest (the workspace with its `metres_per_unit`), so `bitangent plan export.geojson`
+plans the same map again. The roles path, robot and person are ignored on reading: the
+people's points stop at the robot's arrival, so they are a record of the run, not the
+scenario's people, and a run read back has none.
 """
 
 from __future__ import annotations
@@ -29,9 +31,9 @@ def feature_collection(record) -> dict:
     features += [_feature("Point", [x, y], role="person", id=pid, t=t)
                  for t, pid, x, y in record.people]
     robot = {k: v for k, v in scenario.robot.to_dict().items() if k not in ("start", "goal")}
-    ws = scenario.workspace
+    workspace = {k: v for k, v in scenario.to_dict()["workspace"].items()}  # with its unit
     return {"type": "FeatureCollection", "name": scenario.name, "robot": robot,
-            "workspace": {"min": list(ws.min), "max": list(ws.max)}, "features": features}
+            "workspace": workspace, "features": features}
 
 
 def write_geojson(record, path: str) -> None:
