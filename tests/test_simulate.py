@@ -2,6 +2,7 @@
 
 import json
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -180,6 +181,26 @@ def test_misuse_raises():
     for cap in ({"d_max": 10**8}, {"max_delay": 1e12}, {"policy": "wait", "max_delay": 1e6}):
         with pytest.raises(bitangent.MotionError, match="steps, more than 1000000"):
             simulate(scene(), **cap)  # ran for minutes, or hung
+
+
+def test_a_plan_made_for_another_scenario_is_refused():
+    # a path to (95, 90) timed for a robot going to (9, 7) was reported "arrived"
+    crate = bitangent.load(EXAMPLES / "crate.json")
+    other = crate.with_robot(start=(crate.robot.start[0] + 1, crate.robot.start[1]))
+    with pytest.raises(bitangent.MotionError, match="the plan's path starts at .* but this "
+                                                    "scenario's robot start is"):
+        bitangent.execute(other, bitangent.plan(crate, "pst"), "delay")
+    assert bitangent.execute(crate, bitangent.plan(crate, "pst"), "delay").status == "arrived"
+
+
+@pytest.mark.parametrize("start, named", [((math.nan, 1.0), "start: coordinates must be finite"),
+                                          ((1, 2, 3), "start: expected a point [x, y]"),
+                                          ("ab", "start: expected a point [x, y]")])
+def test_a_prepared_map_names_a_bad_query_point(start, named):
+    # NaN gave "start lies nan from the workspace border", three numbers a bare ValueError
+    prepared = bitangent.get_planner("visibility").prepare(bitangent.load(EXAMPLES / "crate.json"))
+    with pytest.raises(bitangent.ScenarioError, match=re.escape(named)):
+        prepared.query(start, (2.0, 2.0))
 
 
 def test_zara01_example_with_wait(capsys):

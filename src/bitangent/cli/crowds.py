@@ -43,7 +43,9 @@ def cmd_import_crowd(args) -> int:
     scenario = Scenario.from_dict(doc)  # checks everything before the file is written
     with open(out, "w", encoding="utf-8") as f:
         json.dump(doc, f, indent=1)  # as built: keeps the description, the credit
-    print(f"{out}: {len(scenario.moving)} people, {len(scenario.obstacles)} walls, "
+    people, walls = len(scenario.moving), len(scenario.obstacles)
+    print(f"{out}: {people} {'person' if people == 1 else 'people'}, {walls} "
+          f"wall{'' if walls == 1 else 's'}, "
           f"t0 = {args.t0:g} s of {args.file}")
     if not scenario.moving:
         until = "its end" if args.duration is None else f"t0 + {args.duration:g} s"

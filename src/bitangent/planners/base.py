@@ -21,6 +21,7 @@ from ..errors import PlannerError, ScenarioError
 from ..geometry import local_origin, path_length, shifted
 from ..models import without_specks
 from ..scenario import Scenario, translated
+from ..scenario.checks import point
 from .options import Option
 
 __all__ = ["Status", "PlanResult", "Planner", "PreparedMap", "Capabilities"]
@@ -99,7 +100,13 @@ class PreparedMap(ABC):
 
     def query(self, start: Point, goal: Point) -> PlanResult:
         t0 = time.process_time()
-        start, goal = tuple(map(float, start)), tuple(map(float, goal))
+        try:
+            start, goal = tuple(map(float, start)), tuple(map(float, goal))
+            bad = len(start) != 2 or len(goal) != 2 or not all(map(math.isfinite, start + goal))
+        except (TypeError, ValueError):
+            bad = True
+        if bad:  # cheap in the loop; only then does `point` find and name what is wrong
+            start, goal = point(start, "start"), point(goal, "goal")
         back = self.origin
         to_local = (-back[0], -back[1])
         result = self._query(*shifted((start, goal), to_local))

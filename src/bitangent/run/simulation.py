@@ -77,6 +77,7 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     if not plan.path:
         return SimulationResult(plan.status.value, plan.planner, policy, plan, None, movers,
                                 scenario)
+    _check_ends(plan, scenario)
     robot = scenario.robot
     timed = time_path(policy, np.asarray(plan.path, dtype=float), robot.speed, robot.radius,
                       movers, d_max=d_max, people_margin=float(people_margin), by_delay=by_delay)
@@ -131,6 +132,18 @@ def simulate(scenario: Scenario, planner: str | None = None, policy: str = "dela
     plan = get_planner(planner or "pst", **planner_options).plan(scenario)
     return execute(scenario, plan, policy, d_max=d_max, people_margin=people_margin,
                    footprints=footprints)
+
+
+def _check_ends(plan: PlanResult, scenario: Scenario) -> None:
+    """Refuse a plan made for another scenario: its path must join this robot's start and
+    goal (a path to elsewhere was timed and reported "arrived")."""
+    robot, tol = scenario.robot, scenario.tolerance
+    for name, end, at in (("start", plan.path[0], robot.start), ("goal", plan.path[-1],
+                                                                    robot.goal)):
+        if math.dist(end, at) > tol:
+            raise MotionError(f"the plan's path {'starts' if name == 'start' else 'ends'} at "
+                              f"({end[0]:.6g}, {end[1]:.6g}), but this scenario's robot "
+                              f"{name} is ({at[0]:.6g}, {at[1]:.6g}): plan this scenario")
 
 
 def _online_only(planner, options: dict, d_max, max_delay, footprints: str) -> None:
