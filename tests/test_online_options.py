@@ -104,3 +104,14 @@ def test_a_robot_left_at_the_default_speed_of_10_m_s_is_warned_of_online():
     warning = " ".join(result.plan.info.get("warnings", ()))
     assert "top speed is 10 units/s" in warning and "10 units/s at dt 0.1 s" in warning
     assert "warnings" not in bitangent.simulate(scenario(), policy="replan").plan.info
+
+
+def test_a_run_without_a_wait_reports_no_delay_at_survey_coordinates_too():
+    # one walker at x = 5e5: the rounding noise of the sums showed as "delay 5.6e-09 s"
+    text = "t,id,x,y\n" + "".join(f"{0.4 * k:.1f},1,{0.5 * k},0\n" for k in range(5))
+    doc = crowd_scenario_dict(parse_recording(text, "walk.csv"), (0, 2), (3, -2), 0.0)
+    from bitangent.scenario import translated
+    here = bitangent.Scenario.from_dict(doc)
+    for where in (here, translated(here, (500000.0, 4200000.0))):
+        result = bitangent.simulate(where, policy="replan")
+        assert result.status == "arrived" and result.delay_time == 0.0, result.delay_time

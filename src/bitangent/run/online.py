@@ -50,8 +50,9 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
     plan = PlanResult(Status.SOLVED, ONLINE_PLANNER, tuple(map(tuple, driven.tolist())),
                       info={**info, "warnings": [unit]} if unit else info)
     free_steps = float(arc_lengths(driven)[-1]) / robot.speed
-    lost = traj.arrival - free_steps  # rounding noise of the sums, when no time was lost:
-    lost = 0.0 if lost <= 1e-9 * max(traj.arrival, 1.0) else lost  # then 0, not -1e-15 s
+    lost = traj.arrival - free_steps  # rounding noise of the sums, when no time was lost
+    noise = 1e-9 * max(traj.arrival, 1.0) + len(driven) * scenario.tolerance / robot.speed
+    lost = 0.0 if lost <= noise else lost  # is 0, not -1e-15 s (nor 6e-9 s at UTM's 5e5)
     schedule = verified("arrived" if run.arrived else "not_arrived", REPLAN, lost, traj,
                         movers, robot.radius)
     return {"status": schedule.status, "plan": plan, "schedule": schedule, "movers": movers,
