@@ -55,6 +55,30 @@ def test_a_study_config_key_given_twice_is_refused(tmp_path):
         ExperimentConfig.from_file(_write(tmp_path, "c.yaml", "seeds: 2\nseeds: 3\n"))
 
 
+def test_yaml_merge_keys_are_read_and_their_keys_may_be_overridden(tmp_path):
+    # a constructor error for tag:yaml.org,2002:merge before
+    text = ("obstacles:\n  - &box {id: a, polygon: [[4, 4], [6, 4], [6, 6], [4, 6]]}\n"
+            "  - <<: *box\n    id: b\n" + yaml.safe_dump({k: v for k, v in DOC.items()
+                                                         if k != "obstacles"}))
+    s = bitangent.load(_write(tmp_path, "merge.yaml", text))
+    assert [o.id for o in s.obstacles] == ["a", "b"] and s.obstacles[0].polygon == \
+        s.obstacles[1].polygon
+    twice = text.replace("    id: b\n", "    id: b\n    id: c\n")
+    with pytest.raises(ScenarioError, match="the key 'id' appears twice"):
+        bitangent.load(_write(tmp_path, "twice.yaml", twice))
+
+
+@pytest.mark.parametrize("text, message", [
+    ("", "the file is empty"),
+    ("# nothing yet\n", "the file is empty"),
+    (yaml.safe_dump({**DOC, "moving": None}), "moving: expected array, got nothing: the field is "
+                                         "empty (write [] for none)"),
+])
+def test_an_empty_file_or_field_says_so(tmp_path, text, message):
+    with pytest.raises(ScenarioError, match=re.escape(message)):
+        bitangent.load(_write(tmp_path, "e.yaml", text))
+
+
 # -- numbers and byte-order marks ----------------------------------------------------------
 
 @pytest.mark.parametrize("written, value", [("1e-2", 0.01), ("1E-2", 0.01), ("5e-1", 0.5),

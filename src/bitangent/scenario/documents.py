@@ -87,6 +87,8 @@ def _strict_loader():
         def construct_mapping(self, node, deep=False):
             seen = set()
             for key_node, _ in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    continue  # <<: *anchor, merged by SafeLoader; its keys may be overridden
                 key = self.construct_object(key_node, deep=deep)
                 try:
                     repeated = key in seen

@@ -39,6 +39,8 @@ def loads(text: str, source: str = "<string>") -> Scenario:
         raise ScenarioError(f"{len(text)} characters is over the {MAX_FILE_BYTES}-byte limit",
                             source)
     data = _parse(text, source, yaml_first=source.lower().endswith((".yaml", ".yml")))
+    if data is None:
+        raise ScenarioError("the file is empty (a scenario needs workspace and robot)", source)
     if not isinstance(data, dict):
         raise ScenarioError(f"expected a mapping at the top level, got {type(data).__name__}",
                             source)

@@ -89,6 +89,9 @@ def _describe(error) -> str:
         most = "at least" if error.validator == "minItems" else "at most"
         return f"needs {most} {error.validator_value} points, got {len(error.instance)}"
     if error.validator == "type":
+        if error.instance is None:
+            empty = " (write [] for none)" if error.validator_value == "array" else ""
+            return f"expected {error.validator_value}, got nothing: the field is empty{empty}"
         return f"expected {error.validator_value}, got {error.instance!r:.60}"
     return error.message
 
