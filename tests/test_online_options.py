@@ -115,3 +115,14 @@ def test_a_run_without_a_wait_reports_no_delay_at_survey_coordinates_too():
     for where in (here, translated(here, (500000.0, 4200000.0))):
         result = bitangent.simulate(where, policy="replan")
         assert result.status == "arrived" and result.delay_time == 0.0, result.delay_time
+
+
+def test_an_acceleration_limit_no_robot_has_is_warned_of():
+    # on a map in millimetres, --max-accel 1 is 1 mm/s²: the robot crawled, not a word said
+    doc = {**CROSSING, "workspace": {**CROSSING["workspace"], "metres_per_unit": 1.0}}
+    for unit, accel, warned in ((0.001, 1.0, True), (0.001, 1000.0, False), (1.0, 1.0, False)):
+        doc["workspace"]["metres_per_unit"] = unit
+        scene = bitangent.Scenario.from_dict(doc).with_robot(max_accel=accel)
+        result = bitangent.simulate(scene, policy="replan")
+        said = " ".join(result.plan.info.get("warnings", ()))
+        assert ("0.001 m/s² at 0.001 m a unit" in said) == warned, (unit, accel, said)

@@ -20,6 +20,7 @@ __all__ = ["drive_online", "REPLAN", "ONLINE_PLANNER"]
 REPLAN = "replan"
 ONLINE_PLANNER = "visibility"  # the planner the online policy replans with, whatever was planned
 PLAUSIBLE_SPEEDS = (0.01, 5.0)  # m/s: a robot among people outside these is in other units
+PLAUSIBLE_ACCELS = (0.05, 20.0)  # m/s²: the same for its acceleration limit
 
 
 def drive_online(scenario: Scenario, predictor: str = "smooth", *,
@@ -46,9 +47,9 @@ def drive_online(scenario: Scenario, predictor: str = "smooth", *,
     if not run.arrived:
         info["reason"] = (f"not at the goal after {run.max_time:.4g} s, the online mode's time "
                           f"limit (3 times the static shortest path at top speed, plus 60 s)")
-    unit = _unit_warning(scenario)
+    units = [w for w in (_unit_warning(scenario), _accel_warning(scenario)) if w]
     plan = PlanResult(Status.SOLVED, ONLINE_PLANNER, tuple(map(tuple, driven.tolist())),
-                      info={**info, "warnings": [unit]} if unit else info)
+                      info={**info, "warnings": units} if units else info)
     free_steps = float(arc_lengths(driven)[-1]) / robot.speed
     lost = traj.arrival - free_steps  # rounding noise of the sums, when no time was lost
     noise = 1e-9 * max(traj.arrival, 1.0) + len(driven) * scenario.tolerance / robot.speed
@@ -71,6 +72,18 @@ def _unit_warning(scenario: Scenario) -> str | None:
             f"units are not metres give workspace.metres_per_unit (0.001 for millimetres); "
             f"if they are, give the robot's speed (without one it moves a unit a step, "
             f"{1 / scenario.robot.dt:g} units/s at dt {scenario.robot.dt:g} s)")
+
+
+def _accel_warning(scenario: Scenario) -> str | None:
+    """A warning when the acceleration limit, in metres, is no robot's: given in m/s² on a
+    map in other units (it is in the scenario's units, as the speed is)."""
+    accel, unit = scenario.robot.max_accel, scenario.workspace.metres_per_unit
+    lo, hi = PLAUSIBLE_ACCELS
+    if accel is None or lo <= accel * unit <= hi:
+        return None
+    return (f"robot.max_accel is {accel:.6g} units/s², {accel * unit:.3g} m/s² at "
+            f"{unit:g} m a unit; a robot among people brakes at about 0.5 to 3 m/s², and "
+            f"the limit is in the scenario's units, as its speed is")
 
 
 def _polyline(xy: np.ndarray) -> np.ndarray:
