@@ -126,3 +126,12 @@ def test_an_acceleration_limit_no_robot_has_is_warned_of():
         result = bitangent.simulate(scene, policy="replan")
         said = " ".join(result.plan.info.get("warnings", ()))
         assert ("0.001 m/s² at 0.001 m a unit" in said) == warned, (unit, accel, said)
+
+
+@pytest.mark.parametrize("flags", [["--zoom", 2], ["--no-names"]])
+def test_the_pictures_options_without_a_picture_are_refused(tmp_path, capsys, flags):
+    # accepted and ignored before, where --tree without --plot was refused
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(scenario().to_dict()))
+    code, out, err = cli("simulate", path, "--online", *flags, capsys=capsys)
+    assert code == 2 and f"{flags[0]} is for the pictures of the run" in err and out == ""

@@ -107,6 +107,10 @@ def cmd_plan(args) -> int:
 
 
 def cmd_simulate(args) -> int:
+    if (args.zoom is not None or args.no_names) and not (args.gif or args.frames):
+        flag = "--zoom" if args.zoom is not None else "--no-names"
+        raise BitangentError(f"{flag} is for the pictures of the run; give --gif FILE or "
+                             f"--frames FILE too")
     viz = _viz() if args.gif or args.frames else None
     if args.gif:
         viz.animation_path(args.gif, "--gif")
