@@ -105,7 +105,7 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("scenario",
                        help="scenario file (.json, .yaml, or a .geojson FeatureCollection)")
         p.add_argument("--planner", choices=sorted(PLANNERS),
-                       help="default pst; --online always replans with visibility")
+                       help="default pst (simulate --online always replans with visibility)")
         p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
         p.add_argument("--option", "-o", action="append", metavar="KEY=VALUE",
                        help="planner option (listed below), e.g. -o shortcut=false")
