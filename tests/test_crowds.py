@@ -94,6 +94,22 @@ def test_a_person_sampled_less_often_than_the_rest_is_kept_whole():
     assert tracks == {"ped-1": 20, "ped-2": 10, "ped-3": 3}
 
 
+def test_a_sample_no_track_can_hold_is_named_on_import(tmp_path, capsys):
+    # person 1 leaves for 1.2 s, is seen once, leaves for 1.5 s and comes back: the lone
+    # sample at 2 s can be no track (two samples at least) and was dropped without a word
+    csv = tmp_path / "lone.csv"
+    csv.write_text("t,id,x,y\n0,1,0,0\n0.4,1,0.5,0\n0.8,1,1,0\n2.0,1,2,0\n3.5,1,3,0\n"
+                   "3.9,1,3.5,0\n0,2,0,1\n0.4,2,0.5,1\n")
+    code, text, err = cli("import-crowd", csv, "--start", 0, 3, "--goal", 3, 3, "--t0", 0,
+                          "--out", tmp_path / "s.json", capsys=capsys)
+    assert code == 0 and "3 people" in text
+    assert "1 sample of a person seen once between gaps left out" in err
+    assert "ped-1 at 2 s" in err and "ped-2" not in err
+    code, _, err = cli("import-crowd", OBSMAT, "--start", -6, 12, "--goal", 0.5, 12, "--t0",
+                       2, "--out", tmp_path / "z.json", capsys=capsys)
+    assert code == 0 and "left out" not in err
+
+
 @pytest.mark.parametrize("header", ["t,id,x,y", "x,y,t,id", " ID , T,Y,X"])
 def test_a_csv_header_names_its_columns_in_any_order(header):
     names = [h.strip().lower() for h in header.split(",")]

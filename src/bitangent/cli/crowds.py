@@ -10,7 +10,8 @@ import sys
 from ..errors import OutputError, ScenarioError
 from ..run.people import start_note
 from ..scenario import Scenario
-from ..scenario.crowd import CROWD_DEFAULTS, crowd_scenario_dict, read_recording, scene_walls
+from ..scenario.crowd import (CROWD_DEFAULTS, crowd_scenario_dict, lone_samples,
+                              read_recording, scene_walls)
 from ..scenario.ucy import FPS, sample_step
 
 __all__ = ["add_crowd_commands"]
@@ -54,6 +55,12 @@ def cmd_import_crowd(args) -> int:
     note = start_note(scenario)
     if note:
         _warn([note])
+    lone = lone_samples(recording, doc, args.t0, args.duration)
+    if lone:
+        shown = ", ".join(f"{pid} at {t:g} s" for pid, t in lone[:5])
+        more = f" and {len(lone) - 5} more" if len(lone) > 5 else ""
+        _warn([f"{len(lone)} sample{'s' if len(lone) > 1 else ''} of a person seen once "
+               f"between gaps left out (a track needs two): {shown}{more}"])
     return 0
 
 

@@ -79,7 +79,7 @@ def _runs(keep: np.ndarray, t: np.ndarray, step: float) -> list[np.ndarray]:
     return runs
 
 
-def _id_text(pid: float) -> str:
+def id_text(pid: float) -> str:
     """A recording's id as written: 7 for 7.0, 1.2 for 1.2 (both int() to 1 once)."""
     return str(int(pid)) if pid == int(pid) else repr(float(pid))
 
@@ -130,7 +130,7 @@ def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radiu
         own = np.diff(t)
         own = float(np.median(own[own > 0])) if (own > 0).any() else step
         for k, run in enumerate(_runs(keep, t, max(step, own))):
-            name = f"{prefix}-{_id_text(pid)}" + _part(k)
+            name = f"{prefix}-{id_text(pid)}" + _part(k)
             times = tuple(round(float(v - t0), 6) for v in t[run])
             points = tuple((round(float(a), 4), round(float(b), 4)) for a, b in zip(x[run], y[run]))
             out.append(MovingObstacle(name, radius, times, points, extrapolate=False,
