@@ -123,6 +123,13 @@ def test_experiment_names_the_study_extra(tmp_path, missing):
     assert not (tmp_path / "study").exists()
 
 
+def test_a_quiet_study_needs_no_progress_bar(tmp_path):
+    out = bitangent_without(["tqdm"], "experiment", "--config", "examples/study_small.yaml",
+                            "--seeds", 2, "--out", tmp_path / "study", "--quiet")
+    assert out.returncode == 0, out.stderr
+    assert (tmp_path / "study").is_dir()
+
+
 def test_the_dask_executor_names_the_dask_extra(tmp_path):
     out = bitangent_without(["dask", "distributed"], "experiment", "--config",
                             "examples/study_small.yaml", "--seeds", 2, "--executor", "dask",

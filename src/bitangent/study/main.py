@@ -25,7 +25,7 @@ def run_study(cfg: ExperimentConfig, out_dir, jobs: int | None = None,
     `jobs` (None: all cores), `out_dir` and the executor are checked before any work."""
     check_run(jobs, out_dir)
     check_executor(executor, scheduler)
-    _require_study_extra(cfg)
+    _require_study_extra(cfg, progress)
     os.makedirs(out_dir, exist_ok=True)
     saved = Progress(out_dir, cfg.to_dict())  # rows of an interrupted run are not redone
     rows = saved.rows + run_experiment(cfg, jobs, progress, executor=executor,
@@ -50,9 +50,10 @@ def check_run(jobs, out_dir, flags: tuple[str, str] = ("jobs", "out_dir")) -> No
         raise OutputError(f"{flags[1]} {out_dir}: its parent folder {parent} does not exist")
 
 
-def _require_study_extra(cfg: ExperimentConfig) -> None:
+def _require_study_extra(cfg: ExperimentConfig, progress: bool = True) -> None:
     """Say which extra is missing before the grid runs, not after it (which can take hours)."""
-    require("tqdm", "study", "the study's progress bar")
+    if progress:
+        require("tqdm", "study", "the study's progress bar")
     require("scipy.stats", "study", "the study's statistics")
     if cfg.figures:
         require("matplotlib", "study", "the study's figures (or figures: false in the config)")

@@ -229,7 +229,7 @@ def run_experiment(cfg: ExperimentConfig, jobs: int | None = None, progress: boo
     LocalCluster of `jobs` workers). `done(rows)` is called with each chunk's rows as it
     comes in (to save them); the seeds in `skip` are not run (they are done already)."""
     check_executor(executor, scheduler)
-    tqdm = require("tqdm", "study", "the study's progress bar").tqdm
+    tqdm = require("tqdm", "study", "the study's progress bar").tqdm if progress else _Quiet
     jobs = max(1, jobs or os.cpu_count() or 1)
     todo = [i for i in range(cfg.scene_indices) if i not in skip]
     size = max(1, min(8, len(todo) // (4 * jobs)))  # small chunks keep both cores busy to the end
@@ -246,6 +246,22 @@ def run_experiment(cfg: ExperimentConfig, jobs: int | None = None, progress: boo
             bar.update(n)
     rows.sort(key=sort_key)
     return rows
+
+
+class _Quiet:
+    """tqdm's part the runner uses, doing nothing: --quiet needs no tqdm."""
+
+    def __init__(self, *args, **kwargs):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+    def update(self, n):
+        pass
 
 
 def _on_processes(chunks, cfg, jobs, _scheduler):
