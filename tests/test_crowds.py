@@ -449,6 +449,11 @@ def test_an_online_run_says_when_a_track_is_seen_seldom(tmp_path, capsys):
     assert dense["moving"]
     result = bitangent.simulate(bitangent.Scenario.from_dict(dense), policy="replan")
     assert not any("only at its samples" in n for n in result.info["notes"])
+    # a 1 Hz recording cut at t0 = 0.3 s: gaps of 1.0000000000000002 s are 1 s, not more
+    second = "t,id,x,y\n" + "".join(f"{k},1,0,{k - 4}\n" for k in range(9))
+    doc = crowd_scenario_dict(parse_recording(second, "hz.csv"), (-4, 0), (4, 0), 0.3)
+    result = bitangent.simulate(bitangent.Scenario.from_dict(doc), policy="replan")
+    assert not any("only at its samples" in n for n in result.info["notes"])
 
 
 def test_an_online_run_that_never_waits_reports_no_delay_not_rounding_noise():

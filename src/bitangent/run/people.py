@@ -77,7 +77,7 @@ def sparse_note(scenario: Scenario, most: float = SPARSE) -> str | None:
     recording's, so between them it knows only what it predicted."""
     gaps = [(m.id, float(np.diff(m.times).max())) for m in scenario.moving
             if not m.extrapolate and len(m.times) > 1]
-    sparse = [(i, g) for i, g in gaps if g > most]
+    sparse = [(i, g) for i, g in gaps if g > most * (1 + 1e-9)]  # 1.0000001 s is 1 s
     if not sparse:
         return None
     named = ", ".join(f"{i!r} ({g:.3g} s)" for i, g in sparse[:_SHOWN])
