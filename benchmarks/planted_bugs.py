@@ -1,4 +1,4 @@
-"""Plant issue 10's, issue 11's and the map loader's bugs one at a time and check that a
+"""Plant issue 10's, issue 11's and the map loaders' bugs one at a time and check that a
 test catches each (docs/testing.md).
 
     python benchmarks/planted_bugs.py [NAME ...]    # every plant, or only those named
@@ -85,6 +85,11 @@ P += [
     ("tracks split by UCY's interval", "src/bitangent/scenario/ucy.py",
      "    step = _sorted_step(rows)\n", "    step = 10 / FPS\n",
      ["tests/test_crowds.py::test_a_recording_sampled_every_second_keeps_every_person_whole"]),
+    ("csv columns by position", "src/bitangent/scenario/crowd.py",
+     "rows = table[:, order]", "rows = table",
+     ["tests/test_crowds.py::test_a_csv_header_names_its_columns_in_any_order"]),
+    ("replan ignores options", "src/bitangent/run/simulation.py",
+     "    if given:\n", "    if False:\n", ["tests/test_online_options.py"]),
 ]
 
 # maps in: a GeoJSON file's units
@@ -92,6 +97,8 @@ P += [
     ("degrees planned as metres", "src/bitangent/scenario/geojson.py",
      "    if inside and max(width, height) < DEGREES_SPAN:", "    if False:",
      ["tests/test_geojson.py"]),
+    ("ROS -1 read as free", "src/bitangent/maps/cells.py",
+     "(value > 100) | (value < 0)", "value > 100", ["tests/test_maps.py"]),
 ]
 
 

@@ -247,7 +247,7 @@ def test_invalid_json_names_the_file(tmp_path):
 def test_empty_yaml_is_refused(tmp_path):
     p = tmp_path / "empty.yaml"
     p.write_text("", encoding="utf-8")
-    with pytest.raises(ScenarioError, match="mapping"):
+    with pytest.raises(ScenarioError, match="the file is empty"):
         bitangent.load(p)
 
 
