@@ -56,6 +56,12 @@ def test_keys_map_server_does_not_know_are_ignored_unless_a_misspelling(tmp_path
     assert len(bitangent.load(out).obstacles) == 3
 
 
+def test_planning_a_map_server_map_directly_points_to_import_map(tmp_path, capsys):
+    yaml_path = write_map(tmp_path, yard(), 0.1, (-2.0, 7.0, 0.0))
+    code, out, err = run(capsys, "plan", yaml_path)
+    assert code == 2 and out == "" and "make a scenario of it with `bitangent import-map`" in err
+
+
 BAD = [
     ("image: map.pgm\nresolution: 0.1\n", "'origin' is missing"),
     ("image: map.pgm\nresolution: -1\norigin: [0, 0, 0]\n", "resolution"),

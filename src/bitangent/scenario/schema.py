@@ -80,7 +80,12 @@ def _describe(error) -> str:
     if error.validator == "additionalProperties":
         allowed = sorted(error.schema.get("properties", {}))
         extra = sorted(set(error.instance) - set(allowed))
-        return f"unknown key {', '.join(map(repr, extra))} (allowed: {', '.join(allowed)})"
+        ros = ({"image", "resolution", "origin"} <= set(error.instance)
+               and not error.absolute_path)  # a map_server map, not a scenario
+        hint = ("; this is a ROS map_server map: make a scenario of it with "
+                "`bitangent import-map`" if ros else "")
+        return (f"unknown key {', '.join(map(repr, extra))} (allowed: "
+                f"{', '.join(allowed)}){hint}")
     if error.validator == "oneOf":
         return f"a moving obstacle needs exactly {_FORMS}"
     if error.validator == "required":
