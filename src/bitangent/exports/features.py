@@ -31,9 +31,8 @@ def feature_collection(record) -> dict:
     features += [_feature("Point", [x, y], role="person", id=pid, t=t)
                  for t, pid, x, y in record.people]
     robot = {k: v for k, v in scenario.robot.to_dict().items() if k not in ("start", "goal")}
-    workspace = {k: v for k, v in scenario.to_dict()["workspace"].items()}  # with its unit
     return {"type": "FeatureCollection", "name": scenario.name, "robot": robot,
-            "workspace": workspace, "features": features}
+            "workspace": scenario.workspace.to_dict(), "features": features}  # with its unit
 
 
 def write_geojson(record, path: str) -> None:

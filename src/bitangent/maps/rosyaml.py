@@ -9,8 +9,9 @@
     mode: trinary              # trinary, scale or raw (optional)
 
 A malformed file is refused with a `ScenarioError` naming the file and the key. Other keys
-are ignored, as map_server ignores them, unless one is a near miss of one of these that the file lacks (`free_tresh`, `negat`):
-then it is surely a misspelling, and ignoring it would change the map unseen.
+are ignored, as map_server ignores them, unless one is a near miss of a key above that the
+file lacks (`free_tresh`, `negat`): that is surely a misspelling, and ignoring it would
+change the map unseen.
 """
 
 from __future__ import annotations

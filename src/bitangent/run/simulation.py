@@ -138,12 +138,12 @@ def _check_ends(plan: PlanResult, scenario: Scenario) -> None:
     """Refuse a plan made for another scenario: its path must join this robot's start and
     goal (a path to elsewhere was timed and reported "arrived")."""
     robot, tol = scenario.robot, scenario.tolerance
-    for name, end, at in (("start", plan.path[0], robot.start), ("goal", plan.path[-1],
-                                                                    robot.goal)):
+    for verb, end, name, at in (("starts", plan.path[0], "start", robot.start),
+                                ("ends", plan.path[-1], "goal", robot.goal)):
         if math.dist(end, at) > tol:
-            raise MotionError(f"the plan's path {'starts' if name == 'start' else 'ends'} at "
-                              f"({end[0]:.6g}, {end[1]:.6g}), but this scenario's robot "
-                              f"{name} is ({at[0]:.6g}, {at[1]:.6g}): plan this scenario")
+            raise MotionError(f"the plan's path {verb} at ({end[0]:.6g}, {end[1]:.6g}), but "
+                              f"this scenario's robot {name} is ({at[0]:.6g}, {at[1]:.6g}): "
+                              f"plan this scenario")
 
 
 def _online_only(planner, options: dict, d_max, max_delay, footprints: str) -> None:

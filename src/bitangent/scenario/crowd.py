@@ -93,8 +93,7 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
     if not len(table):
         raise ScenarioError(f"{source}: the recording has a header and no rows")
     if as_csv:
-        rows = table[:, order]
-        warnings = _speed_check(rows[np.lexsort((rows[:, 0], rows[:, 1]))], source)
+        rows, warnings = table[:, order], ()
     else:
         if (table[:, 0] < 0).any():
             k = int(np.flatnonzero(table[:, 0] < 0)[0])
@@ -104,7 +103,7 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
         warnings = _fps_check(table, fps, source)
     rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
     _check_tracks(rows, source)
-    return Recording(rows, warnings, source)
+    return Recording(rows, warnings + (_speed_check(rows, source) if as_csv else ()), source)
 
 
 def _csv_order(header: str, source: str) -> list[int]:
@@ -251,9 +250,9 @@ def crowd_scenario_dict(recording: Recording, start, goal, t0: float, *,
                         margin: float = CROWD_DEFAULTS["margin"],
                         max_accel: float | None = None) -> dict:
     """A scenario document: the people of [t0, t0 + duration] (default: to the recording's
-    end) as tracks with t0 as time 0 (t0 may come before the first sample), the walls as thin obstacles, the workspace the box of
-    tracks, walls, start and goal plus `margin`; the robot's `max_accel` (m/s²) when given.
-    The Scenario made from it checks the rest."""
+    end) as tracks with t0 as time 0 (t0 may come before the first sample), the walls as
+    thin obstacles, the workspace the box of tracks, walls, start and goal plus `margin`;
+    the robot's `max_accel` (m/s²) when given. The Scenario made from it checks the rest."""
     rows = recording.rows
     first, last = float(rows[:, 0].min()), float(rows[:, 0].max())
     if not (math.isfinite(t0) and t0 < last):  # before the first sample: people appear later
