@@ -89,7 +89,7 @@ P += [
      "_runs(keep, t, max(step, own))", "_runs(keep, t, step)",
      ["tests/test_crowds.py::test_a_person_sampled_less_often_than_the_rest_is_kept_whole"]),
     ("csv columns by position", "src/bitangent/scenario/crowd.py",
-     "rows = table[:, order]", "rows = table",
+     "rows, warnings = table[:, order], ()", "rows, warnings = table, ()",
      ["tests/test_crowds.py::test_a_csv_header_names_its_columns_in_any_order"]),
     ("replan ignores options", "src/bitangent/run/simulation.py",
      "    if given:\n", "    if False:\n", ["tests/test_online_options.py"]),
