@@ -55,7 +55,7 @@ def cmd_import_crowd(args) -> int:
     note = start_note(scenario)
     if note:
         _warn([note])
-    lone = lone_samples(recording, doc, args.t0, args.duration)
+    lone = lone_samples(recording, args.t0, args.duration)
     if lone:
         shown = ", ".join(f"{pid} at {t:g} s" for pid, t in lone[:5])
         more = f" and {len(lone) - 5} more" if len(lone) > 5 else ""

@@ -150,10 +150,9 @@ class SimulationResult:
     @cached_property
     def _notes(self) -> tuple[str, ...]:
         online = sparse_note(self.scenario) if self.policy == REPLAN else None
-        until = self.schedule.trajectory.arrival * self.dt if self.schedule else None
         notes = (self.plan.info.get("reason"), disc_note(self.scenario, self.movers),
                  start_note(self.scenario, self.movers), online,
-                 ended_note(self.scenario, until))
+                 ended_note(self.scenario, self.arrival_time))
         return tuple(n for n in notes if n)
 
     def rows(self) -> list[list[float]]:

@@ -18,7 +18,6 @@ from __future__ import annotations
 import io
 import math
 import os
-import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,7 +34,6 @@ CROWD_DEFAULTS = {"robot_radius": 0.3, "robot_speed": 1.2, "person_radius": 0.25
 _FPS_AGREEMENT = 0.2  # the velocity columns and the frame rate may disagree by 20 %
 _OBSMAT_COLUMNS, _CSV_COLUMNS = 8, 4
 _CSV_NAMES = ("t", "id", "x", "y")
-_PIECE = re.compile(r"([b-z]|_\d+)$")  # the suffix of a person's second and later pieces
 _WALKING = (0.05, 5.0)  # m/s: a crowd whose median speed lies outside is in other units
 _UCY_SCENES = ("zara", "students", "uni_examples", "arxiepiskopi", "crowds_")
 
@@ -271,21 +269,11 @@ def crowd_scenario_dict(recording: Recording, start, goal, t0: float, *,
                              f"{recording.credit} From t0 = {t0:g} s.", person_radius, margin)
 
 
-def lone_samples(recording: Recording, doc: dict, t0: float,
+def lone_samples(recording: Recording, t0: float,
                  duration: float | None = None) -> list[tuple[str, float]]:
-    """(person, recording time) of the samples in [t0, t0 + duration] that no track of
-    `doc` (`crowd_scenario_dict`'s) holds: a person seen once between two gaps, which no
-    track can be made of. Their ids as the document's: ped-7, the pieces ped-7b, ped-7_26."""
+    """(person, recording time) of the samples of [t0, t0 + duration] (default: to the
+    recording's end, as `crowd_scenario_dict`) that no track holds: a person seen once
+    between two gaps (`ucy.lone_samples`)."""
     rows = recording.rows
-    end = float(rows[:, 0].max()) if duration is None else t0 + duration
-    inside = rows[(rows[:, 0] >= t0) & (rows[:, 0] <= end)]
-    held: dict[str, set] = {}
-    for m in doc["moving"]:
-        base = _PIECE.sub("", m["id"])
-        held.setdefault(base, set()).update(round(s[0], 6) for s in m["track"])
-    out = []
-    for t, pid in inside[:, :2]:
-        name = f"ped-{ucy.id_text(pid)}"
-        if round(float(t) - t0, 6) not in held.get(name, ()):
-            out.append((name, float(t)))
-    return out
+    duration = float(rows[:, 0].max()) - t0 if duration is None else duration
+    return ucy.lone_samples(rows, t0, t0 + duration)

@@ -24,7 +24,8 @@ from ..errors import ScenarioError
 from .moving import MovingObstacle
 
 __all__ = ["FPS", "CREDIT", "ZARA01_WALL_SHIFT", "read_obsmat", "read_walls", "zara01_walls",
-           "sample_step", "pedestrian_tracks", "wall_obstacles", "scenario_dict"]
+           "sample_step", "pedestrian_tracks", "lone_samples", "wall_obstacles",
+           "scenario_dict"]
 
 FPS = 25.0  # video frames per second: time in seconds is frame / 25
 CREDIT = ('Pedestrian trajectories: UCY "Crowds by Example" (Lerner, Chrysanthou, Lischinski, '
@@ -67,7 +68,8 @@ def zara01_walls(path: str | os.PathLike) -> list[tuple[float, float, float, flo
 
 
 def _runs(keep: np.ndarray, t: np.ndarray, step: float) -> list[np.ndarray]:
-    """Index runs of one pedestrian's samples: kept ones, one more either side, no time gap."""
+    """Index runs of one pedestrian's samples: kept ones, one more either side, no time gap;
+    a run of a single sample too, which no track can be made of."""
     grown = keep.copy()
     grown[1:] |= keep[:-1]
     grown[:-1] |= keep[1:]
@@ -75,11 +77,28 @@ def _runs(keep: np.ndarray, t: np.ndarray, step: float) -> list[np.ndarray]:
     runs = []
     for block in np.split(np.arange(len(t)), cut):
         idx = block[grown[block]]
-        runs += [r for r in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1) if len(r) >= 2]
+        runs += [r for r in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1) if len(r)]
     return runs
 
 
-def id_text(pid: float) -> str:
+def _person_runs(rows: np.ndarray, t0: float, t1: float, region):
+    """Per person of `rows` (t, id, x, y): (id, t, x, y, keep, runs), their samples in time
+    order, which lie in [t0, t1] and the region, and `_runs` of them, split where a sample
+    is missing: more than _GAP of the recording's `sample_step`, or of the person's own
+    median interval when they are sampled less often."""
+    lo_x, lo_y, hi_x, hi_y = region if region is not None else (-math.inf,) * 2 + (math.inf,) * 2
+    rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
+    step = _sorted_step(rows)
+    ids, starts = np.unique(rows[:, 1], return_index=True)
+    for pid, mine in zip(ids, np.split(rows, starts[1:])):  # one block per person
+        t, x, y = mine[:, 0], mine[:, 2], mine[:, 3]
+        keep = (t >= t0) & (t <= t1) & (x >= lo_x) & (x <= hi_x) & (y >= lo_y) & (y <= hi_y)
+        own = np.diff(t)
+        own = float(np.median(own[own > 0])) if (own > 0).any() else step
+        yield pid, t, x, y, keep, _runs(keep, t, max(step, own))
+
+
+def _id_text(pid: float) -> str:
     """A recording's id as written: 7 for 7.0, 1.2 for 1.2 (both int() to 1 once)."""
     return str(int(pid)) if pid == int(pid) else repr(float(pid))
 
@@ -119,23 +138,25 @@ def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radiu
     """
     if not t1 > t0:
         raise ScenarioError(f"pedestrian_tracks: t1 must exceed t0, got t0={t0}, t1={t1}")
-    lo_x, lo_y, hi_x, hi_y = region if region is not None else (-math.inf,) * 2 + (math.inf,) * 2
-    rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
-    step = _sorted_step(rows)
-    ids, starts = np.unique(rows[:, 1], return_index=True)
     out = []
-    for pid, mine in zip(ids, np.split(rows, starts[1:])):  # one block per person
-        t, x, y = mine[:, 0], mine[:, 2], mine[:, 3]
-        keep = (t >= t0) & (t <= t1) & (x >= lo_x) & (x <= hi_x) & (y >= lo_y) & (y <= hi_y)
-        own = np.diff(t)
-        own = float(np.median(own[own > 0])) if (own > 0).any() else step
-        for k, run in enumerate(_runs(keep, t, max(step, own))):
-            name = f"{prefix}-{id_text(pid)}" + _part(k)
+    for pid, t, x, y, _, runs in _person_runs(rows, t0, t1, region):
+        for k, run in enumerate(r for r in runs if len(r) >= 2):
+            name = f"{prefix}-{_id_text(pid)}" + _part(k)
             times = tuple(round(float(v - t0), 6) for v in t[run])
             points = tuple((round(float(a), 4), round(float(b), 4)) for a, b in zip(x[run], y[run]))
             out.append(MovingObstacle(name, radius, times, points, extrapolate=False,
                                       form="track"))
     return out
+
+
+def lone_samples(rows: np.ndarray, t0: float, t1: float, region=None,
+                 prefix: str = "ped") -> list[tuple[str, float]]:
+    """(person, recording time) of the samples in [t0, t1] and the region that
+    `pedestrian_tracks` leaves out: each one a run by itself (a person seen once between two
+    gaps), which no track can be made of."""
+    return [(f"{prefix}-{_id_text(pid)}", float(t[run[0]]))
+            for pid, t, _, _, keep, runs in _person_runs(rows, t0, t1, region)
+            for run in runs if len(run) == 1 and keep[run[0]]]
 
 
 def wall_obstacles(segments, thickness: float = 0.1, prefix: str = "wall") -> list[dict]:

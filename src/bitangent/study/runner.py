@@ -236,9 +236,9 @@ def run_experiment(cfg: ExperimentConfig, jobs: int | None = None, progress: boo
     chunks = [todo[a:a + size] for a in range(0, len(todo), size)]
     rows = []
     run = _on_dask if executor == "dask" else _on_processes
-    # on stderr, only when it is a terminal (disable=None) and progress is wanted
+    # on stderr, only when it is a terminal (disable=None); without progress, _Quiet
     with tqdm(total=cfg.scene_indices, initial=cfg.scene_indices - len(todo), unit="seed",
-              disable=None if progress else True, desc="study", dynamic_ncols=True) as bar:
+              disable=None, desc="study", dynamic_ncols=True) as bar:
         for chunk_rows, n in run(chunks, cfg, jobs, scheduler):
             rows += chunk_rows
             if done is not None:
