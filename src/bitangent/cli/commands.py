@@ -10,7 +10,7 @@ import sys
 
 from ..errors import BitangentError, OutputError
 from ..exports import export_path, export_plan, export_run
-from ..planners import PLANNERS, Planner, Status, get_planner
+from ..planners import DEFAULT_PLANNER, PLANNERS, Planner, Status, get_planner
 from ..run import PAPER_LITERAL_POLICY, REPLAN, literal_options, simulate
 from ..scenario import load
 
@@ -85,7 +85,7 @@ def cmd_plan(args) -> int:
         viz.picture_path(args.plot, "--plot")
     if args.export:
         export_path(args.export)
-    planner, _ = _planner(args.planner or "pst", args.option, args.paper_literal)
+    planner, _ = _planner(args.planner or DEFAULT_PLANNER, args.option, args.paper_literal)
     scenario = load(args.scenario)
     result = planner.plan(scenario)
     if args.export:
@@ -124,7 +124,7 @@ def cmd_simulate(args) -> int:
     if args.online and args.paper_literal:
         raise BitangentError("--paper-literal is the paper's plan-once method; --online "
                              "replans every step: give one of them")
-    _, options = _planner(args.planner or "pst", args.option, args.paper_literal)
+    _, options = _planner(args.planner or DEFAULT_PLANNER, args.option, args.paper_literal)
     policy = (REPLAN if args.online else
               args.policy or (PAPER_LITERAL_POLICY if args.paper_literal else "delay"))
     if args.predictor and policy != REPLAN:

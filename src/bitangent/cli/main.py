@@ -27,7 +27,7 @@ import textwrap
 
 from .. import __version__
 from ..errors import BitangentError
-from ..planners import PLANNERS
+from ..planners import DEFAULT_PLANNER, PLANNERS
 from ..online import PREDICTORS
 from ..run import FOOTPRINTS, PAPER_LITERAL_POLICY, POLICIES, POLICY_HELP, REPLAN
 from .commands import (EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_OK, cmd_demo, cmd_experiment,
@@ -197,7 +197,7 @@ def _parser() -> argparse.ArgumentParser:
     w = command("view", "write the viewer as one self-contained HTML file", cmd_view)
     w.add_argument("scenario", help="scenario file (.json, .yaml)")
     w.add_argument("--html", required=True, metavar="HTML", help="the file to write (.html)")
-    w.add_argument("--planner", choices=sorted(PLANNERS), default="pst",
+    w.add_argument("--planner", choices=sorted(PLANNERS), default=DEFAULT_PLANNER,
                    help="the planner whose path the embedded run follows")
     add_crowd_commands(command, _number)
     return parser

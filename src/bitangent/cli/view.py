@@ -26,6 +26,6 @@ def cmd_serve(args) -> int:
 
 
 def cmd_view(args) -> int:
-    out = write_html(load(args.scenario), args.html, planner=args.planner or "pst")
+    out = write_html(load(args.scenario), args.html, planner=args.planner)
     print(f"viewer: {out}")
     return 0

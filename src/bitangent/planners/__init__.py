@@ -14,12 +14,13 @@ from .options import Option
 from .tree_planners import PSTPlanner, VCTPlanner
 from .visibility import VisibilityPlanner
 
-__all__ = ["PLANNERS", "get_planner", "Planner", "PlanResult", "PreparedMap", "Status",
+__all__ = ["PLANNERS", "DEFAULT_PLANNER", "get_planner", "Planner", "PlanResult", "PreparedMap", "Status",
            "Capabilities", "Option", "PSTPlanner", "VCTPlanner", "VisibilityPlanner"]
 
 PLANNERS: dict[str, type[Planner]] = {
     p.name: p for p in (PSTPlanner, VCTPlanner, VisibilityPlanner)
 }
+DEFAULT_PLANNER = "pst"  # the paper's, when none is named
 
 
 def get_planner(name: str, **options) -> Planner:

@@ -29,7 +29,7 @@ import numpy as np
 from ..errors import MotionError
 from ..motion import POLICY_HELP as TIMING_HELP
 from ..motion import ScheduleResult, check_timing, reverified, time_path
-from ..planners import PlanResult, get_planner
+from ..planners import DEFAULT_PLANNER, PlanResult, get_planner
 from ..scenario import Scenario
 from .online import ONLINE_PLANNER, REPLAN, drive_online
 from .people import check_footprints, movers_of
@@ -129,7 +129,7 @@ def simulate(scenario: Scenario, planner: str | None = None, policy: str = "dela
         return execute_online(scenario, predictor, people_margin=people_margin,
                               record_predictions=record_predictions)
     check_footprints(footprints)
-    plan = get_planner(planner or "pst", **planner_options).plan(scenario)
+    plan = get_planner(planner or DEFAULT_PLANNER, **planner_options).plan(scenario)
     return execute(scenario, plan, policy, d_max=d_max, people_margin=people_margin,
                    footprints=footprints)
 

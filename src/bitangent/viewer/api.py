@@ -15,7 +15,7 @@ import time
 from collections import OrderedDict
 
 from ..errors import BitangentError
-from ..planners import PLANNERS, PlanResult, PreparedMap, get_planner
+from ..planners import DEFAULT_PLANNER, PLANNERS, PlanResult, PreparedMap, get_planner
 from ..run import POLICIES, execute_online, simulate
 from ..scenario import Scenario, loads
 from .replay import replay
@@ -53,7 +53,7 @@ def _point(body: dict, key: str, default) -> tuple[float, float]:
 
 
 def _planners(body: dict) -> list[str]:
-    names = _field(body, "planners", list, ["pst"])
+    names = _field(body, "planners", list, [DEFAULT_PLANNER])
     unknown = [n for n in names if n not in PLANNERS]
     if unknown or not names:
         raise BitangentError(f"request field 'planners': unknown {unknown or 'none given'}; "
@@ -124,7 +124,7 @@ def simulate_run(body: dict) -> dict:
     """{scenario, planner?, policy?} -> the run as frames (see `replay`); policy `replan`
     drives online (the exact planner) and brings the predictions of every step."""
     scenario = _scenario(body)
-    planner = _planners({"planners": [_field(body, "planner", str, "pst")]})[0]
+    planner = _planners({"planners": [_field(body, "planner", str, DEFAULT_PLANNER)]})[0]
     policy = _field(body, "policy", str, "delay")
     if policy not in POLICIES:
         raise BitangentError(f"request field 'policy': unknown {policy!r}; choose from "
