@@ -131,6 +131,29 @@ def test_a_csv_header_without_t_id_x_y_is_refused_by_its_names(tmp_path, capsys,
     assert hint in err and not (tmp_path / "s.json").exists()
 
 
+def test_a_csvs_ids_may_be_words_as_a_tracker_writes_them(tmp_path, capsys):
+    # ids read as written: word ids and number ids side by side, each its own person, the
+    # tracks where the file puts them, and a word id named in the lone-sample warning and
+    # in a single-sample error
+    csv = tmp_path / "tracker.csv"
+    csv.write_text("id,t,x,y\nped_12,0,0,0\nped_12,0.4,0.5,0\n7,0,3,0\n7,0.4,3,0.5\n"
+                   "ped_12,0.8,1,0\nb,0,0,2\nb,0.4,0,2.5\nb,2,0,3\nb,4,0,4\nb,4.4,0,4.5\n")
+    code, text, err = cli("import-crowd", csv, "--start", -2, -2, "--goal", 5, 2, "--t0", 0,
+                          "--out", tmp_path / "s.json", capsys=capsys)
+    moving = {m["id"]: m["track"] for m in json.loads((tmp_path / "s.json").read_text())["moving"]}
+    assert code == 0 and "4 people" in text and "ped-b at 2 s" in err
+    assert sorted(moving) == ["ped-7", "ped-b", "ped-bb", "ped-ped_12"]
+    assert moving["ped-ped_12"] == [[0, 0, 0], [0.4, 0.5, 0], [0.8, 1, 0]]
+    assert moving["ped-7"] == [[0, 3, 0], [0.4, 3, 0.5]]
+    for rows, message in [("ped_12,0,0,0\nped_12,0.4,1,0\nbob,0,3,0\n",
+                           "person bob has a single sample"),
+                          ("ped_12,0,0,0\n,0.4,1,0\n", "line 3, column 1: the id is empty")]:
+        csv.write_text("id,t,x,y\n" + rows)
+        code, _, err = cli("import-crowd", csv, "--start", 0, 0, "--goal", 1, 1, "--t0", 0,
+                           "--out", tmp_path / "e.json", capsys=capsys)
+        assert code == 2 and message in err and "Traceback" not in err
+
+
 def test_a_person_seen_in_many_pieces_gets_one_readable_id_per_piece():
     # 30 runs of 3 samples a second apart, 8 s between runs: ids ped-1, ped-1b ... ped-1z,
     # then ped-1_26 ... (a letter past z was "{")

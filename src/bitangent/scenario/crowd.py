@@ -41,10 +41,11 @@ _UCY_SCENES = ("zara", "students", "uni_examples", "arxiepiskopi", "crowds_")
 @dataclass(frozen=True)
 class Recording:
     """Rows (t seconds, id, x, y) sorted by person then time; sentences worth a warning; the
-    file it came from."""
+    file it came from; a CSV's ids as written when they are words (id k is names[k])."""
     rows: np.ndarray
     warnings: tuple[str, ...] = ()
     source: str = ""
+    names: tuple[str, ...] | None = None
 
     @property
     def credit(self) -> str:
@@ -86,8 +87,9 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
     header = as_csv and not all(map(_parses, first.split(",")))
     order = _csv_order(first, source) if header else list(range(_CSV_COLUMNS))
     table = _fast_table(text, first, as_csv, header)
-    if table is None:  # something is wrong: find it line by line, and name it
-        table = _table(_lines(text, header), source, as_csv)
+    names = None
+    if table is None:  # words for ids, or something wrong: read line by line, name it
+        table, names = _table(_lines(text, header), source, as_csv, order[1])
     if not len(table):
         raise ScenarioError(f"{source}: the recording has a header and no rows")
     if as_csv:
@@ -100,8 +102,9 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
         rows = np.column_stack([table[:, 0] / fps, table[:, 1], table[:, 2], table[:, 4]])
         warnings = _fps_check(table, fps, source)
     rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
-    _check_tracks(rows, source)
-    return Recording(rows, warnings + (_speed_check(rows, source) if as_csv else ()), source)
+    _check_tracks(rows, source, names)
+    return Recording(rows, warnings + (_speed_check(rows, source) if as_csv else ()), source,
+                     names)
 
 
 def _csv_order(header: str, source: str) -> list[int]:
@@ -177,32 +180,46 @@ def _fast_table(text: str, first: str, as_csv: bool, header: bool) -> np.ndarray
     return table
 
 
-def _table(lines, source: str, as_csv: bool) -> np.ndarray:
+def _table(lines, source: str, as_csv: bool,
+           id_column: int) -> tuple[np.ndarray, tuple[str, ...] | None]:
+    """The table line by line, and a CSV's ids as written when any is a word (a tracker's
+    `ped_12`): then each id is its index among them."""
     width = _CSV_COLUMNS if as_csv else _OBSMAT_COLUMNS
     layout = "t,id,x,y" if as_csv else "frame id x z y vx vz vy"
-    out = []
+    out, ids = [], []
     for number, line in lines:
         fields = line.split(",") if as_csv else line.split()
         where = f"{source}: line {number}"
         if len(fields) != width:
             raise ScenarioError(f"{where}: expected {width} columns ({layout}), got "
                                 f"{len(fields)}")
+        if as_csv:
+            ids.append(fields[id_column].strip())
+            if not ids[-1]:
+                raise ScenarioError(f"{where}, column {id_column + 1}: the id is empty")
+            if not _parses(ids[-1]):  # a word: coded below
+                fields = fields[:id_column] + ["0"] + fields[id_column + 1:]
         out.append(_numbers(fields, where))
-    return np.array(out, dtype=float)
+    table = np.array(out, dtype=float)
+    if all(map(_parses, ids)):
+        return table, None
+    names, codes = np.unique(np.array(ids), return_inverse=True)
+    table[:, id_column] = codes
+    return table, tuple(str(n) for n in names)
 
 
-def _check_tracks(rows: np.ndarray, source: str) -> None:
+def _check_tracks(rows: np.ndarray, source: str, names: tuple[str, ...] | None) -> None:
     """Each id has at least two samples, at distinct times."""
     ids, first, counts = np.unique(rows[:, 1], return_index=True, return_counts=True)
     if (counts < 2).any():
         k = int(np.flatnonzero(counts < 2)[0])
-        raise ScenarioError(f"{source}: person {ids[k]:g} has a single sample at t = "
-                            f"{rows[first[k], 0]:g} s; a track needs at least 2")
+        raise ScenarioError(f"{source}: person {ucy._id_text(ids[k], names)} has a single "
+                            f"sample at t = {rows[first[k], 0]:g} s; a track needs at least 2")
     same = (np.diff(rows[:, 1]) == 0) & (np.diff(rows[:, 0]) == 0)
     if same.any():
         k = int(np.flatnonzero(same)[0])
-        raise ScenarioError(f"{source}: person {rows[k, 1]:g} has two samples at t = "
-                            f"{rows[k, 0]:g} s")
+        raise ScenarioError(f"{source}: person {ucy._id_text(rows[k, 1], names)} has two "
+                            f"samples at t = {rows[k, 0]:g} s")
 
 
 def _speed_check(rows: np.ndarray, source: str) -> tuple[str, ...]:
@@ -266,7 +283,8 @@ def crowd_scenario_dict(recording: Recording, start, goal, t0: float, *,
     if max_accel is not None:
         robot["max_accel"] = max_accel
     return ucy.scenario_dict(rows, walls, t0, duration, None, robot, name,
-                             f"{recording.credit} From t0 = {t0:g} s.", person_radius, margin)
+                             f"{recording.credit} From t0 = {t0:g} s.", person_radius, margin,
+                             recording.names)
 
 
 def lone_samples(recording: Recording, t0: float,
@@ -276,4 +294,4 @@ def lone_samples(recording: Recording, t0: float,
     between two gaps (`ucy.lone_samples`)."""
     rows = recording.rows
     duration = float(rows[:, 0].max()) - t0 if duration is None else duration
-    return ucy.lone_samples(rows, t0, t0 + duration)
+    return ucy.lone_samples(rows, t0, t0 + duration, names=recording.names)

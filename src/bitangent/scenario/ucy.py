@@ -98,8 +98,11 @@ def _person_runs(rows: np.ndarray, t0: float, t1: float, region):
         yield pid, t, x, y, keep, _runs(keep, t, max(step, own))
 
 
-def _id_text(pid: float) -> str:
-    """A recording's id as written: 7 for 7.0, 1.2 for 1.2 (both int() to 1 once)."""
+def _id_text(pid: float, names=None) -> str:
+    """A recording's id as written: 7 for 7.0, 1.2 for 1.2 (both int() to 1 once); with
+    `names` (a CSV's ids when they are words), the name at that index."""
+    if names is not None:
+        return names[int(pid)]
     return str(int(pid)) if pid == int(pid) else repr(float(pid))
 
 
@@ -126,7 +129,7 @@ def _sorted_step(rows: np.ndarray) -> float:
 
 
 def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radius: float = 0.25,
-                      prefix: str = "ped") -> list[MovingObstacle]:
+                      prefix: str = "ped", names=None) -> list[MovingObstacle]:
     """People seen in [t0, t1] inside region (xmin, ymin, xmax, ymax), as `track` movers, of
     `rows` (t, id, x, y).
 
@@ -134,14 +137,15 @@ def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radiu
     one sample either side, so people walk in and out rather than pop up; a person who leaves
     and comes back, or is missing for more than _GAP of their sampling interval (the
     recording's `sample_step`, or their own median when they are sampled less often), becomes
-    two movers (`ped-7`, `ped-7b`). They are absent outside their runs.
+    two movers (`ped-7`, `ped-7b`). They are absent outside their runs. With `names`, id k
+    is the k-th name (`ped-ped_12`).
     """
     if not t1 > t0:
         raise ScenarioError(f"pedestrian_tracks: t1 must exceed t0, got t0={t0}, t1={t1}")
     out = []
     for pid, t, x, y, _, runs in _person_runs(rows, t0, t1, region):
         for k, run in enumerate(r for r in runs if len(r) >= 2):
-            name = f"{prefix}-{_id_text(pid)}" + _part(k)
+            name = f"{prefix}-{_id_text(pid, names)}" + _part(k)
             times = tuple(round(float(v - t0), 6) for v in t[run])
             points = tuple((round(float(a), 4), round(float(b), 4)) for a, b in zip(x[run], y[run]))
             out.append(MovingObstacle(name, radius, times, points, extrapolate=False,
@@ -150,11 +154,11 @@ def pedestrian_tracks(rows: np.ndarray, t0: float, t1: float, region=None, radiu
 
 
 def lone_samples(rows: np.ndarray, t0: float, t1: float, region=None,
-                 prefix: str = "ped") -> list[tuple[str, float]]:
+                 prefix: str = "ped", names=None) -> list[tuple[str, float]]:
     """(person, recording time) of the samples in [t0, t1] and the region that
     `pedestrian_tracks` leaves out: each one a run by itself (a person seen once between two
     gaps), which no track can be made of."""
-    return [(f"{prefix}-{_id_text(pid)}", float(t[run[0]]))
+    return [(f"{prefix}-{_id_text(pid, names)}", float(t[run[0]]))
             for pid, t, _, _, keep, runs in _person_runs(rows, t0, t1, region)
             for run in runs if len(run) == 1 and keep[run[0]]]
 
@@ -175,13 +179,13 @@ def wall_obstacles(segments, thickness: float = 0.1, prefix: str = "wall") -> li
 
 def scenario_dict(rows: np.ndarray, segments, t0: float, duration: float, region, robot: dict,
                   name: str, description: str = CREDIT, radius: float = 0.25,
-                  margin: float = 1.0) -> dict:
+                  margin: float = 1.0, names=None) -> dict:
     """A scenario document: walls as thin obstacles, people of [t0, t0 + duration] as tracks.
 
     The workspace is `region` (xmin, ymin, xmax, ymax); without one, the box of the tracks,
     the walls, the robot's start and goal, grown by `margin`.
     """
-    people = pedestrian_tracks(rows, t0, t0 + duration, region, radius)
+    people = pedestrian_tracks(rows, t0, t0 + duration, region, radius, names=names)
     doc = {
         "name": name,
         "description": description,
