@@ -12,6 +12,9 @@ crowd_peers.py); the recorded people are replayed, and do not react to the robot
 milliseconds are CPU time per step (the machine may be shared). A run succeeds when it
 arrives touching no person and no wall (its disc overlapping one by more than WALL_TOL).
 
+`--recording FILE [--map MAP_XML] [--fps F]` runs the same on a recording of your own (obsmat,
+or CSV t,id,x,y in seconds and metres) in place of UCY's scenes.
+
 `--max-accel none 1.0` runs every pair without and with a limit of 1.0 m/s² (one CSV, a
 `max_accel` column, one table each): the online modes honour it (`online/accel.py`), the
 straight drive speeds up at it, ORCA's and social forces' chosen velocities are clipped to it;
@@ -25,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import statistics
 import sys
 from pathlib import Path
 
@@ -33,40 +35,51 @@ import numpy as np
 
 import bitangent
 from bitangent.motion import Trajectory
+from bitangent.errors import ScenarioError
 from bitangent.run import execute_online
 from bitangent.run.crowd_metrics import crowd_metrics
 from bitangent.run.people import movers_of
 from bitangent.run.verify import static_clearance
-from bitangent.scenario.crowd import crowd_scenario_dict, read_recording, scene_walls
+from bitangent.scenario import ucy
+from bitangent.scenario.crowd import (CROWD_DEFAULTS, crowd_scenario_dict, read_recording,
+                                      scene_walls)
 
 sys.path.insert(0, str(Path(__file__).parent))
 from crowd_peers import PEERS  # noqa: E402
+from crowd_report import against_peers, crowded_planning, pair_of, table  # noqa: E402
 
 DATA = Path("/work/shared/data/ucy")
 SCENES = {"zara01": "zara01.map.xml", "zara02": "zara02.map.xml", "students03": None}
 DURATION, MIN_APART, NEAR = 40.0, 6.0, 0.5
-IN_VIEW = 20  # people predicted at a step: the planning target's crowd (issue 11)
-WALL_TOL = 1e-6  # metres: a run whose disc overlaps a wall by more has hit it (the exact
-#                  planner's paths touch its grown outline to about 1e-11 m)
+SPEED = CROWD_DEFAULTS["robot_speed"]
 OFFLINE = ("plan-once delay",)  # refuses an acceleration limit (run.simulation)
 
 
-def pairs(name: str, rng, wanted: int, tries: int):
-    """Seeded crowded scenarios of one scene: (t0, scenario document)."""
-    rec = read_recording(DATA / f"{name}.obsmat.txt")
-    walls = scene_walls(DATA / SCENES[name]) if SCENES[name] else []
+def pairs(name: str, rng, wanted: int, tries: int, data=DATA):
+    """Seeded crowded scenarios of one UCY scene (its files in `data`): (t0, scenario)."""
+    rec = read_recording(Path(data) / f"{name}.obsmat.txt")
+    walls = scene_walls(Path(data) / SCENES[name]) if SCENES[name] else []
+    return recording_pairs(rec, walls, name, rng, wanted, tries)
+
+
+def recording_pairs(rec, walls, name: str, rng, wanted: int, tries: int):
+    """Seeded crowded scenarios of a recording: (t0, scenario). Each runs DURATION seconds of
+    it, or all of a shorter one; start and goal lie in the box of the middle 90 % of its
+    samples, MIN_APART apart (or half the box's diagonal, in a smaller room)."""
     rows = rec.rows
     lo, hi = np.percentile(rows[:, 2:4], 5, axis=0), np.percentile(rows[:, 2:4], 95, axis=0)
-    first, last = rows[:, 0].min(), rows[:, 0].max() - DURATION
+    duration = min(DURATION, float(np.ptp(rows[:, 0])))
+    first, last = rows[:, 0].min(), rows[:, 0].max() - duration
+    apart = min(MIN_APART, float(np.hypot(*(hi - lo))) / 2)
     out = []
     for _ in range(tries):
         if len(out) == wanted:
             break
         t0 = float(rng.uniform(first, last))
         start, goal = rng.uniform(lo, hi), rng.uniform(lo, hi)
-        if np.linalg.norm(goal - start) < MIN_APART:
+        if np.linalg.norm(goal - start) < apart:
             continue
-        doc = crowd_scenario_dict(rec, start.round(3), goal.round(3), t0, duration=DURATION,
+        doc = crowd_scenario_dict(rec, start.round(3), goal.round(3), t0, duration=duration,
                                   walls=walls, name=name)
         scenario = bitangent.Scenario.from_dict(doc)
         if crowded(scenario):
@@ -125,21 +138,6 @@ def online(predictor):
     return run
 
 
-def crowded_planning(rows, most: int = IN_VIEW) -> str:
-    """Each online method's planning ms per step (median / p95) over the steps at which it
-    predicted at least `most` people, pooled over its runs."""
-    lines = []
-    for method in dict.fromkeys(r["method"] for r in rows if r.get("_in_view")):
-        steps = [(m, n) for r in rows if r["method"] == method
-                 for m, n in zip(r["_ms"], r["_in_view"])]
-        ms = [m for m, n in steps if n >= most]
-        figures = (f"{np.median(ms):.2f} / {np.percentile(ms, 95):.2f} ms (median / p95)"
-                   if ms else "no such step")
-        lines.append(f"{method}: planning with {most} or more people in view: {figures} "
-                     f"over {len(ms)} of {len(steps)} steps")
-    return "\n".join(lines)
-
-
 def judged(scenario, traj, arrived, ms) -> dict:
     path = traj.positions
     static = static_clearance(scenario, path).gap
@@ -148,46 +146,69 @@ def judged(scenario, traj, arrived, ms) -> dict:
                          static, ms)  # with `appeared_into`: tracks that began at the robot
 
 
-def table(rows) -> str:
-    head = ("| method | runs | success | collided (runs) | caused (runs) | suffered (runs) | "
-            "walls hit (runs) | time to goal median / p90 s | path m | personal space s | "
-            "planning ms median / p95 |")
-    lines = [head, "|" + "---|" * 11]
-    for method in dict.fromkeys(r["method"] for r in rows):
-        mine = [r for r in rows if r["method"] == method]
-        ok = [r for r in mine if succeeded(r)]
-        times = [r["time_to_goal"] for r in mine if r["arrived"]]
-        ms = [m for r in mine for m in r["_ms"]]
-        pct = lambda xs, q: f"{np.percentile(xs, q):.1f}" if xs else "-"  # noqa: E731
-        lines.append(
-            f"| {method} | {len(mine)} | {100 * len(ok) / len(mine):.0f} % | "
-            f"{sum(r['caused_collisions'] + r['suffered_collisions'] > 0 for r in mine)} | "
-            f"{sum(r['caused_collisions'] > 0 for r in mine)} | "
-            f"{sum(r['suffered_collisions'] > 0 for r in mine)} | "
-            f"{sum(map(hit_wall, mine))} | {pct(times, 50)} / {pct(times, 90)} | "
-            f"{statistics.median(r['path_length'] for r in mine):.1f} | "
-            f"{statistics.mean(r['personal_space_time'] for r in mine):.2f} | "
-            f"{np.median(ms):.2f} / {np.percentile(ms, 95):.2f} |")
-    return "\n".join(lines)
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--pairs", type=int, default=100, help="pairs per scene")
     ap.add_argument("--seed", type=int, default=20240011)
-    ap.add_argument("--scenes", nargs="+", default=list(SCENES), choices=list(SCENES))
+    ap.add_argument("--scenes", nargs="+", choices=list(SCENES),
+                    help=f"UCY's scenes to run (default: all, {', '.join(SCENES)})")
+    ap.add_argument("--data", default=DATA, help=f"the folder of UCY's files (default {DATA})")
+    ap.add_argument("--recording", metavar="FILE",
+                    help="run on this recording (obsmat, or CSV t,id,x,y in seconds and "
+                         "metres) in place of UCY's scenes")
+    ap.add_argument("--map", metavar="MAP_XML", help="the recording's walls (map.xml)")
+    ap.add_argument("--fps", type=float, default=ucy.FPS,
+                    help=f"the recording's frame rate, for obsmat frames (default {ucy.FPS:g})")
     ap.add_argument("--out", default="crowds.csv")
     ap.add_argument("--max-accel", nargs="+", type=acceleration, default=[None], metavar="A",
                     help="the robot's acceleration limits to run, m/s², each on the same "
                          "pairs ('none': instant speed changes; default none)")
     args = ap.parse_args(argv)
+    if args.recording and args.scenes:
+        ap.error("give --recording or --scenes, not both")
+    if args.map and not args.recording:
+        ap.error("--map goes with --recording (UCY's scenes have their own)")
     rng = np.random.default_rng(args.seed)
+    try:
+        scenes = _scenes(args, rng)
+        rows = _runs(scenes, args.max_accel)
+    except ScenarioError as e:
+        print(f"crowds.py: error: {e}", file=sys.stderr)
+        return 2
+    if not rows:
+        print(f"crowds.py: no crowded pair in {40 * args.pairs} tries: a pair is kept when a "
+              f"straight drive at {SPEED} m/s would come within {NEAR} m of two people "
+              f"(and starts clear of everyone)", file=sys.stderr)
+        return 1
+    keys = [k for k in rows[0] if not k.startswith("_")] + ["seed"]
+    with open(args.out, "w", newline="") as f:
+        w = csv.DictWriter(f, keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({**{k: r[k] for k in keys if k != "seed"}, "seed": args.seed})
+    kept = len(set(map(pair_of, rows)))
+    print(f"seed {args.seed}, {args.pairs} pairs per scene asked, {kept} kept; scenes "
+          f"{', '.join(name for name, _ in scenes)}")
+    for accel in args.max_accel:
+        print(f"\nmax_accel {'none (instant speed changes)' if accel is None else accel}"
+              + ("" if accel is None else f"; not run: {', '.join(OFFLINE)} (refused: "
+                                          f"its schedule changes speed at once)"))
+        mine = [r for r in rows if r["max_accel"] == ("" if accel is None else accel)]
+        print(table(mine))
+        print(against_peers(mine))
+        print(crowded_planning(mine))
+    return 0
+
+
+def _runs(scenes, accels) -> list[dict]:
+    """Every method on every pair of every scene, with each acceleration limit: one row a
+    run (the metrics of `judged`, and the planning times and people in view per step)."""
     methods = {"online-smooth": online("smooth"), "online-last2": online("last2"),
                "plan-once delay": plan_once, "straight": straight, **PEERS}
     rows = []
-    for scene in args.scenes:
-        for t0, scenario in pairs(scene, rng, args.pairs, 40 * args.pairs):
-            for accel in args.max_accel:
+    for scene, found in scenes:
+        for t0, scenario in found():
+            for accel in accels:
                 limited = scenario.with_robot(max_accel=accel)
                 mine = {k: v for k, v in methods.items() if accel is None or k not in OFFLINE}
                 for method, run in mine.items():
@@ -200,62 +221,22 @@ def main(argv=None) -> int:
                 print(f"{scene} t0={t0:.1f} max_accel {accel}: " + ", ".join(
                     f"{r['method']} {'ok' if r['arrived'] else 'no'}/{r['caused_collisions']}"
                     for r in rows[-len(mine):]), file=sys.stderr)
-    keys = [k for k in rows[0] if not k.startswith("_")] + ["seed"]
-    with open(args.out, "w", newline="") as f:
-        w = csv.DictWriter(f, keys)
-        w.writeheader()
-        for r in rows:
-            w.writerow({**{k: r[k] for k in keys if k != "seed"}, "seed": args.seed})
-    kept = len({(r["scene"], r["t0"]) for r in rows})
-    print(f"seed {args.seed}, {args.pairs} pairs per scene asked, {kept} kept; scenes "
-          f"{', '.join(args.scenes)}")
-    for accel in args.max_accel:
-        print(f"\nmax_accel {'none (instant speed changes)' if accel is None else accel}"
-              + ("" if accel is None else f"; not run: {', '.join(OFFLINE)} (refused: "
-                                          f"its schedule changes speed at once)"))
-        mine = [r for r in rows if r["max_accel"] == ("" if accel is None else accel)]
-        print(table(mine))
-        print(against_peers(mine))
-        print(crowded_planning(mine))
-    return 0
+    return rows
 
 
-def succeeded(r) -> bool:
-    """Arrived, touching no person and no wall."""
-    return (r["arrived"] and not r["caused_collisions"] and not r["suffered_collisions"]
-            and not hit_wall(r))
-
-
-def hit_wall(r) -> bool:
-    return r["min_static_clearance"] < -WALL_TOL
-
-
-def against_peers(rows, ours: str = "online-smooth") -> str:
-    """Each method's success with its Wilson 95 % interval, and our median time to goal
-    against each other method's: over all arrived runs (the table's medians), and paired
-    over the runs both succeeded in (the same pairs, so a peer's fast collided runs do not
-    count)."""
-    from scipy.stats import binomtest
-    lines, by = [], {}
-    for r in rows:
-        by.setdefault((r["scene"], r["t0"]), {})[r["method"]] = r
-    for method in dict.fromkeys(r["method"] for r in rows):
-        mine = [r for r in rows if r["method"] == method]
-        k = sum(map(succeeded, mine))
-        ci = binomtest(k, len(mine)).proportion_ci(method="wilson")
-        line = (f"{method}: success {k}/{len(mine)} = {100 * k / len(mine):.1f} % "
-                f"[{100 * ci.low:.1f}, {100 * ci.high:.1f}]")
-        both = [(d[ours]["time_to_goal"], d[method]["time_to_goal"]) for d in by.values()
-                if ours in d and method in d and succeeded(d[ours]) and succeeded(d[method])]
-        arrived = [r["time_to_goal"] for r in mine if r["arrived"]]
-        own = [r["time_to_goal"] for r in rows if r["method"] == ours and r["arrived"]]
-        if method != ours and both and arrived and own:
-            a = np.array(both)
-            line += (f"; {ours} time to goal / its: medians {np.median(own) / np.median(arrived):.2f}"
-                     f", paired median {np.median(a[:, 0] / a[:, 1]):.2f} over the {len(a)} "
-                     f"pairs both succeeded in")
-        lines.append(line)
-    return "\n".join(lines)
+def _scenes(args, rng):
+    """(name, a function giving its pairs) for each scene: the recording's, or UCY's. The
+    pairs are drawn in order, scene by scene, from the one seeded generator."""
+    tries = 40 * args.pairs
+    if not args.recording:
+        return [(name, lambda name=name: pairs(name, rng, args.pairs, tries, args.data))
+                for name in args.scenes or SCENES]
+    rec = read_recording(args.recording, args.fps)
+    for warning in rec.warnings:
+        print(f"crowds.py: warning: {warning}", file=sys.stderr)
+    walls = scene_walls(args.map) if args.map else []
+    name = Path(args.recording).name.split(".")[0]
+    return [(name, lambda: recording_pairs(rec, walls, name, rng, args.pairs, tries))]
 
 
 def acceleration(text: str):

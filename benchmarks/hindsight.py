@@ -48,6 +48,7 @@ from bitangent.run.people import movers_of
 
 sys.path.insert(0, str(Path(__file__).parent))
 import crowds  # noqa: E402
+from crowd_report import against_peers, succeeded  # noqa: E402
 from hindsight_grid import CELL, MAX_TIME, SNAP, Crowd, Grid, stood  # noqa: E402
 from hindsight_limited import limited  # noqa: E402
 
@@ -207,7 +208,7 @@ def main(argv=None) -> int:
                              "trapped_at": trap[1] if trap else "", "possible": possible,
                              "seed": a.seed})
                 print(f"{scene} t0={t0:.1f} max_accel {accel}: "
-                      f"{'clean' if crowds.succeeded(m) else 'no clean way'}"
+                      f"{'clean' if succeeded(m) else 'no clean way'}"
                       f"{f', trapped by {trap[0]}' if trap else ''}"
                       f"{'' if possible else ', impossible'}", flush=True)
     with a.out.open("w", newline="") as f:
@@ -229,26 +230,26 @@ def _print_summaries(rows, theirs) -> None:
 
 def summary(mine, theirs) -> str:
     """The bound's success and time to goal; with a crowds.py CSV's rows of the same pairs,
-    each method's against it (`crowds.against_peers`) and why online-smooth's failed runs
+    each method's against it (`against_peers`) and why online-smooth's failed runs
     failed: trapped from the start, or with a clean way that it did not find."""
     pairs = {(r["scene"], r["t0"]) for r in mine}
     theirs = [r for r in theirs if (r["scene"], r["t0"]) in pairs]
-    ok = [r for r in mine if crowds.succeeded(r)]
+    ok = [r for r in mine if succeeded(r)]
     times = [r["time_to_goal"] for r in ok]
     lines = [f"hindsight: clean {len(ok)} / {len(mine)}; no clean run possible (proved) "
              f"{sum(not r['possible'] for r in mine)}, of them trapped at the start "
              f"{sum(bool(r['trapped_by']) for r in mine)}; time to goal median "
              f"{statistics.median(times) if times else math.nan:.2f} s"]
     if theirs:
-        lines.append(crowds.against_peers(theirs + mine, ours="hindsight"))
+        lines.append(against_peers(theirs + mine, ours="hindsight"))
         bound = {(r["scene"], r["t0"]): r for r in mine}
         failed = [bound[(r["scene"], r["t0"])] for r in theirs
-                  if r["method"] == "online-smooth" and not crowds.succeeded(r)
+                  if r["method"] == "online-smooth" and not succeeded(r)
                   and (r["scene"], r["t0"]) in bound]
         lines.append(f"online-smooth failed {len(failed)}: no clean run possible "
                      f"{sum(not r['possible'] for r in failed)}, a clean way with hindsight "
-                     f"{sum(map(crowds.succeeded, failed))}")
-        clean = {(r["scene"], r["t0"]) for r in theirs + mine if crowds.succeeded(r)}
+                     f"{sum(map(succeeded, failed))}")
+        clean = {(r["scene"], r["t0"]) for r in theirs + mine if succeeded(r)}
         proved = sum(not r["possible"] for r in mine)
         lines.append(f"a clean run exists in {len(clean)} of {len(mine)} (hindsight's "
                      f"{len(ok)}, {len(clean) - len(ok)} more run clean by a method of the CSV)"
