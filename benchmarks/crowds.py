@@ -42,7 +42,7 @@ from bitangent.run.people import movers_of
 from bitangent.run.verify import static_clearance
 from bitangent.scenario import ucy
 from bitangent.scenario.crowd import (CROWD_DEFAULTS, crowd_scenario_dict, read_recording,
-                                      scene_walls)
+                                      scene_walls, walls_far_from_people)
 
 sys.path.insert(0, str(Path(__file__).parent))
 from crowd_peers import PEERS  # noqa: E402
@@ -235,6 +235,9 @@ def _scenes(args, rng):
     for warning in rec.warnings:
         print(f"crowds.py: warning: {warning}", file=sys.stderr)
     walls = scene_walls(args.map) if args.map else []
+    far = walls_far_from_people(rec, walls)
+    if far:
+        print(f"crowds.py: warning: {far}", file=sys.stderr)
     name = Path(args.recording).name.split(".")[0]
     return [(name, lambda: recording_pairs(rec, walls, name, rng, args.pairs, tries))]
 

@@ -226,6 +226,10 @@ def test_only_ucy_scenes_are_credited_to_ucy_and_an_empty_window_is_said(tmp_pat
     assert code == 0 and "0 people" in text and doc["moving"] == []
     assert "no one is in" in err and "t0 = 2 s and t0 + 3 s" in err
     assert "Lerner" not in doc["description"] and "lab.csv" in doc["description"]
+    opentraj = tmp_path / "zara01"  # OpenTraj's layout: zara01/obsmat.txt
+    opentraj.mkdir()
+    (opentraj / "obsmat.txt").write_text(OBSMAT.read_text())
+    assert "Lerner" in read_recording(opentraj / "obsmat.txt").credit
 
 
 @pytest.mark.parametrize("text, message", [

@@ -53,6 +53,27 @@ def test_zara01_walls_move_the_shop_front_into_zara01s_frame():
     assert walls[4:] == raw[4:]
 
 
+def test_zara01s_map_is_known_by_its_walls_not_its_name_and_a_map_far_from_people_is_said(
+        tmp_path):
+    # OpenTraj's own layout names it zara01/map.xml: shifted all the same; a map in another
+    # scene's frame (zara01's unshifted shop front, 3 m and more from everyone in the
+    # excerpt) gets a warning, the shifted one none
+    from bitangent.scenario.crowd import read_recording, scene_walls, walls_far_from_people
+    renamed = tmp_path / "map.xml"
+    renamed.write_text(WALLS.read_text())
+    assert scene_walls(renamed) == ucy.zara01_walls(WALLS) != ucy.read_walls(WALLS)
+    other = tmp_path / "zara02.map.xml"  # zara01's first 4 segments: zara02's walls
+    other.write_text("<Map>" + "".join(f'<Line x1="{a}" y1="{b}" x2="{c}" y2="{d}"/>'
+                                       for a, b, c, d in ucy.read_walls(WALLS)[:4]) + "</Map>")
+    assert scene_walls(other) == ucy.read_walls(WALLS)[:4]
+    recording = read_recording(OBSMAT)
+    assert walls_far_from_people(recording, scene_walls(WALLS)) is None
+    warning = walls_far_from_people(recording, ucy.read_walls(WALLS))
+    assert warning.startswith("4 of the 7 walls lie more than 2 m from everyone") \
+        and "zara01_excerpt.obsmat.txt" in warning
+    assert walls_far_from_people(recording, []) is None
+
+
 def test_scenario_from_the_excerpt_loads_and_simulates(rows):
     robot = {"start": [-6.0, 12.0], "goal": [0.9, 10.0], "radius": 0.3, "speed": 0.5, "dt": 0.4}
     doc = ucy.scenario_dict(rows, ucy.zara01_walls(WALLS), 0.0, 10.0, (-7.5, 4.8, 6.5, 20.8),

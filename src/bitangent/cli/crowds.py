@@ -11,7 +11,7 @@ from ..errors import OutputError, ScenarioError
 from ..run.people import start_note
 from ..scenario import Scenario
 from ..scenario.crowd import (CROWD_DEFAULTS, crowd_scenario_dict, lone_samples,
-                              read_recording, scene_walls)
+                              read_recording, scene_walls, walls_far_from_people)
 from ..scenario.ucy import FPS, sample_step
 
 __all__ = ["add_crowd_commands"]
@@ -36,6 +36,7 @@ def cmd_import_crowd(args) -> int:
     recording = read_recording(args.file, args.fps)
     _warn(recording.warnings)
     walls = scene_walls(args.map) if args.map else []
+    _warn(filter(None, [walls_far_from_people(recording, walls)]))
     doc = crowd_scenario_dict(
         recording, args.start, args.goal, args.t0, duration=args.duration, walls=walls,
         name=os.path.splitext(os.path.basename(args.file))[0],

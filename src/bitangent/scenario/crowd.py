@@ -27,13 +27,14 @@ from . import ucy
 from .model import MAX_VERTICES
 
 __all__ = ["Recording", "read_recording", "parse_recording", "crowd_scenario_dict",
-           "scene_walls", "lone_samples", "CROWD_DEFAULTS"]
+           "scene_walls", "walls_far_from_people", "lone_samples", "CROWD_DEFAULTS"]
 
 CROWD_DEFAULTS = {"robot_radius": 0.3, "robot_speed": 1.2, "person_radius": 0.25, "dt": 0.1,
                   "margin": 1.0}
 _FPS_AGREEMENT = 0.2  # the velocity columns and the frame rate may disagree by 20 %
 _OBSMAT_COLUMNS, _CSV_COLUMNS = 8, 4
 _CSV_NAMES = ("t", "id", "x", "y")
+_FAR_WALL = 2.0  # metres: a wall this far from every person is probably in another frame
 _WALKING = (0.05, 5.0)  # m/s: a crowd whose median speed lies outside is in other units
 _UCY_SCENES = ("zara", "students", "uni_examples", "arxiepiskopi", "crowds_")
 
@@ -49,10 +50,11 @@ class Recording:
 
     @property
     def credit(self) -> str:
-        """Whose trajectories these are: UCY's credit for their scenes' files (by name, as
-        the authors ask), else the file's name."""
+        """Whose trajectories these are: UCY's credit for their scenes' files (by the file's
+        or its folder's name, as the authors ask), else the file's name."""
         name = os.path.basename(self.source)
-        if name.lower().startswith(_UCY_SCENES):
+        folder = os.path.basename(os.path.dirname(self.source))  # OpenTraj's zara01/obsmat.txt
+        if name.lower().startswith(_UCY_SCENES) or folder.lower().startswith(_UCY_SCENES):
             return ucy.CREDIT
         return f"Pedestrian trajectories from {name}." if name else "Pedestrian trajectories."
 
@@ -70,11 +72,30 @@ def read_recording(path: str | os.PathLike, fps: float = ucy.FPS) -> Recording:
 
 
 def scene_walls(path: str | os.PathLike) -> list[tuple[float, float, float, float]]:
-    """A map.xml's wall segments in its scene's frame: zara01's (by its file name) shifted
-    where the OpenTraj file has them in zara02's frame."""
-    if "zara01" in os.path.basename(os.fspath(path)):
-        return ucy.zara01_walls(path)
-    return ucy.read_walls(path)
+    """A map.xml's wall segments in its scene's frame: OpenTraj's zara01 file (known by its
+    segments, whatever its name) shifted where it has them in zara02's frame."""
+    segments = ucy.read_walls(path)
+    return ucy.zara01_walls(path) if ucy.is_zara01_map(segments) else segments
+
+
+def walls_far_from_people(recording: Recording, walls, far: float = _FAR_WALL) -> str | None:
+    """A warning when at least half of the walls (segments) lie more than `far` metres from
+    every sample of the recording: they are probably in another frame (another scene's map,
+    or one that needs shifting)."""
+    if not len(walls):
+        return None
+    from shapely import LineString, STRtree, points
+
+    samples = points(recording.rows[:, 2:4])
+    lines = [LineString([(x1, y1), (x2, y2)]) for x1, y1, x2, y2 in walls]
+    _, gaps = STRtree(samples).query_nearest(lines, return_distance=True, all_matches=False)
+    n = int((gaps > far).sum())
+    if 2 * n < len(lines):
+        return None
+    return (f"{n} of the {len(lines)} walls lie more than {far:g} m from everyone "
+            f"{os.path.basename(recording.source) or 'the recording'} has (the farthest "
+            f"{float(gaps.max()):.3g} m): are they in the recording's frame? (another "
+            f"scene's map?)")
 
 
 def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:

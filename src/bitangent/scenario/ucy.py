@@ -23,7 +23,8 @@ import numpy as np
 from ..errors import ScenarioError
 from .moving import MovingObstacle
 
-__all__ = ["FPS", "CREDIT", "ZARA01_WALL_SHIFT", "read_obsmat", "read_walls", "zara01_walls",
+__all__ = ["FPS", "CREDIT", "ZARA01_WALL_SHIFT", "read_obsmat", "read_walls", "is_zara01_map",
+           "zara01_walls",
            "sample_step", "pedestrian_tracks", "lone_samples", "wall_obstacles",
            "scenario_dict"]
 
@@ -31,8 +32,10 @@ FPS = 25.0  # video frames per second: time in seconds is frame / 25
 CREDIT = ('Pedestrian trajectories: UCY "Crowds by Example" (Lerner, Chrysanthou, Lischinski, '
           'Eurographics 2007), obsmat conversion and walls from OpenTraj (Amirian et al., '
           'ACCV 2020).')
-# zara01.map.xml's first 4 segments are a copy of zara02's walls, in zara02's frame
+# zara01.map.xml's first 4 segments are a copy of zara02's walls, in zara02's frame; its
+# last 3, the parked car, are in zara01's and tell the file apart whatever its name
 ZARA01_WALL_SHIFT = (0.013, 15.61)
+_ZARA01_CAR = ((-7.0, 11.5, -5.0, 11.5), (-5.0, 11.5, -5.0, 7.0), (-5.0, 7.0, -7.0, 6.5))
 _GAP = 1.5  # a jump of more than 1.5 sample intervals splits a track (a missing sample)
 
 
@@ -58,6 +61,11 @@ def read_walls(path: str | os.PathLike) -> list[tuple[float, float, float, float
         raise ScenarioError(f"{os.fspath(path)}: cannot read the wall file ({e})") from None
     return [tuple(float(e.get(k)) for k in ("x1", "y1", "x2", "y2"))
             for e in root.iter() if e.tag.split("}")[-1] == "Line"]
+
+
+def is_zara01_map(segments) -> bool:
+    """Whether wall segments are OpenTraj's zara01 map.xml's: 7, the last 3 its parked car."""
+    return len(segments) == 7 and np.allclose(segments[4:], _ZARA01_CAR, rtol=0, atol=1e-9)
 
 
 def zara01_walls(path: str | os.PathLike) -> list[tuple[float, float, float, float]]:
