@@ -155,3 +155,22 @@ def test_the_bounce_example_runs_delay_against_replan_among_people_who_bounce():
     delay = next(r for r in rows if r["policy"] == "delay")
     assert replan["dynamic_status"] == "arrived" and not replan["collided"]
     assert delay["collided"] or delay["dynamic_status"] != "arrived"
+
+
+def test_replan_among_several_people_counts_keeps_the_length_invariant():
+    """The path-length invariant compares the plans made among the fewest and the most
+    people; replan's rows hold the path driven round them, which differs by people count,
+    and are left out of it (a healthy run with replan and n_dynamic [2, 4] reported it
+    violated and exited 1). A planner's rows that differ still break it."""
+    from bitangent.study.invariants import check_invariants, length_invariant
+    cfg = ExperimentConfig(seeds=2, n_static=(2,), n_dynamic=(2, 4),
+                           planners=("visibility",), policies=("delay", "replan"))
+    rows = [r for i in range(2) for r in seed_rows(i, cfg)]
+    driven = {(r["seed"], r["n_dynamic"]): r["path_length"] for r in rows
+              if r["policy"] == "replan"}
+    assert any(driven[(s, 2)] != driven[(s, 4)] for s in range(2))  # the case at stake
+    check = check_invariants(rows, 1e-9)["length_independent_of_people"]
+    assert check["holds"] and check["checked"] == 2
+    delay = [dict(r) for r in rows if r["policy"] == "delay"]
+    delay[0]["path_length"] += 1.0
+    assert not length_invariant(delay)["holds"]

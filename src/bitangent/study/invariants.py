@@ -16,6 +16,8 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+from ..run import REPLAN
+
 __all__ = ["check_invariants", "length_invariant", "monotone_invariant", "optimum_invariant",
            "groups_by"]
 
@@ -73,7 +75,9 @@ def check_invariants(rows, tol: float, point_robot=lambda variant: variant == "i
 def length_invariant(rows) -> dict:
     """The path does not depend on the people: the runner plans every static scene among the
     fewest and again among the most people of the grid, so rows of different people counts
-    come from different plans, which must agree in length and waypoints exactly."""
+    come from different plans, which must agree in length and waypoints exactly. The
+    `replan` policy's rows are left out: theirs is the path driven round the people."""
+    rows = [r for r in rows if r.get("policy") != REPLAN]
     groups = {k: g for k, g in groups_by(rows, SCENE).items()
               if len({r["n_dynamic"] for r in g}) > 1}
     bad = [list(k) for k, g in groups.items()
