@@ -40,6 +40,23 @@ def test_import_then_plan(tmp_path, capsys):
     assert grid_violations(path, grid, 0.1, (-2.0, 7.0, 0.0), radius=0.12) == []
 
 
+def test_a_point_robot_and_a_blocked_or_outside_start_are_warned_of(tmp_path, capsys):
+    # exit 0 (the file is what was asked for), but what plan would trip over is said: a
+    # robot without a radius, a start in a block, a goal off the map; the speed is m/s
+    yaml_path = write_map(tmp_path, yard(), 0.1, (-2.0, 7.0, 0.0))
+    out = tmp_path / "s.json"
+    code, _, err = run(capsys, "import-map", yaml_path, "--start", -0.6, 8.5, "--goal", 9, 8,
+                       "--out", out)
+    assert code == 0 and "no --robot-radius: the scenario's robot is a point" in err
+    assert "the robot's disc at the start (-0.6, 8.5) meets obstacle" in err
+    assert "the goal (9, 8) lies outside the map, which spans (-2, 7) to (3, 10)" in err
+    code, _, err = run(capsys, "import-map", yaml_path, *ARGS, "--robot-speed", 0.5,
+                       "--out", out)
+    robot = bitangent.load(out).robot
+    assert code == 0 and "warning" not in err
+    assert robot.max_speed == pytest.approx(0.5) and robot.dt == pytest.approx(0.1)
+
+
 def test_unknown_free_frees_the_unknown_patch(tmp_path, capsys):
     yaml_path = write_map(tmp_path, yard(), 0.1, (-2.0, 7.0, 0.0))
     out = tmp_path / "s.json"

@@ -104,11 +104,13 @@ def add_crowd_commands(command, number) -> None:
                    help="recording time (s) that becomes time 0")
     c.add_argument("--duration", type=number(1e-9), metavar="S",
                    help="seconds of recording kept (default: to its end)")
-    c.add_argument("--robot-radius", type=number(0), default=d["robot_radius"], metavar="R")
+    c.add_argument("--robot-radius", type=number(0), default=d["robot_radius"], metavar="R",
+                   help=f"the robot's radius, m (default {d['robot_radius']:g})")
     c.add_argument("--robot-speed", type=number(1e-9), default=d["robot_speed"], metavar="V",
-                   help="top speed, m/s")
+                   help=f"top speed, m/s (default {d['robot_speed']:g})")
     c.add_argument("--person-radius", type=number(0), default=d["person_radius"],
-                   metavar="P")
+                   metavar="P", help=f"each person's radius, m (default "
+                                     f"{d['person_radius']:g})")
     c.add_argument("--max-accel", type=number(1e-9), metavar="A",
                    help="the robot's acceleration limit, m/s² (default: none, instant "
                         "speed changes; only --online honours it)")

@@ -8,11 +8,14 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 
 from ..errors import OutputError
 from ..maps import load_map
 
 __all__ = ["add_import_map", "cmd_import_map"]
+
+ROBOT_SPEED, ROBOT_DT = 1.0, 0.1  # m/s and s: an indoor robot's, not Robot's 1 a step
 
 
 def add_import_map(command, number) -> None:
@@ -23,7 +26,12 @@ def add_import_map(command, number) -> None:
     p.add_argument("--start", nargs=2, type=number(-1e12), required=True, metavar=("X", "Y"),
                    help="the robot's start, in the map's world coordinates (metres)")
     p.add_argument("--goal", nargs=2, type=number(-1e12), required=True, metavar=("X", "Y"))
-    p.add_argument("--robot-radius", type=number(0), default=0.0, metavar="R")
+    p.add_argument("--robot-radius", type=number(0), default=0.0, metavar="R",
+                   help="the robot's radius, metres (default 0: a point robot, whose paths "
+                        "graze the walls; a warning says so)")
+    p.add_argument("--robot-speed", type=number(1e-9), default=ROBOT_SPEED, metavar="V",
+                   help=f"the robot's top speed, m/s (default {ROBOT_SPEED:g}), with a step "
+                        f"of {ROBOT_DT:g} s")
     p.add_argument("--simplify", type=number(0), metavar="TOL",
                    help="simplify the outlines within TOL metres, each still holding all "
                         "its cells (default: one cell; 0 keeps the exact cell outlines)")
@@ -50,7 +58,10 @@ def cmd_import_map(args) -> int:
         viz.picture_path(args.plot, "--plot")
     grid = load_map(args.map, unknown=args.unknown, simplify=args.simplify,
                     min_area=args.min_area, tile=args.tile)
-    scenario = grid.scenario(tuple(args.start), tuple(args.goal), radius=args.robot_radius)
+    scenario = grid.scenario(tuple(args.start), tuple(args.goal), radius=args.robot_radius,
+                             speed=args.robot_speed * ROBOT_DT, dt=ROBOT_DT)
+    for warning in _robot_warnings(scenario):
+        print(f"bitangent: warning: {warning}", file=sys.stderr)
     with open(out, "w", encoding="utf-8") as f:
         json.dump(scenario.to_dict(), f)
     stats = {**grid.stats, "out": out}
@@ -64,6 +75,31 @@ def cmd_import_map(args) -> int:
         if viz:
             print(f"picture: {args.plot}")
     return 0
+
+
+def _robot_warnings(scenario) -> list[str]:
+    """What `plan` would trip over: a point robot, a start or goal off the map or where the
+    robot's disc meets an obstacle (an unknown cell's too, by default)."""
+    from shapely import Point, Polygon, STRtree
+
+    robot = scenario.robot
+    out = [] if robot.radius else ["no --robot-radius: the scenario's robot is a point, and "
+                                   "its paths graze the walls; give its radius in metres"]
+    lo, hi = scenario.workspace.min, scenario.workspace.max
+    shapes = [Polygon(o.polygon, o.holes) for o in scenario.obstacles]
+    tree = STRtree(shapes)
+    for which, (x, y) in (("start", robot.start), ("goal", robot.goal)):
+        if not (lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1]):
+            out.append(f"the {which} ({x:g}, {y:g}) lies outside the map, which spans "
+                       f"({lo[0]:g}, {lo[1]:g}) to ({hi[0]:g}, {hi[1]:g})")
+            continue
+        disc = Point(x, y).buffer(robot.radius) if robot.radius else Point(x, y)
+        hit = [scenario.obstacles[i].id for i in tree.query(disc, "intersects")]
+        if hit:
+            out.append(f"the robot's disc at the {which} ({x:g}, {y:g}) meets obstacle "
+                       f"{hit[0]!r}: plan finds no path from a blocked cell (is it unknown? "
+                       f"--unknown free)")
+    return out
 
 
 def _scenario_path(path: str) -> str:
