@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 
@@ -75,3 +76,20 @@ def test_planning_does_not_pull_in_matplotlib():
             "bitangent.simulate(s, 'pst', 'wait')\n"
             "print(sorted({m.split('.')[0] for m in sys.modules} & OPTIONAL))")
     assert _fresh("OPTIONAL = {'matplotlib', 'PIL', 'scipy', 'tqdm'}\n" + code) == "[]"
+
+
+@pytest.mark.parametrize("given, hint", [
+    ({"robot": {}}, "got dict; make one with Scenario.from_dict(d)"),
+    ("s.json", "got str; make one with bitangent.load(path)"),
+    (((0, 0, 10, 10), [], (1, 5), (9, 5)), "got tuple; make one with Scenario.from_dict"),
+])
+def test_what_is_not_a_scenario_is_refused_by_name_not_an_attribute_error(given, hint):
+    # bitangent.testing.benchmark_scene returns a tuple; a dict or a path is a near miss
+    from bitangent.run import execute_online
+    plan = bitangent.plan(bitangent.loads('{"workspace": {"min": [0, 0], "max": [3, 3]}, '
+                                          '"robot": {"start": [1, 1], "goal": [2, 2]}}'))
+    for call in (lambda: bitangent.plan(given, "visibility"), lambda: bitangent.simulate(given),
+                 lambda: bitangent.execute(given, plan), lambda: execute_online(given),
+                 lambda: bitangent.get_planner("vct").prepare(given)):
+        with pytest.raises(bitangent.ScenarioError, match=re.escape("expected a Scenario, " + hint)):
+            call()

@@ -21,7 +21,7 @@ from ..errors import PlannerError, ScenarioError
 from ..geometry import local_origin, path_length, shifted
 from ..models import without_specks
 from ..scenario import Scenario, translated
-from ..scenario.checks import point
+from ..scenario.checks import point, scenario_given
 from .options import Option
 
 __all__ = ["Status", "PlanResult", "Planner", "PreparedMap", "Capabilities"]
@@ -172,6 +172,7 @@ class Planner(ABC):
     def _prepare(self, scenario: Scenario) -> PreparedMap: ...
 
     def prepare(self, scenario: Scenario) -> PreparedMap:
+        scenario_given(scenario)
         t0 = time.process_time()
         origin, local = _local_frame(scenario)
         prepared = self._prepare(without_specks(local))

@@ -31,6 +31,7 @@ from ..motion import POLICY_HELP as TIMING_HELP
 from ..motion import ScheduleResult, check_timing, reverified, time_path
 from ..planners import DEFAULT_PLANNER, PlanResult, get_planner
 from ..scenario import Scenario
+from ..scenario.checks import scenario_given
 from .online import ONLINE_PLANNER, REPLAN, drive_online
 from .people import check_footprints, movers_of
 from .result import SimulationResult
@@ -68,6 +69,7 @@ def execute(scenario: Scenario, plan: PlanResult, policy: str = "delay", *,
     disc ("disc"); the online policy predicts discs whatever it is, and is verified on the
     polygons.
     """
+    scenario_given(scenario)
     d_max, people_margin = _timing(scenario, policy, d_max, max_delay, people_margin)
     check_footprints(footprints)
     if policy == REPLAN:
@@ -96,6 +98,7 @@ def execute_online(scenario: Scenario, predictor: str = "smooth", *,
     every step among the people as `predictor` predicts them from their past; the run is
     verified against the true people. `record_predictions` keeps, in `trace`, what the
     robot predicted and chose at each step (`online.StepRecord`), for a replay."""
+    scenario_given(scenario)
     fields = drive_online(scenario, predictor, people_margin=people_margin, horizon=horizon,
                           record_predictions=record_predictions)
     return SimulationResult(planner=ONLINE_PLANNER, policy=REPLAN, scenario=scenario, **fields)
@@ -118,6 +121,7 @@ def simulate(scenario: Scenario, planner: str | None = None, policy: str = "dela
     as its polygon). `planner` defaults to "pst"; `replan` takes no planner, planner option,
     delay cap or footprints other than its own, and says so rather than ignore them.
     """
+    scenario_given(scenario)
     if margin is not None:
         warnings.warn("simulate(margin=...) is deprecated; use people_margin=...",
                       DeprecationWarning, stacklevel=2)

@@ -149,7 +149,9 @@ def benchmark_scene(n_polygons: int, seed):
     endpoints then never touches it, and peers that ignore the workspace boundary
     (pyvisgraph) find the same optimum as those that honour it.
 
-    `seed` is an int or a numpy Generator (drawn from in place).
+    `seed` is an int or a numpy Generator (drawn from in place). As a Scenario:
+    `box, polygons, start, goal = benchmark_scene(64, 0)`, then
+    `make_scenario(polygons, start, goal, box[:2], box[2:])`.
     """
     if n_polygons < 0:
         raise ValueError(f"n_polygons must be >= 0, got {n_polygons}")
