@@ -146,6 +146,13 @@ CASES = [
          "visibility", {}, "no_path", 1,
          {"cause": "disconnected", "enclosed": "goal", "walls": ["ring"], "area": 3.0},
          ("walled in by 'ring'",), ("small ring", "bar")),
+    Case("goal in the ring round a room, start in the room",  # the piece's hole walls it
+         make_scenario([{"id": "room", "polygon": rect(1, 1, 9, 9),
+                         "holes": [rect(2, 2, 8, 8)]}], (3, 3), (0.5, 0.5), lo=(0, 0),
+                       hi=(10, 10), radius=0.2),
+         "visibility", {}, "no_path", 1,
+         {"cause": "disconnected", "enclosed": "goal", "walls": ["room"], "border": True},
+         ("walled in by 'room' and the workspace border",), ()),
     Case("start cut off by a wall", make_scenario(WALL, (0, 0), (10, 0), lo=(-2, -8),
                                                   hi=(18, 10), radius=0.3),
          "visibility", {}, "no_path", 1, {"cause": "disconnected", "enclosed": "start"},

@@ -101,7 +101,10 @@ def separation(scenario: Scenario, clearance: float, model, parts, start_part: i
     start_area, goal_area = parts[start_part].area, parts[goal_part].area
     enclosed = "start" if start_area <= goal_area else "goal"
     piece = parts[start_part if enclosed == "start" else goal_part]
-    rim = piece.exterior
+    other = parts[goal_part if enclosed == "start" else start_part].representative_point()
+    # its outline, and the hole in it that holds the other piece (a ring round a room)
+    rim = shapely.union_all([piece.exterior] + [ring for ring in piece.interiors
+                                                 if Polygon(ring).contains(other)])
     model = np.asarray(model, dtype=object)
     found = shapely.STRtree(model).query(rim, predicate="dwithin", distance=tol)
     walls = sorted(int(i) for i in found)
