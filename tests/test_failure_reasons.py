@@ -330,3 +330,11 @@ def test_simulate_exits_4_on_a_budget_cut_path(tmp_path, capsys):
     assert main(["simulate", str(path), "-o", "max_depth=2"]) == 4
     lines = capsys.readouterr().out.splitlines()
     assert "arrived" in lines[0] and lines[1].startswith("warning: PST: the depth budget")
+
+
+def test_a_gap_a_hair_narrower_than_the_robot_is_told_apart_from_its_width():
+    # 1e-6 narrower than 2r: the sentence showed "1 wide ... narrower than the 1"
+    s = make_scenario([rect(4, 0, 6, 4.5000005), rect(4, 5.4999995, 6, 10)], (1, 5), (9, 5),
+                      lo=(0, 0), hi=(10, 10), radius=0.5)
+    reason = bitangent.plan(s, "visibility").info["reason"]
+    assert "0.999999 wide" in reason and "narrower than the 1 the robot needs" in reason

@@ -44,6 +44,16 @@ def _num(x: float) -> str:
     return f"{x:.4g}"
 
 
+def _apart(x: float, y: float) -> tuple[str, str]:
+    """x and y with as many digits as it takes to tell them apart (4 at least): a gap 1e-6
+    narrower than the robot read "1 wide, narrower than the 1"."""
+    for digits in range(4, 18):
+        a, b = f"{x:.{digits}g}", f"{y:.{digits}g}"
+        if a != b or x == y:
+            return a, b
+    return a, b
+
+
 @dataclass(frozen=True)
 class Model:
     """What one prepared planner plans on: enough to name it in a reason."""
@@ -229,16 +239,17 @@ def separated(model: Model, sep: Separation) -> dict:
 
 def _gap_words(model: Model, sep: Separation) -> str:
     gap, need = sep.gaps[0], model.needed_width
+    width, needed = _apart(gap.width, need)
     a, b = (x if x == BORDER else repr(x) for x in gap.between)
-    head = (f"the widest opening they close is {_num(gap.width)} wide, between {a} and {b}"
-            if len(sep.gaps) > 1 else f"the opening they close is {_num(gap.width)} wide, "
+    head = (f"the widest opening they close is {width} wide, between {a} and {b}"
+            if len(sep.gaps) > 1 else f"the opening they close is {width} wide, "
                                       f"between {a} and {b}")
     if gap.width < need:
-        return (f"{head}, narrower than the {_num(need)} the robot needs (twice its clearance "
+        return (f"{head}, narrower than the {needed} the robot needs (twice its clearance "
                 f"{_num(need / 2)})")
     if model.exact:
-        return f"{head}: wide enough for the robot ({_num(need)}), closed by the mitred corners"
-    return (f"{head}: wide enough for the robot ({_num(need)}), closed by {model.label}'s "
+        return f"{head}: wide enough for the robot ({needed}), closed by the mitred corners"
+    return (f"{head}: wide enough for the robot ({needed}), closed by {model.label}'s "
             f"{model.shape}s; the exact planner `{EXACT}` plans on the polygons themselves")
 
 
