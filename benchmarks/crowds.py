@@ -46,7 +46,8 @@ from bitangent.scenario.crowd import (CROWD_DEFAULTS, crowd_scenario_dict, read_
 
 sys.path.insert(0, str(Path(__file__).parent))
 from crowd_peers import PEERS  # noqa: E402
-from crowd_report import against_peers, crowded_planning, pair_of, table  # noqa: E402
+from crowd_report import (against_peers, crowded_planning, pair_of, succeeded,  # noqa: E402
+                          table)
 
 DATA = Path("/work/shared/data/ucy")
 SCENES = {"zara01": "zara01.map.xml", "zara02": "zara02.map.xml", "students03": None}
@@ -148,7 +149,8 @@ def judged(scenario, traj, arrived, ms) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--pairs", type=int, default=100, help="pairs per scene")
+    ap.add_argument("--pairs", type=positive, default=100,
+                    help="pairs per scene (default 100; 40 times as many tried)")
     ap.add_argument("--seed", type=int, default=20240011)
     ap.add_argument("--scenes", nargs="+", choices=list(SCENES),
                     help=f"UCY's scenes to run (default: all, {', '.join(SCENES)})")
@@ -159,7 +161,8 @@ def main(argv=None) -> int:
     ap.add_argument("--map", metavar="MAP_XML", help="the recording's walls (map.xml)")
     ap.add_argument("--fps", type=float, default=ucy.FPS,
                     help=f"the recording's frame rate, for obsmat frames (default {ucy.FPS:g})")
-    ap.add_argument("--out", default="crowds.csv")
+    ap.add_argument("--out", default="crowds.csv",
+                    help="the CSV of every run (default crowds.csv)")
     ap.add_argument("--max-accel", nargs="+", type=acceleration, default=[None], metavar="A",
                     help="the robot's acceleration limits to run, m/s², each on the same "
                          "pairs ('none': instant speed changes; default none)")
@@ -219,9 +222,17 @@ def _runs(scenes, accels) -> list[dict]:
                                  "start": scenario.robot.start, "goal": scenario.robot.goal,
                                  **m, "_ms": ms, "_in_view": getattr(run, "in_view", None)})
                 print(f"{scene} t0={t0:.1f} max_accel {accel}: " + ", ".join(
-                    f"{r['method']} {'ok' if r['arrived'] else 'no'}/{r['caused_collisions']}"
-                    for r in rows[-len(mine):]), file=sys.stderr)
+                    f"{r['method']} {_outcome(r)}" for r in rows[-len(mine):]), file=sys.stderr)
     return rows
+
+
+def _outcome(r) -> str:
+    """A run in a word or two, for the progress lines."""
+    if succeeded(r):
+        return "clean"
+    hits = [f"{r[k + '_collisions']} {k}" for k in ("caused", "suffered") if r[k + "_collisions"]]
+    return ("arrived" if r["arrived"] else "not arrived") + (f" ({', '.join(hits)})" if hits
+                                                             else ", hit a wall")
 
 
 def _scenes(args, rng):
@@ -240,6 +251,17 @@ def _scenes(args, rng):
         print(f"crowds.py: warning: {far}", file=sys.stderr)
     name = Path(args.recording).name.split(".")[0]
     return [(name, lambda: recording_pairs(rec, walls, name, rng, args.pairs, tries))]
+
+
+def positive(text: str) -> int:
+    """A whole number > 0."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number > 0, got {text!r}")
+    return value
 
 
 def acceleration(text: str):

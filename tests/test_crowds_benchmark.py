@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 import bitangent
 from test_crowds import crossing_doc, walker
@@ -47,7 +48,7 @@ def test_the_benchmark_runs_on_a_users_own_recording(tmp_path, capsys):
     out = tmp_path / "runs.csv"
     assert crowds.main(["--recording", str(recording), "--pairs", "2", "--seed", "3",
                         "--out", str(out)]) == 0
-    text = capsys.readouterr().out
+    text, progress = capsys.readouterr()  # the tables; each run in words on stderr
     with out.open() as f:
         runs = list(csv.DictReader(f))
     methods = {"online-smooth", "online-last2", "plan-once delay", "straight"}
@@ -55,6 +56,7 @@ def test_the_benchmark_runs_on_a_users_own_recording(tmp_path, capsys):
     assert {r["scene"] for r in runs} == {"lab_hall"} and len({r["t0"] for r in runs}) == 1
     assert len({(r["start"], r["goal"]) for r in runs}) == 2
     assert "2 kept; scenes lab_hall" in text and "online-smooth: success" in text
+    assert progress.count("lab_hall t0=0.0 max_accel None: online-smooth ") == 2
 
 
 def test_the_benchmark_refuses_a_bad_recording_and_says_when_no_pair_is_crowded(tmp_path,
@@ -70,3 +72,8 @@ def test_the_benchmark_refuses_a_bad_recording_and_says_when_no_pair_is_crowded(
                         "--out", str(tmp_path / "o.csv")]) == 1
     assert "no crowded pair in 40 tries" in capsys.readouterr().err
     assert not (tmp_path / "o.csv").exists()
+    for pairs in ("0", "-3", "two"):
+        with pytest.raises(SystemExit) as stop:
+            crowds.main(["--recording", str(empty), "--pairs", pairs])
+        assert stop.value.code == 2
+        assert "--pairs: expected a whole number > 0" in capsys.readouterr().err

@@ -115,6 +115,13 @@ def import_error(tmp_path, capsys, *extra) -> str:
     return err
 
 
+def test_the_image_given_for_the_yaml_is_told_to_give_the_yaml(tmp_path, capsys):
+    write_map(tmp_path, yard(), 0.1)
+    code, _, err = run(capsys, "import-map", tmp_path / "map.pgm", *ARGS,
+                       "--out", tmp_path / "s.json")
+    assert code == 2 and "give the map's YAML (keys image, resolution, origin" in err
+
+
 def test_an_image_that_is_not_one(tmp_path, capsys):
     write_map(tmp_path, yard(), 0.1)
     (tmp_path / "map.pgm").write_text("not an image")

@@ -44,7 +44,8 @@ def read_map_yaml(path) -> dict:
     except OSError as e:
         raise ScenarioError(f"cannot read the map file ({e.strerror or e})", path) from None
     except UnicodeDecodeError:
-        raise ScenarioError("not a text file (UTF-8 expected)", path) from None
+        raise ScenarioError(f"not a text file: give the map's YAML (keys "
+                            f"{', '.join(REQUIRED)}, ...), not its image", path) from None
     except DocumentError as e:
         raise ScenarioError(str(e), path) from None
     if not isinstance(data, dict):
