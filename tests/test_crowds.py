@@ -119,8 +119,34 @@ def test_a_csv_header_names_its_columns_in_any_order(header):
     assert parse_recording(text, "cols.csv").rows.tolist() == [[0, 7, 1, 5], [0.4, 7, 2, 6]]
 
 
+def test_fps_given_for_a_csv_is_said_to_be_unused(tmp_path, capsys):
+    csv = tmp_path / "walk.csv"
+    csv.write_text("t,id,x,y\n0,1,0,0\n0.4,1,0.5,0\n")
+    code, _, err = cli("import-crowd", csv, "--fps", 10, "--start", 0, 3, "--goal", 3, 3,
+                       "--t0", 0, "--out", tmp_path / "s.json", capsys=capsys)
+    assert code == 0 and "is a CSV, which counts seconds: --fps 10 is not used" in err
+    code, _, err = cli("import-crowd", csv, "--start", 0, 3, "--goal", 3, 3, "--t0", 0,
+                       "--out", tmp_path / "s.json", capsys=capsys)
+    assert code == 0 and "--fps" not in err
+
+
+def test_a_csvs_other_columns_are_left_unread_and_time_may_name_t(tmp_path, capsys):
+    # a tracker's output: velocities and a label beside t, id, x and y; a bad value in a
+    # column that is read is still named by its own column, one in a column unread is not
+    text = ("frame_no,time,id,x,y,vx,label\n1,0,7,1,5,0.1,walking\n2,0.4,7,2,6,,standing\n")
+    assert parse_recording(text, "tracker.csv").rows.tolist() == [[0, 7, 1, 5], [0.4, 7, 2, 6]]
+    numeric = "t,id,x,y,vx\n0,7,1,5,0.1\n0.4,7,2,6,0.2\n"
+    assert parse_recording(numeric, "v.csv").rows.tolist() == [[0, 7, 1, 5], [0.4, 7, 2, 6]]
+    with pytest.raises(bitangent.ScenarioError, match="line 3, column 4: 'nan'"):
+        parse_recording("id,t,x,y,vx\n7,0,1,5,0\n7,0.4,2,nan,0\n", "bad.csv")
+    with pytest.raises(bitangent.ScenarioError, match=r"line 3: expected 5 columns \(as its "
+                                                      r"header\), got 4"):
+        parse_recording(numeric.replace("0.4,7,2,6,0.2", "0.4,7,2,6"), "short.csv")
+
+
 @pytest.mark.parametrize("header, hint", [("frame,id,x,y", "turn frames into t"),
-                                          ("t,id,x,z", "t,id,x,y in any order")])
+                                          ("t,id,x,z", "t,id,x,y, each once, in any order"),
+                                          ("t,id,x,y,x", "t,id,x,y, each once")])
 def test_a_csv_header_without_t_id_x_y_is_refused_by_its_names(tmp_path, capsys, header,
                                                                hint):
     csv = tmp_path / "h.csv"

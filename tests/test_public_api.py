@@ -93,3 +93,19 @@ def test_what_is_not_a_scenario_is_refused_by_name_not_an_attribute_error(given,
                  lambda: bitangent.get_planner("vct").prepare(given)):
         with pytest.raises(bitangent.ScenarioError, match=re.escape("expected a Scenario, " + hint)):
             call()
+
+
+def test_readmes_option_table_lists_every_planner_option_with_its_values():
+    # the table is what a user reads; the planners' option_specs are what they accept: a
+    # value or an option missing from the table went unnoticed (paper_printed, arcs, ...)
+    from pathlib import Path
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    table = {m.group(1): m.group(0) for m in re.finditer(r"^\| `(\w+)` \|.*$", readme, re.M)}
+    for name in sorted(bitangent.PLANNERS):
+        for option in bitangent.get_planner(name).option_specs:
+            row = table.get(option.name)
+            assert row is not None, f"README's option table lacks {option.name}"
+            planners = row.split("|")[2]
+            assert name in planners or "all" in planners, (option.name, name)
+            for value in option.choices:
+                assert f"`{value}`" in row, (option.name, value)

@@ -31,10 +31,19 @@ def _out_path(path: str) -> str:
     return path
 
 
+def _recording(args):
+    """The recording, its warnings said; --fps given for a CSV (seconds already) too."""
+    recording = read_recording(args.file, FPS if args.fps is None else args.fps)
+    _warn(recording.warnings)
+    if recording.csv and args.fps is not None:
+        _warn([f"--fps is for an obsmat file's frames; {args.file} is a CSV, which counts "
+               f"seconds: --fps {args.fps:g} is not used"])
+    return recording
+
+
 def cmd_import_crowd(args) -> int:
     out = _out_path(args.out)
-    recording = read_recording(args.file, args.fps)
-    _warn(recording.warnings)
+    recording = _recording(args)
     walls = scene_walls(args.map) if args.map else []
     _warn(filter(None, [walls_far_from_people(recording, walls)]))
     doc = crowd_scenario_dict(
@@ -68,8 +77,7 @@ def cmd_import_crowd(args) -> int:
 def cmd_predict_eval(args) -> int:
     from ..online.evaluate import evaluate_predictors
 
-    recording = read_recording(args.file, args.fps)
-    _warn(recording.warnings)
+    recording = _recording(args)
     report = evaluate_predictors(recording.rows)
     if not report["windows"]:
         raise ScenarioError(
@@ -96,7 +104,7 @@ def add_crowd_commands(command, number) -> None:
                 cmd_import_crowd)
     c.add_argument("file", help="obsmat file (frame id x z y vx vz vy) or CSV t,id,x,y")
     c.add_argument("--map", metavar="XML", help="the scene's walls (OpenTraj map.xml)")
-    c.add_argument("--fps", type=number(1e-9), default=FPS,
+    c.add_argument("--fps", type=number(1e-9),
                    help=f"frame rate behind obsmat frame numbers (default {FPS:g})")
     c.add_argument("--start", type=float, nargs=2, metavar=("X", "Y"), required=True)
     c.add_argument("--goal", type=float, nargs=2, metavar=("X", "Y"), required=True)
@@ -118,6 +126,6 @@ def add_crowd_commands(command, number) -> None:
     e = command("predict-eval", "ADE/FDE of each people predictor on a recording",
                 cmd_predict_eval)
     e.add_argument("file", help="obsmat file or CSV t,id,x,y")
-    e.add_argument("--fps", type=number(1e-9), default=FPS,
+    e.add_argument("--fps", type=number(1e-9),
                    help=f"frame rate behind obsmat frame numbers (default {FPS:g})")
     e.add_argument("--json", action="store_true", help="print one JSON object on stdout")

@@ -195,7 +195,7 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--verbose", action="store_true", help="log each request on stderr")
 
     w = command("view", "write the viewer as one self-contained HTML file", cmd_view)
-    w.add_argument("scenario", help="scenario file (.json, .yaml)")
+    w.add_argument("scenario", help="scenario file (.json, .yaml, .geojson)")
     w.add_argument("--html", required=True, metavar="HTML", help="the file to write (.html)")
     w.add_argument("--planner", choices=sorted(PLANNERS), default=DEFAULT_PLANNER,
                    help="the planner whose path the embedded run follows")

@@ -42,11 +42,13 @@ _UCY_SCENES = ("zara", "students", "uni_examples", "arxiepiskopi", "crowds_")
 @dataclass(frozen=True)
 class Recording:
     """Rows (t seconds, id, x, y) sorted by person then time; sentences worth a warning; the
-    file it came from; a CSV's ids as written when they are words (id k is names[k])."""
+    file it came from; a CSV's ids as written when they are words (id k is names[k]);
+    whether it was a CSV (seconds) or obsmat (frames)."""
     rows: np.ndarray
     warnings: tuple[str, ...] = ()
     source: str = ""
     names: tuple[str, ...] | None = None
+    csv: bool = False
 
     @property
     def credit(self) -> str:
@@ -106,15 +108,21 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
         raise ScenarioError(f"{source}: the recording is empty")
     as_csv = source.lower().endswith(".csv") or "," in first
     header = as_csv and not all(map(_parses, first.split(",")))
-    order = _csv_order(first, source) if header else list(range(_CSV_COLUMNS))
-    table = _fast_table(text, first, as_csv, header)
-    names = None
-    if table is None:  # words for ids, or something wrong: read line by line, name it
-        table, names = _table(_lines(text, header), source, as_csv, order[1])
+    if not as_csv:
+        order, width = list(range(_OBSMAT_COLUMNS)), _OBSMAT_COLUMNS
+    elif header:
+        order, width = _csv_order(first, source)
+    else:
+        order, width = list(range(_CSV_COLUMNS)), _CSV_COLUMNS
+    table, names = _fast_table(text, first, as_csv, header, width), None
+    if table is None:  # words, or something wrong: read line by line, name it
+        table, names = _table(_lines(text, header), source, as_csv, width, order)
+    else:
+        table = table[:, order]
     if not len(table):
         raise ScenarioError(f"{source}: the recording has a header and no rows")
     if as_csv:
-        rows, warnings = table[:, order], ()
+        rows, warnings = table, ()
     else:
         if (table[:, 0] < 0).any():
             k = int(np.flatnonzero(table[:, 0] < 0)[0])
@@ -125,19 +133,21 @@ def parse_recording(text: str, source: str, fps: float = ucy.FPS) -> Recording:
     rows = rows[np.lexsort((rows[:, 0], rows[:, 1]))]
     _check_tracks(rows, source, names)
     return Recording(rows, warnings + (_speed_check(rows, source) if as_csv else ()), source,
-                     names)
+                     names, as_csv)
 
 
-def _csv_order(header: str, source: str) -> list[int]:
-    """Where t, id, x and y are among a CSV header's columns (in any order, any case)."""
+def _csv_order(header: str, source: str) -> tuple[list[int], int]:
+    """Where t (or time), id, x and y are among a CSV header's columns (in any order, any
+    case; other columns, a tracker's vx or label, are left unread), and how many there are."""
     names = [name.strip().lower() for name in header.split(",")]
-    if sorted(names) != sorted(_CSV_NAMES):
+    names = ["t" if name == "time" else name for name in names]
+    if any(names.count(name) != 1 for name in _CSV_NAMES):
         hint = (" (a CSV counts seconds: turn frames into t first)" if "frame" in names
                 else "")
         raise ScenarioError(f"{source}: line 1: the header names the columns "
-                            f"{','.join(names)}; a CSV recording needs t,id,x,y in any "
-                            f"order{hint}")
-    return [names.index(name) for name in _CSV_NAMES]
+                            f"{','.join(names)}; a CSV recording needs t,id,x,y, each once, "
+                            f"in any order{hint}")
+    return [names.index(name) for name in _CSV_NAMES], len(names)
 
 
 def _parses(text: str) -> bool:
@@ -150,10 +160,11 @@ def _parses(text: str) -> bool:
     return True
 
 
-def _numbers(fields, where: str) -> list[float]:
-    """The fields as floats; one that is not a finite number is refused, named at `where`."""
+def _numbers(fields, where: str, columns=None) -> list[float]:
+    """The fields as floats; one that is not a finite number is refused, named at `where`
+    and by its column (`columns`, 0-based, or its place among `fields`)."""
     out = []
-    for k, text in enumerate(fields):
+    for k, text in zip(range(len(fields)) if columns is None else columns, fields):
         try:
             value = float(text)
         except ValueError:
@@ -182,10 +193,12 @@ def _lines(text: str, header: bool) -> list[tuple[int, str]]:
     return lines[1:] if header else lines
 
 
-def _fast_table(text: str, first: str, as_csv: bool, header: bool) -> np.ndarray | None:
+def _fast_table(text: str, first: str, as_csv: bool, header: bool,
+                width: int) -> np.ndarray | None:
     """The table read by numpy, a few times faster and leaner than line by line (a recording
-    of millions of rows), or None when a line is not as `_table` wants it: then `_table`
-    says which. `first` is the first non-blank line (the header, when there is one)."""
+    of millions of rows), or None when a line is not as `_table` wants it (or a column holds
+    words): then `_table` reads it, or says which line is wrong. `first` is the first
+    non-blank line (the header, when there is one)."""
     if header:  # only blanks come before it
         text = text[text.index(first) + len(first):]
     if not text.strip():
@@ -195,18 +208,18 @@ def _fast_table(text: str, first: str, as_csv: bool, header: bool) -> np.ndarray
                            comments=None, ndmin=2)
     except ValueError:
         return None
-    width = _CSV_COLUMNS if as_csv else _OBSMAT_COLUMNS
     if table.shape[1] != width or not np.isfinite(table).all():
         return None
     return table
 
 
-def _table(lines, source: str, as_csv: bool,
-           id_column: int) -> tuple[np.ndarray, tuple[str, ...] | None]:
-    """The table line by line, and a CSV's ids as written when any is a word (a tracker's
-    `ped_12`): then each id is its index among them."""
-    width = _CSV_COLUMNS if as_csv else _OBSMAT_COLUMNS
-    layout = "t,id,x,y" if as_csv else "frame id x z y vx vz vy"
+def _table(lines, source: str, as_csv: bool, width: int,
+           order: list[int]) -> tuple[np.ndarray, tuple[str, ...] | None]:
+    """The table line by line, a CSV's in t,id,x,y order (its other columns unread), and a
+    CSV's ids as written when any is a word (a tracker's `ped_12`): then each id is its
+    index among them."""
+    layout = ("t,id,x,y" if width == _CSV_COLUMNS else "as its header") if as_csv else \
+        "frame id x z y vx vz vy"
     out, ids = [], []
     for number, line in lines:
         fields = line.split(",") if as_csv else line.split()
@@ -214,18 +227,19 @@ def _table(lines, source: str, as_csv: bool,
         if len(fields) != width:
             raise ScenarioError(f"{where}: expected {width} columns ({layout}), got "
                                 f"{len(fields)}")
+        fields = [fields[k] for k in order]
         if as_csv:
-            ids.append(fields[id_column].strip())
+            ids.append(fields[1].strip())
             if not ids[-1]:
-                raise ScenarioError(f"{where}, column {id_column + 1}: the id is empty")
+                raise ScenarioError(f"{where}, column {order[1] + 1}: the id is empty")
             if not _parses(ids[-1]):  # a word: coded below
-                fields = fields[:id_column] + ["0"] + fields[id_column + 1:]
-        out.append(_numbers(fields, where))
+                fields[1] = "0"
+        out.append(_numbers(fields, where, order))
     table = np.array(out, dtype=float)
     if all(map(_parses, ids)):
         return table, None
     names, codes = np.unique(np.array(ids), return_inverse=True)
-    table[:, id_column] = codes
+    table[:, 1] = codes
     return table, tuple(str(n) for n in names)
 
 
