@@ -109,3 +109,15 @@ def test_readmes_option_table_lists_every_planner_option_with_its_values():
             assert name in planners or "all" in planners, (option.name, name)
             for value in option.choices:
                 assert f"`{value}`" in row, (option.name, value)
+
+
+@pytest.mark.parametrize("planner", sorted(bitangent.PLANNERS))
+def test_a_start_on_the_goal_is_the_same_path_from_every_planner(planner):
+    # PST and VCT gave one point and an int length 0; the exact planner two points and 0.0
+    for x in (3.0, 5e5 + 3):
+        s = bitangent.Scenario.from_dict({"workspace": {"min": [x - 3, 0], "max": [x + 7, 10]},
+                                          "robot": {"start": [x, 3], "goal": [x, 3]}})
+        result = bitangent.plan(s, planner)
+        assert result.path == ((x, 3.0), (x, 3.0)) and result.status.value == "solved"
+        assert isinstance(result.length, float) and result.length == 0.0
+        assert bitangent.simulate(s, planner).status == "arrived"

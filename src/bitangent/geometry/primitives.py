@@ -170,4 +170,4 @@ def perpendicular_tangents(p, g, polygon, eps: float = 1e-9):
 
 
 def path_length(path) -> float:
-    return sum(math.dist(a, b) for a, b in zip(path, path[1:]))
+    return sum((math.dist(a, b) for a, b in zip(path, path[1:])), 0.0)

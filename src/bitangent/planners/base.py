@@ -112,7 +112,9 @@ class PreparedMap(ABC):
         result = self._query(*shifted((start, goal), to_local))
         path, tree, blocked, tree_path = (result.path, result.tree, result.blocked,
                                           result.tree_path)
-        if back != (0.0, 0.0):
+        if len(path) == 1:  # start on the goal: the two, as every planner gives it
+            path = (start, goal)
+        elif back != (0.0, 0.0):
             path = _path_in_world(path, back, start, goal)
             tree, blocked = ([shifted(edge, back) for edge in edges] for edges in (tree, blocked))
             tree_path = _path_in_world(tree_path, back, start, goal)
