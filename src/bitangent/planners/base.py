@@ -21,7 +21,8 @@ from ..errors import PlannerError, ScenarioError
 from ..geometry import local_origin, path_length, shifted
 from ..models import without_specks
 from ..scenario import Scenario, translated
-from ..scenario.checks import point, scenario_given
+from ..scenario.checks import point
+from ..scenario.model import scenario_given
 from .options import Option
 
 __all__ = ["Status", "PlanResult", "Planner", "PreparedMap", "Capabilities"]

@@ -31,7 +31,7 @@ from ..motion import POLICY_HELP as TIMING_HELP
 from ..motion import ScheduleResult, check_timing, reverified, time_path
 from ..planners import DEFAULT_PLANNER, PlanResult, get_planner
 from ..scenario import Scenario
-from ..scenario.checks import scenario_given
+from ..scenario.model import scenario_given
 from .online import ONLINE_PLANNER, REPLAN, drive_online
 from .people import check_footprints, movers_of
 from .result import SimulationResult

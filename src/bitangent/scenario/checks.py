@@ -112,15 +112,3 @@ def holes_inside(shell, holes, where: str) -> None:
         raise ScenarioError(f"the holes overlap or cross each other "
                             f"({explain_validity(whole)})", where)
 
-
-def scenario_given(value, where: str = "scenario"):
-    """`value` when it is a Scenario; else a ScenarioError naming what it is and how to make
-    one (a dict, a file, `bitangent.testing.benchmark_scene`'s tuple: AttributeError, once)."""
-    from .model import Scenario  # model checks its values with this module
-
-    if isinstance(value, Scenario):
-        return value
-    hint = {dict: "Scenario.from_dict(d)", str: "bitangent.load(path)"}.get(
-        type(value), "Scenario.from_dict({...}) or bitangent.load(path)")
-    raise ScenarioError(f"expected a Scenario, got {type(value).__name__}; make one with "
-                        f"{hint}", where)

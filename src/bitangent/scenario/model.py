@@ -29,7 +29,7 @@ from .robot import Robot
 from .schema import structure_errors
 
 __all__ = ["Workspace", "Robot", "Obstacle", "MovingObstacle", "Scenario", "MAX_VERTICES",
-           "Box"]
+           "Box", "scenario_given"]
 
 MAX_VERTICES = 200_000  # all polygons together; larger maps are refused, not left to hang
 MAX_ASPECT = 1e6        # a workspace's long side over its short side
@@ -302,3 +302,14 @@ def _located(build, where: str, own: str):
         return build()
     except ScenarioError as e:
         raise e.within(where, own) from None
+
+
+def scenario_given(value, where: str = "scenario"):
+    """`value` when it is a Scenario; else a ScenarioError naming what it is and how to make
+    one (a dict, a file, `bitangent.testing.benchmark_scene`'s tuple: AttributeError, once)."""
+    if isinstance(value, Scenario):
+        return value
+    hint = {dict: "Scenario.from_dict(d)", str: "bitangent.load(path)"}.get(
+        type(value), "Scenario.from_dict({...}) or bitangent.load(path)")
+    raise ScenarioError(f"expected a Scenario, got {type(value).__name__}; make one with "
+                        f"{hint}", where)
