@@ -92,8 +92,12 @@
       BT.clear("replay");
       const mark = $("closest-mark");
       mark.hidden = true;
+      // the run's outcome in words, marked when it did not arrive safely
+      const outcome = $("outcome");
+      outcome.textContent = data.summary || "";
+      outcome.classList.toggle("failed", data.status !== "arrived" || !!data.collided);
       if (!run) {
-        $("clock").textContent = data.summary || "";
+        $("clock").textContent = "";
         document.body.dataset.replay = "none";
         return;
       }
@@ -103,11 +107,11 @@
         mark.style.left = `${(100 * run.clearance.frame) / Math.max(1, run.times.length - 1)}%`;
       }
       show(0);
-      $("clock").title = data.summary;
     },
     clear() { run = null; playing = false; BT.clear("replay"); document.body.dataset.replay = "none";
               for (const id of ["play", "slider", "to-closest"]) $(id).disabled = true;
-              $("closest-mark").hidden = true; $("clock").textContent = ""; },
+              $("closest-mark").hidden = true; $("clock").textContent = "";
+              $("outcome").textContent = ""; $("outcome").classList.remove("failed"); },
     toggle() { playing ? pause() : play(); },
     seek(k) { if (run) { playing = false; $("play").textContent = "Play"; show(k); } },
     toClosest() { if (run && run.clearance.frame != null) BT.replay.seek(run.clearance.frame); },
