@@ -86,6 +86,9 @@ FLAG_CASES = [
     (["experiment", "--config", "{tmp}/none.yaml"], "none.yaml"),
     (["experiment", "--config", "{tmp}/scene.yaml"], "scene.robot_radius"),
     (["experiment", "--config", "{tmp}/twice.yaml"], "seeds"),
+    (["experiment", "--config", "{tmp}/far.yaml"], "scene.start: (5000, 5000) must lie in"),
+    (["experiment", "--config", "{tmp}/edge.yaml"], "scene.goal: (795, 300) must lie in"),
+    (["experiment", "--config", "{tmp}/crowded.yaml"], "cannot place 4 static obstacles"),
     (["launch"], "launch"),
     ([], "command"),
 ]
@@ -97,6 +100,12 @@ def tmp(tmp_path):
     (tmp_path / "file").write_text("not a folder")
     (tmp_path / "scene.yaml").write_text("seeds: 2\nscene: {robot_radius: -1}\n")
     (tmp_path / "twice.yaml").write_text("seeds: 2\nseeds: 3\n")
+    # a start far outside hung the scene generator (no obstacle could ever be placed)
+    (tmp_path / "far.yaml").write_text("seeds: 1\nscene: {start: [5000, 5000]}\n")
+    (tmp_path / "edge.yaml").write_text("seeds: 1\nscene: {goal: [795, 300]}\n")
+    (tmp_path / "crowded.yaml").write_text("seeds: 1\nn_static: [4]\nn_dynamic: [2]\n"
+                                           "planners: [pst]\npolicies: [delay]\n"
+                                           "scene: {sg_clearance: 1000}\n")
     return tmp_path
 
 

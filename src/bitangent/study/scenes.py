@@ -92,6 +92,13 @@ class SceneConfig:
                                   f"got {getattr(self, key)!r}")
         if self.turn_rate is not None:
             config_size(self.turn_rate, "scene.turn_rate", allow_zero=False)
+        room = self.robot_radius + self.static_margin  # where a planner takes a start
+        for key in ("start", "goal"):
+            x, y = getattr(self, key)
+            if not (room <= x <= self.width - room and room <= y <= self.height - room):
+                raise ConfigError(f"scene.{key}: ({x:g}, {y:g}) must lie in the workspace "
+                                  f"{self.width:g} x {self.height:g}, at least the robot's "
+                                  f"radius and static margin ({room:g}) from its border")
 
     @property
     def exact_sensing(self) -> bool:
@@ -145,6 +152,9 @@ def star_polygon(rng: np.random.Generator, centre, cfg: SceneConfig):
             for a, r in zip(angles, radii)]
 
 
+_RESTARTS = 20  # scenes begun again before the obstacles are said not to fit
+
+
 def _centre(rng, cfg: SceneConfig):
     if cfg.placement == "uniform":
         return (rng.uniform(0, cfg.width), rng.uniform(0, cfg.height))
@@ -161,7 +171,7 @@ def _static_obstacles(rng, cfg: SceneConfig, tries: int = 1000):
     inner = box(2 * cfg.robot_radius, 2 * cfg.robot_radius,
                 cfg.width - 2 * cfg.robot_radius, cfg.height - 2 * cfg.robot_radius)
     ends = [Point(cfg.start), Point(cfg.goal)]
-    placed, grown = [], []
+    placed, grown, restarts = [], [], 0
     while len(placed) < cfg.max_static:
         for _ in range(tries):
             poly = star_polygon(rng, _centre(rng, cfg), cfg)
@@ -177,6 +187,13 @@ def _static_obstacles(rng, cfg: SceneConfig, tries: int = 1000):
                 break
         else:
             placed, grown = [], []  # this draw cannot be completed: start the scene again
+            restarts += 1
+            if restarts == _RESTARTS:
+                raise ConfigError(f"cannot place {cfg.max_static} static obstacles in "
+                                  f"{_RESTARTS * tries} tries: none fits inside the workspace, "
+                                  f"clear of start, goal and each other; give smaller "
+                                  f"scene.radius, scene.cross, scene.sg_clearance or "
+                                  f"scene.max_static")
     return placed, grown
 
 
