@@ -150,10 +150,20 @@ class SimulationResult:
     @cached_property
     def _notes(self) -> tuple[str, ...]:
         online = sparse_note(self.scenario) if self.policy == REPLAN else None
-        notes = (self.plan.info.get("reason"), disc_note(self.scenario, self.movers),
+        notes = (self.plan.info.get("reason"), self._unsafe_note(),
+                 disc_note(self.scenario, self.movers),
                  start_note(self.scenario, self.movers), online,
                  ended_note(self.scenario, self.arrival_time))
         return tuple(n for n in notes if n)
+
+    def _unsafe_note(self) -> str | None:
+        """Why a timing policy gave up: what it tried, whom the least bad timing meets."""
+        if self.status != "no_safe_schedule":
+            return None
+        return (f"no timing the {self.policy} policy tries keeps this path clear of the "
+                f"people: the least bad one, shown, meets {self.clearance_mover} at "
+                f"{self.clearance_time:.2f} s. The path was planned round the static "
+                f"obstacles only; --online (policy replan) replans it round the people")
 
     def rows(self) -> list[list[float]]:
         """[[t_seconds, x, y], ...] at every step and every turn between steps, to arrival."""
