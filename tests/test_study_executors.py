@@ -88,3 +88,39 @@ def test_an_interrupted_study_resumes_without_redoing_its_rows(tmp_path, monkeyp
     assert ran[3:] == [2, 3]  # seeds 0 and 1 were not run again
     assert not (out / "rows.partial.jsonl").exists()
     assert _without_cpu(rows) == _without_cpu(run_experiment(cfg, jobs=1, progress=False))
+
+
+def test_sigterm_stops_a_study_and_its_workers_and_it_resumes_saying_so(tmp_path):
+    # a batch scheduler's or `timeout`'s SIGTERM: the command exits 143 with no worker left
+    # running (they went on with PPID 1), the rows so far kept; the rerun says it resumes
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    config = tmp_path / "c.yaml"
+    config.write_text("seeds: 150\nn_static: [2, 4]\nn_dynamic: [2, 4, 6]\n"
+                      "planners: [pst, vct]\npolicies: [delay, wait]\nfigures: false\n")
+    out = tmp_path / "o"
+    argv = [sys.executable, "-m", "bitangent", "experiment", "--config", str(config),
+            "--out", str(out), "--jobs", "2"]
+    proc = subprocess.Popen(argv + ["--quiet"], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    partial = out / "rows.partial.jsonl"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and (not partial.exists()
+                                           or partial.read_text().count("\n") < 3):
+        time.sleep(0.1)
+    children = [int(p) for p in subprocess.run(["pgrep", "-P", str(proc.pid)],
+                                               capture_output=True, text=True).stdout.split()]
+    assert len(children) >= 2 and proc.poll() is None
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=30) == 143
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline and any(os.path.exists(f"/proc/{c}") for c in children):
+        time.sleep(0.1)
+    assert not any(os.path.exists(f"/proc/{c}") for c in children)
+    done = partial.read_text().count("\n") - 1
+    assert done >= 2
+    rerun = subprocess.run(argv, capture_output=True, text=True, timeout=600)
+    assert rerun.returncode == 0 and "resuming: " in rerun.stderr

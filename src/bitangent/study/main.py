@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import os
+import signal
+import sys
+import threading
 import time
 from dataclasses import asdict
 
 from ..errors import OutputError, require
 from .config import ABLATIONS, ExperimentConfig
 from .outputs import write_outputs
-from .resume import Progress
+from .resume import PARTIAL, Progress
 from .runner import check_executor, run_experiment, sort_key
 from .scenes import count
 from .stats import headline
@@ -28,6 +31,9 @@ def run_study(cfg: ExperimentConfig, out_dir, jobs: int | None = None,
     _require_study_extra(cfg, progress)
     os.makedirs(out_dir, exist_ok=True)
     saved = Progress(out_dir, cfg.to_dict())  # rows of an interrupted run are not redone
+    if saved.rows and progress:
+        print(f"resuming: {len(saved.seeds_done)} seeds done before, read from "
+              f"{os.path.join(out_dir, PARTIAL)}", file=sys.stderr)
     rows = saved.rows + run_experiment(cfg, jobs, progress, executor=executor,
                                        scheduler=scheduler, done=saved.add,
                                        skip=saved.seeds_done)
@@ -76,6 +82,10 @@ def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_resu
                **({"paper_literal": True} if paper_literal else {}),
                **({"design": design} if design else {})}
     cfg = ExperimentConfig(**changes)
+    # SIGTERM (a batch scheduler, `timeout`) unwinds as Ctrl-C does: the workers are stopped
+    # and the rows so far stay in rows.partial.jsonl for --resume
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, lambda number, frame: sys.exit(128 + number))
     t0 = time.perf_counter()
     rows, summary = run_study(cfg, out_dir, jobs, progress=not quiet, executor=executor,
                               scheduler=scheduler)

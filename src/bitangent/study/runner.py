@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 import os
+import signal
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
@@ -270,10 +271,24 @@ def _on_processes(chunks, cfg, jobs, _scheduler):
         for chunk in chunks:
             yield _chunk_rows(chunk, cfg), len(chunk)
         return
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
+    pool = ProcessPoolExecutor(max_workers=jobs, initializer=_killable)
+    try:
         futures = {pool.submit(_chunk_rows, c, cfg): len(c) for c in chunks}
         for finished in as_completed(futures):
             yield finished.result(), futures[finished]
+    except BaseException:  # stopped (Ctrl-C, SIGTERM, an error): no worker left running
+        workers = list((pool._processes or {}).values())  # 3.11 has no terminate_workers
+        pool.shutdown(wait=False, cancel_futures=True)
+        for worker in workers:
+            worker.terminate()
+        raise
+    pool.shutdown()
+
+
+def _killable() -> None:
+    """A worker ends at SIGTERM (the command's own handler, inherited, would unwind only
+    the task it runs, which the pool catches)."""
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def _on_dask(chunks, cfg, jobs, scheduler):
