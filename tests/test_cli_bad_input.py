@@ -87,6 +87,7 @@ FLAG_CASES = [
     (["experiment", "--config", "{tmp}/scene.yaml"], "scene.robot_radius"),
     (["experiment", "--config", "{tmp}/twice.yaml"], "seeds"),
     (["experiment", "--config", "{tmp}/far.yaml"], "scene.start: (5000, 5000) must lie in"),
+    (["experiment", "--config", "{tmp}/empty.yaml"], "the config is empty"),
     (["experiment", "--config", "{tmp}/edge.yaml"], "scene.goal: (795, 300) must lie in"),
     (["experiment", "--config", "{tmp}/crowded.yaml"], "cannot place 4 static obstacles"),
     (["launch"], "launch"),
@@ -101,6 +102,7 @@ def tmp(tmp_path):
     (tmp_path / "scene.yaml").write_text("seeds: 2\nscene: {robot_radius: -1}\n")
     (tmp_path / "twice.yaml").write_text("seeds: 2\nseeds: 3\n")
     # a start far outside hung the scene generator (no obstacle could ever be placed)
+    (tmp_path / "empty.yaml").write_text("# the study's config\n")
     (tmp_path / "far.yaml").write_text("seeds: 1\nscene: {start: [5000, 5000]}\n")
     (tmp_path / "edge.yaml").write_text("seeds: 1\nscene: {goal: [795, 300]}\n")
     (tmp_path / "crowded.yaml").write_text("seeds: 1\nn_static: [4]\nn_dynamic: [2]\n"

@@ -205,13 +205,16 @@ class ExperimentConfig:
         """A YAML or JSON file, read by the strict safe loader (a repeated key is refused)."""
         try:
             with open(path, encoding="utf-8") as f:
-                data = parse_yaml(f.read()) or {}
+                data = parse_yaml(f.read())
         except OSError as e:
             raise ConfigError(f"{path}: cannot read the file ({e.strerror or e})") from None
         except UnicodeDecodeError:
             raise ConfigError(f"{path}: not a text file (UTF-8 expected)") from None
         except DocumentError as e:
             raise ConfigError(f"{path}: {e}") from None
+        if data is None or data == {}:  # a slip, not a wish for the whole default study
+            raise ConfigError(f"{path}: the config is empty; give the keys to set (seeds, "
+                              f"n_static, ...), or leave out --config for the default study")
         if not isinstance(data, dict):
             raise ConfigError(f"{path}: expected a mapping at the top level")
         try:
