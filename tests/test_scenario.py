@@ -111,6 +111,12 @@ BAD = [
     (_set(["workspace", "max"], [0, 10]), ["workspace", "max"]),
     (_set(["workspace", "min"], [0, None]), ["workspace.min"]),
     (_set(["obstacles"], {"a": 1}), ["obstacles"]),
+    # the schema's own messages name an item by its id too, as the values' checks do
+    (_pop(["obstacles", 1, "polygon"]), ["obstacles[1] (id 'wall'): 'polygon' is missing"]),
+    (_set(["moving"], [{"id": "one", "radius": 0.3, "observed": [[1, 2]]}]),
+     ["moving[0] (id 'one').observed: needs at least 2 points"]),
+    (_set(["moving"], [{"id": "one", "radius": 0.3}]),
+     ["moving[0] (id 'one'): a moving obstacle needs exactly one of"]),
 ]
 
 

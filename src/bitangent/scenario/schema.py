@@ -69,10 +69,19 @@ SCENARIO_SCHEMA = {
 _FORMS = "one of 'observed', 'start' with 'velocity', or 'track'"
 
 
-def _where(error) -> str:
-    parts = []
+def _where(error, data) -> str:
+    """Where the error is, an obstacle or a mover named by its id as well as its place
+    (`moving[0] (id 'one').observed`), as the scenario's own checks name them."""
+    parts, node = [], data
     for p in error.absolute_path:
         parts.append(f"[{p}]" if isinstance(p, int) else (f".{p}" if parts else str(p)))
+        try:
+            node = node[p]
+        except (KeyError, IndexError, TypeError):
+            node = None
+        if isinstance(p, int) and isinstance(node, dict) and isinstance(node.get("id"),
+                                                                        (str, int)):
+            parts.append(f" (id {node['id']!r})")
     return "".join(parts) or "the top level"
 
 
@@ -107,4 +116,4 @@ def structure_errors(data) -> list[str]:
 
     validator = jsonschema.Draft202012Validator(SCENARIO_SCHEMA)
     errors = sorted(validator.iter_errors(data), key=lambda e: (-len(e.absolute_path), e.path))
-    return [f"{_where(e)}: {_describe(e)}" for e in errors]
+    return [f"{_where(e, data)}: {_describe(e)}" for e in errors]
