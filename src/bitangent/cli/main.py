@@ -131,9 +131,10 @@ def _parser() -> argparse.ArgumentParser:
                         " (default smooth)")
     horizon = s.add_mutually_exclusive_group()
     horizon.add_argument("--d-max", type=_number(0, whole=True), metavar="STEPS",
-                         help="largest start delay, in steps (default 2000)")
+                         help="largest start delay, in steps (default 2000, at most 1000000)")
     horizon.add_argument("--max-delay", type=_number(0), metavar="SECONDS",
-                         help="largest start delay, in seconds (rounded down to a step)")
+                         help="largest start delay, in seconds (rounded down to a step; "
+                              "at most 1000000 steps)")
     s.add_argument("--people-margin", type=_number(0), metavar="DISTANCE",
                    help="clearance kept from people beyond touching (default: the file's "
                         "robot.people_margin, else 0)")

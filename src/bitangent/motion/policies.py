@@ -42,7 +42,8 @@ def check_timing(policy: str, d_max: int, people_margin: float = 0.0) -> None:
         raise MotionError(f"d_max must be an integer >= 0, got {d_max!r}")
     if d_max > MAX_D_MAX:  # the delay search is linear in it: 1e8 steps ran for minutes
         raise MotionError(f"the start delay cap is {float(d_max):.4g} steps, more than "
-                          f"{MAX_D_MAX}; give a smaller d_max (steps) or max_delay (seconds)")
+                          f"{MAX_D_MAX}; give a smaller d_max (--d-max, steps) or "
+                          f"max_delay (--max-delay, seconds; it counts steps of the robot's dt)")
     if (isinstance(people_margin, bool) or not isinstance(people_margin, Real)
             or not math.isfinite(people_margin) or people_margin < 0):
         raise MotionError(f"people_margin must be a finite number >= 0, got {people_margin!r}")
