@@ -29,6 +29,7 @@ from .. import __version__
 from ..errors import BitangentError
 from ..planners import DEFAULT_PLANNER, PLANNERS
 from ..online import PREDICTORS
+from ..motion.policies import MAX_D_MAX
 from ..run import FOOTPRINTS, PAPER_LITERAL_POLICY, POLICIES, POLICY_HELP, REPLAN
 from .commands import (EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_OK, cmd_demo, cmd_experiment,
                        cmd_plan, cmd_simulate)
@@ -131,10 +132,11 @@ def _parser() -> argparse.ArgumentParser:
                         " (default smooth)")
     horizon = s.add_mutually_exclusive_group()
     horizon.add_argument("--d-max", type=_number(0, whole=True), metavar="STEPS",
-                         help="largest start delay, in steps (default 2000, at most 1000000)")
+                         help=f"largest start delay, in steps (default 2000, at most "
+                              f"{MAX_D_MAX})")
     horizon.add_argument("--max-delay", type=_number(0), metavar="SECONDS",
-                         help="largest start delay, in seconds (rounded down to a step; "
-                              "at most 1000000 steps)")
+                         help=f"largest start delay, in seconds (rounded down to a step; "
+                              f"at most {MAX_D_MAX} steps)")
     s.add_argument("--people-margin", type=_number(0), metavar="DISTANCE",
                    help="clearance kept from people beyond touching (default: the file's "
                         "robot.people_margin, else 0)")
