@@ -379,6 +379,8 @@ def test_the_html_file_works_without_a_server(browser, tmp_path, shots, capsys):
     page.goto(out.as_uri())
     idle(page)
     assert "precomputed" in page.inner_text("#mode")
+    assert "Drag" not in page.inner_text("#hint") and "bitangent serve" in page.inner_text("#hint")
+    assert "arrived" in page.inner_text("#outcome")  # the run's outcome, as served pages show it
     assert page.locator("#results tbody tr").count() == 3
     page.select_option("#speed", "64")
     last = int(page.get_attribute("#slider", "max"))

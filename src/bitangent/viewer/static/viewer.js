@@ -337,6 +337,9 @@
                               "`bitangent serve` to drag and edit";
       for (const id of ["add-obstacle", "draw-polygon", "delete-obstacle", "budget", "file", "policy"])
         $(id).disabled = true;
+      $("hint").textContent = "This page was computed by `bitangent view`: it replays the " +
+        "file's own plans and run. To drag the start or the goal, or to edit the obstacles, " +
+        "open the scenario with `bitangent serve`.";
       showPrecomputed();
       BT.replay.load(S.precomputed.run);
       if (S.precomputed.run.policy) $("policy").value = S.precomputed.run.policy;
