@@ -344,11 +344,7 @@ def test_a_gap_a_hair_narrower_than_the_robot_is_told_apart_from_its_width():
 def test_no_safe_schedule_says_what_was_tried_and_whom_it_meets(tmp_path, capsys, policy):
     # someone standing on the path for good: no start delay, no wait is safe; the run says so
     # in a note (it had no reason at all), names the person, and points to the online mode
-    path = tmp_path / "standing.json"
-    path.write_text(json.dumps({
-        "workspace": {"min": [0, 0], "max": [20, 10]},
-        "robot": {"start": [1, 5], "goal": [19, 5], "radius": 0.3, "speed": 0.5, "dt": 0.5},
-        "moving": [{"id": "z1", "radius": 0.4, "start": [15, 5], "velocity": [0, 0]}]}))
+    path = Path(__file__).parent / "data" / "standing_on_the_path.json"
     assert main(["simulate", str(path), "--policy", policy, "--json"]) == 1
     out = json.loads(capsys.readouterr().out)
     assert out["status"] == "no_safe_schedule"

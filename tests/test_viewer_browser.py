@@ -272,14 +272,10 @@ def test_a_replay_plays_to_the_end_and_finds_the_closest_approach(page, shots):
     page.screenshot(path=shots / "6-closest-approach.png")
 
 
-def test_a_run_that_fails_says_so_on_the_page_not_only_in_a_tooltip(page, tmp_path, shots):
+def test_a_run_that_fails_says_so_on_the_page_not_only_in_a_tooltip(page, shots):
     # someone standing on the path for good: no start delay is safe, and the page says so
     # in red; the crossing, which arrives, says so plainly
-    standing = tmp_path / "standing.json"
-    standing.write_text(json.dumps({
-        "workspace": {"min": [0, 0], "max": [20, 10]},
-        "robot": {"start": [1, 5], "goal": [19, 5], "radius": 0.3, "speed": 0.5, "dt": 0.5},
-        "moving": [{"id": "z1", "radius": 0.4, "start": [15, 5], "velocity": [0, 0]}]}))
+    standing = Path(__file__).parent / "data" / "standing_on_the_path.json"
     page.set_input_files("#file", str(standing))
     idle(page)
     page.click("#simulate")
