@@ -89,7 +89,8 @@ FLAG_CASES = [
     (["experiment", "--config", "{tmp}/far.yaml"], "scene.start: (5000, 5000) must lie in"),
     (["experiment", "--config", "{tmp}/empty.yaml"], "the config is empty"),
     (["experiment", "--config", "{tmp}/edge.yaml"], "scene.goal: (795, 300) must lie in"),
-    (["experiment", "--config", "{tmp}/crowded.yaml"], "cannot place 4 static obstacles"),
+    (["experiment", "--config", "{tmp}/crowded.yaml", "--out", "{tmp}/out"],
+     "cannot place 4 static obstacles"),
     (["launch"], "launch"),
     ([], "command"),
 ]
