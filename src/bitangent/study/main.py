@@ -83,7 +83,7 @@ def main_experiment(config_path=None, seeds=None, jobs=None, out_dir="study_resu
                **({"design": design} if design else {})}
     cfg = ExperimentConfig(**changes)
     # SIGTERM (a batch scheduler, `timeout`) unwinds as Ctrl-C does: the workers are stopped
-    # and the rows so far stay in rows.partial.jsonl for --resume
+    # and the rows so far stay in rows.partial.jsonl, which a rerun picks up
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, lambda number, frame: sys.exit(128 + number))
     t0 = time.perf_counter()
