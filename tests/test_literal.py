@@ -94,6 +94,18 @@ def test_the_tangent_rule_as_printed_crosses_the_obstacle_and_says_so():
     assert run.collided and run.static.to == "o0"  # the run reports the crossing
 
 
+def test_plan_exits_1_on_a_path_that_crosses_an_obstacle(tmp_path, capsys):
+    # status "solved" is what the tree found; a script testing the exit code must not take
+    # the crossing path for a success (it exited 0 with a warning on stderr)
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(make_scenario([COUNTEREXAMPLE], start=(0, 0),
+                                             goal=(10, 0)).to_dict()))
+    argv = ["plan", str(path), "-o", "inflate=false"]
+    assert main(argv + ["-o", "tangent_rule=paper_printed"]) == 1
+    assert "crosses the convex hull of obstacle(s) o0" in capsys.readouterr().err
+    assert main(argv) == 0
+
+
 def test_the_paper_rule_on_the_straight_line_sees_a_person_the_path_never_meets():
     bent = [(0.0, 0.0), (10.0, 10.0), (20.0, 0.0)]
     person = Mover.linear("p", 1.0, p0=(10.0, -10.0), velocity=(0.0, 1.0))

@@ -55,8 +55,9 @@ def _summary(result) -> str:
 
 
 def _exit_code(plan_result, ok: bool = True) -> int:
-    """0 solved, 4 a path found before a budget ran out, 1 no path (or the run failed)."""
-    if not plan_result.path or not ok:
+    """0 solved, 4 a path found before a budget ran out, 1 no path, a path that crosses an
+    obstacle's model (tangent_rule=paper_printed), or a run that failed."""
+    if not plan_result.path or not ok or plan_result.info.get("crossings"):
         return EXIT_FAILED
     return EXIT_BUDGET if plan_result.status is Status.BUDGET_EXHAUSTED else EXIT_OK
 

@@ -103,8 +103,10 @@ class TreeMap(PreparedMap):
             raise RuntimeError(f"{self.planner_name} produced a blocked segment: {crossings}")
         names = sorted({c["obstacle"] for c in crossings})
         return {"crossings": crossings, "warnings": [
-            f"tangent_rule=paper_printed: the path crosses obstacle(s) {', '.join(names)}: the "
-            f"paper's tangent point, taken as printed, is not always visible from P (§4.5)"]}
+            f"tangent_rule=paper_printed: the path crosses the {self.model.shape} of "
+            f"obstacle(s) {', '.join(names)}, which it plans on (and may enter the obstacle "
+            f"itself): the paper's tangent point, taken as printed, is not always visible "
+            f"from P (§4.5)"]}
 
     def _why_no_path(self, start, goal) -> dict:
         """The model's free space cut in two, or the tree's own incompleteness."""
