@@ -35,7 +35,7 @@ import numpy as np
 
 import bitangent
 from bitangent.motion import Trajectory
-from bitangent.errors import ScenarioError
+from bitangent.errors import MissingExtraError, ScenarioError, require
 from bitangent.run import execute_online
 from bitangent.run.crowd_metrics import crowd_metrics
 from bitangent.run.people import movers_of
@@ -167,6 +167,11 @@ def main(argv=None) -> int:
                     help="the robot's acceleration limits to run, m/s², each on the same "
                          "pairs ('none': instant speed changes; default none)")
     args = ap.parse_args(argv)
+    try:  # the report's intervals, checked before the runs rather than after them
+        require("scipy", "crowds", "benchmarks/crowds.py's report")
+    except MissingExtraError as e:
+        print(f"crowds.py: error: {e}", file=sys.stderr)
+        return 2
     if args.recording and args.scenes:
         ap.error("give --recording or --scenes, not both")
     if args.map and not args.recording:

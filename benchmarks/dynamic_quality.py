@@ -94,4 +94,9 @@ def _quantiles(xs) -> str:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from bitangent.errors import MissingExtraError
+    try:
+        sys.exit(main())
+    except MissingExtraError as e:  # one line, as the CLI says it
+        print(f"dynamic_quality.py: error: {e}", file=sys.stderr)
+        sys.exit(2)

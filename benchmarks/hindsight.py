@@ -41,7 +41,14 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from scipy import ndimage
+
+from bitangent.errors import MissingExtraError, require
+
+try:
+    require("scipy", "crowds", "benchmarks/hindsight.py")
+except MissingExtraError as e:
+    sys.exit(print(f"hindsight.py: error: {e}", file=sys.stderr) or 2)
+from scipy import ndimage  # noqa: E402
 
 from bitangent.motion import Trajectory
 from bitangent.run.people import movers_of

@@ -174,4 +174,9 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from bitangent.errors import MissingExtraError
+    try:
+        sys.exit(main())
+    except MissingExtraError as e:  # one line, as the CLI says it
+        print(f"maps.py: error: {e}", file=sys.stderr)
+        sys.exit(2)

@@ -23,7 +23,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
-from peers import EXACT_PEERS, available_peers, peer_import_error, run_peer  # noqa: E402
+from peers import (EXACT_PEERS, PEER_MODULES, available_peers, peer_import_error,  # noqa: E402
+                   run_peer)
 
 import bitangent  # noqa: E402
 from bitangent.testing import (benchmark_scene, make_scenario, path_violations,  # noqa: E402
@@ -219,7 +220,8 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=5, help="timing repetitions (median)")
     ap.add_argument("--peer-repeat-limit", type=int, default=64,
                     help="from this N on, peers run once (their preparation takes seconds)")
-    ap.add_argument("--peers", nargs="*", default=None, help="default: every installed peer")
+    ap.add_argument("--peers", nargs="*", default=None, choices=sorted(PEER_MODULES),
+                    help="default: every installed peer")
     ap.add_argument("--ompl-time", type=float, default=0.5, help="OMPL time budget (s)")
     ap.add_argument("--out", default="results/benchmark")
     ap.add_argument("--replot", metavar="CSV", help="only redraw the table and plot of a run")
@@ -235,6 +237,15 @@ def main(argv=None) -> int:
         plot(table, names, os.path.join(args.out, "static.png"))
         return 0
     peers = args.peers if args.peers is not None else available_peers()
+    missing = [f"{name} ({peer_import_error(name)})" for name in peers
+               if peer_import_error(name)]
+    if missing:  # asked for by name: a row of nan would say nothing
+        print(f"static.py: error: --peers asks for peers that cannot run: "
+              f"{'; '.join(missing)}", file=sys.stderr)
+        return 2
+    if not peers:
+        print("static.py: warning: no peer is installed (pip install -e '.[bench]'): only "
+              "our planners run, and no ratio is printed", file=sys.stderr)
     for name in sorted(set(EXACT_PEERS) | {"ompl_rrtstar", "ompl_prmstar"}):
         if name not in peers and peer_import_error(name):
             print(f"skipping {name}: {peer_import_error(name)}")
