@@ -81,3 +81,15 @@ def test_a_fresh_small_run_of_the_committed_config_keeps_its_invariants(name):
 @pytest.mark.parametrize("name", COMMITTED)
 def test_the_commit_it_ran_on_is_recorded(name):
     assert re.fullmatch(r"[0-9a-f]{7,40}", (STUDIES / name / "commit").read_text().strip())
+
+
+def test_the_regenerators_refuse_a_folder_without_its_runs(tmp_path, capsys):
+    # a typo in the folder wrote a page of empty tables (exit 0); the report left an empty
+    # report.md and a traceback
+    from bitangent.study import document, report
+    out = tmp_path / "study.md"
+    assert document.main([str(tmp_path / "docs" / "sutdy"), str(out)]) == 2
+    assert "no study run in it" in capsys.readouterr().err and not out.exists()
+    assert report.main([str(tmp_path)]) == 2
+    assert "summary.json" in capsys.readouterr().err
+    assert not (tmp_path / "report.md").exists()

@@ -259,11 +259,31 @@ def render_document(folder) -> str:
 
 
 def write_document(folder, path) -> str:
+    """Write the page of the runs under `folder` to `path`; a folder holding none of them
+    is refused (a typo wrote a page of empty tables over docs/study.md)."""
+    if not load_runs(folder):
+        raise FileNotFoundError(f"{folder}: no study run in it (one folder per run: "
+                                f"{', '.join(list(RUNS)[:3])}, ...)")
+    text = render_document(folder)
     with open(path, "w", encoding="utf-8") as f:
-        f.write(render_document(folder))
+        f.write(text)
     return path
 
 
+def main(argv=None) -> int:
+    import argparse
+    ap = argparse.ArgumentParser(prog="python -m bitangent.study.document",
+                                 description="the study's page from its committed runs")
+    ap.add_argument("folder", nargs="?", default="docs/study", help="default docs/study")
+    ap.add_argument("out", nargs="?", default="docs/study.md", help="default docs/study.md")
+    args = ap.parse_args(argv)
+    try:
+        print(write_document(args.folder, args.out))
+    except OSError as e:
+        print(f"document: error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
 if __name__ == "__main__":  # pragma: no cover - the command line above
-    print(write_document(sys.argv[1] if len(sys.argv) > 1 else "docs/study",
-                         sys.argv[2] if len(sys.argv) > 2 else "docs/study.md"))
+    sys.exit(main())

@@ -35,11 +35,28 @@ def render(folder) -> str:
 
 
 def write_report(folder) -> str:
+    text = render(folder)  # first: a folder without its files leaves no empty report behind
     path = os.path.join(folder, REPORT)
     with open(path, "w", encoding="utf-8") as f:
-        f.write(render(folder))
+        f.write(text)
     return path
 
 
+def main(argv=None) -> int:
+    import argparse
+    ap = argparse.ArgumentParser(prog="python -m bitangent.study.report",
+                                 description="a study's report from its committed data")
+    ap.add_argument("folder", nargs="?", default="docs/study",
+                    help="holding summary.json, config.yaml and commit (default docs/study)")
+    folder = ap.parse_args(argv).folder
+    try:
+        print(write_report(folder))
+    except OSError as e:
+        print(f"report: error: {folder}: {e.strerror or e}: {e.filename or ''} (a study's "
+              f"folder holds summary.json and commit)", file=sys.stderr)
+        return 2
+    return 0
+
+
 if __name__ == "__main__":  # pragma: no cover - the command line above
-    print(write_report(sys.argv[1] if len(sys.argv) > 1 else "docs/study"))
+    sys.exit(main())
