@@ -173,7 +173,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="folder for rows, stats, figures (made if missing; its parent must "
                         "exist)")
     e.add_argument("--ablations", action="store_true", help="also run the ablations")
-    _literal_flag(e)
+    _literal_flag(e, "the config's planner_options still override")
     e.add_argument("--executor", choices=("local", "dask"), default="local",
                    help="where the seeds run: local processes (--jobs), or a Dask cluster "
                         "(the dask extra)")
@@ -206,11 +206,11 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _literal_flag(p) -> None:
+def _literal_flag(p, overrides: str = "-o still overrides") -> None:
     p.add_argument("--paper-literal", action="store_true",
                    help="the paper as printed: every option's literal choice (docs/method.md, "
                         "the departures) and, for timing, the paper's rule on the straight "
-                        "start-goal line; -o still overrides")
+                        f"start-goal line; {overrides}")
 
 
 def _fail(message: str, as_json: bool, code: int) -> int:
