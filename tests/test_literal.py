@@ -69,6 +69,18 @@ def test_the_paper_line_test_flags_an_obstacle_behind_the_start():
     assert "paper_line" in literal.info["reason"]
 
 
+def test_the_paper_line_test_names_an_obstacle_beyond_the_goal_that_blocks_the_line():
+    # the segment is free, a square beyond the goal meets the infinite line: no path, and the
+    # reason says which circle made the straight way count as blocked
+    scene = make_scenario([{"id": "box", "polygon": rect(14, -1, 16, 1)}], start=(0, 0),
+                          goal=(10, 0))
+    literal = get_planner("pst", inflate=False, blocking="paper_line").plan(scene)
+    assert literal.status.value == "no_path" and not literal.info["direct_blocked"]
+    assert literal.info["direct_blockers"] == ["box"]
+    assert "the circle of 'box' comes nearer than its radius to the infinite line" in \
+        literal.info["reason"]
+
+
 def test_the_paper_line_test_lets_the_circle_decide():
     # a thin diagonal bar whose enclosing circle meets the line S-G though the bar does not
     bar = [(4, 0.5), (5, 0.5), (9, 4.5), (8, 4.5)]

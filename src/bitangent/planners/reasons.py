@@ -253,13 +253,17 @@ def _gap_words(model: Model, sep: Separation) -> str:
             f"{model.shape}s; the exact planner `{EXACT}` plans on the polygons themselves")
 
 
-def tree_incomplete(model: Model, options: dict) -> dict:
-    """The tree found nothing though its model's free space joins start and goal."""
+def tree_incomplete(model: Model, options: dict, direct_blockers=()) -> dict:
+    """The tree found nothing though its model's free space joins start and goal;
+    `direct_blockers`: the ids the search's own test finds in the way of start-goal."""
     hint = ""
     if options.get("blocking") == "paper_line":
-        hint = (" (blocking=paper_line, eqs. 1-4 as printed: the infinite line from a corner "
-                "of an obstacle always meets that obstacle's own circle, so no branch that "
-                "turns at an obstacle ever sees the goal)")
+        behind = (f"the circle of {_ids(direct_blockers)} comes nearer than its radius to the "
+                  f"infinite line through start and goal (beyond either end too), so the "
+                  f"straight way counts as blocked; and " if direct_blockers else "")
+        hint = (f" (blocking=paper_line, eqs. 1-4 as printed: {behind}the infinite line from "
+                f"a corner of an obstacle always meets that obstacle's own circle, so no branch "
+                f"that turns at an obstacle ever sees the goal)")
     elif options.get("blocked") == "drop":
         hint = " (blocked=drop drops tangent points that are themselves blocked)"
     elif options.get("blocked") == "wrap_cluster":
@@ -269,7 +273,8 @@ def tree_incomplete(model: Model, options: dict) -> dict:
               f"does not try every way round{hint}; the exact planner `{EXACT}` finds a path "
               f"whenever one exists")
     return {"reason": reason, "cause": "tree_incomplete", "model": model.shape,
-            "blocked": options.get("blocked"), "blocking": options.get("blocking")}
+            "blocked": options.get("blocked"), "blocking": options.get("blocking"),
+            "direct_blockers": list(direct_blockers)}
 
 
 def search_failed(model: Model) -> dict:

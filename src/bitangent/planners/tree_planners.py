@@ -115,7 +115,9 @@ class TreeMap(PreparedMap):
         parts = free_parts(tmap.box, shapes)
         where = [part_of(parts, p, max(tmap.eps, tol)) for p in (start, goal)]
         if None in where or where[0] == where[1]:
-            return reasons.tree_incomplete(self.model, self.opt)
+            on_line = [self.model.scenario.obstacles[i].id  # the search's own test
+                       for _, i in self.tmap.blockers(start, goal)]
+            return reasons.tree_incomplete(self.model, self.opt, on_line)
         return reasons.separated(self.model, separation(self.model.scenario,
                                                         self.model.clearance, shapes, parts,
                                                         *where))
