@@ -9,6 +9,7 @@ what it says of each of the paper's claims is decided by `claims.verdict`, per d
 
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 
@@ -271,7 +272,6 @@ def write_document(folder, path) -> str:
 
 
 def main(argv=None) -> int:
-    import argparse
     ap = argparse.ArgumentParser(prog="python -m bitangent.study.document",
                                  description="the study's page from its committed runs")
     ap.add_argument("folder", nargs="?", default="docs/study", help="default docs/study")

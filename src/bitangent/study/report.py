@@ -9,6 +9,7 @@ both that and that the committed report is what this renders).
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import sys
@@ -43,7 +44,6 @@ def write_report(folder) -> str:
 
 
 def main(argv=None) -> int:
-    import argparse
     ap = argparse.ArgumentParser(prog="python -m bitangent.study.report",
                                  description="a study's report from its committed data")
     ap.add_argument("folder", nargs="?", default="docs/study",
