@@ -104,6 +104,13 @@ P += [
       "test_replan_among_several_people_counts_keeps_the_length_invariant"]),
     ("a piece's holes not looked at", "src/bitangent/models/separation.py",
      "if Polygon(ring).contains(other)]", "if False]", ["tests/test_failure_reasons.py"]),
+    ("a crossing path exits 0", "src/bitangent/cli/commands.py",
+     ' or plan_result.info.get("crossings"):', ":",
+     ["tests/test_literal.py::test_plan_exits_1_on_a_path_that_crosses_an_obstacle"]),
+    ("not a Scenario let through", "src/bitangent/planners/base.py",
+     "        scenario_given(scenario)\n", "",
+     ["tests/test_public_api.py::"
+      "test_what_is_not_a_scenario_is_refused_by_name_not_an_attribute_error"]),
     ("replan ignores options", "src/bitangent/run/simulation.py",
      "    if given:\n", "    if False:\n", ["tests/test_online_options.py"]),
 ]
