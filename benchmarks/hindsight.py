@@ -47,7 +47,8 @@ from bitangent.errors import MissingExtraError, require
 try:
     require("scipy", "crowds", "benchmarks/hindsight.py")
 except MissingExtraError as e:
-    sys.exit(print(f"hindsight.py: error: {e}", file=sys.stderr) or 2)
+    print(f"hindsight.py: error: {e}", file=sys.stderr)
+    sys.exit(2)
 from scipy import ndimage  # noqa: E402
 
 from bitangent.motion import Trajectory

@@ -31,7 +31,7 @@ def scene_walls(path: str | os.PathLike) -> list[tuple[float, float, float, floa
     """A map.xml's wall segments in its scene's frame: OpenTraj's zara01 file (known by its
     segments, whatever its name) shifted where it has them in zara02's frame."""
     segments = ucy.read_walls(path)
-    return ucy.zara01_walls(path) if ucy.is_zara01_map(segments) else segments
+    return ucy.shop_front_shifted(segments) if ucy.is_zara01_map(segments) else segments
 
 
 def walls_far_from_people(recording: Recording, walls, far: float = _FAR_WALL) -> str | None:

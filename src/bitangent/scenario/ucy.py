@@ -24,7 +24,7 @@ from ..errors import ScenarioError
 from .moving import MovingObstacle
 
 __all__ = ["FPS", "CREDIT", "ZARA01_WALL_SHIFT", "read_obsmat", "read_walls", "is_zara01_map",
-           "zara01_walls",
+           "zara01_walls", "shop_front_shifted",
            "sample_step", "pedestrian_tracks", "lone_samples", "wall_obstacles",
            "scenario_dict"]
 
@@ -70,8 +70,13 @@ def is_zara01_map(segments) -> bool:
 
 def zara01_walls(path: str | os.PathLike) -> list[tuple[float, float, float, float]]:
     """zara01's walls in zara01's frame: the shop front shifted, the parked car as it is."""
+    return shop_front_shifted(read_walls(path))
+
+
+def shop_front_shifted(segments) -> list[tuple[float, float, float, float]]:
+    """zara01 map.xml's segments (`read_walls`) in zara01's frame: its first 4 shifted by
+    ZARA01_WALL_SHIFT."""
     dx, dy = ZARA01_WALL_SHIFT
-    segments = read_walls(path)
     return [(x1 + dx, y1 + dy, x2 + dx, y2 + dy) for x1, y1, x2, y2 in segments[:4]] + segments[4:]
 
 
